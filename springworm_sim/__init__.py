@@ -1,0 +1,10 @@
+"""springworm-sim: a MuJoCo simulation of SpringWorm, a cable-driven spring worm robot."""
+
+import os
+
+# MuJoCo picks its OpenGL backend when it is first imported, so offscreen rendering (software
+# EGL through Mesa on a headless machine) must be chosen before any module imports mujoco.
+# A value the user set (osmesa, glfw) wins.
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+__version__ = "0.1.0"

@@ -1,0 +1,90 @@
+"""Every name the model defines (bodies, sites, tendons, actuators, sensors) and contact bits.
+
+Builders, controllers and metrics all take names from here, so a rename happens in one place.
+Scenes attach the worm under ``PREFIX``; ``scoped`` gives the name as it is in a scene.
+"""
+
+from __future__ import annotations
+
+PREFIX = "worm/"
+"""Prefix of every robot element once a scene has attached the worm."""
+
+N_CABLES = 4
+CLAWS = ("head", "tail")
+MAGNETS_PER_CLAW = 5
+
+TAIL = "tail"
+HEAD = "head"
+TAIL_ORIGIN = "tail_origin"  # site at O0, centre of the tail plate's inner face
+HEAD_ORIGIN = "head_origin"  # site at O1, centre of the head plate's inner face
+HEAD_CAMERA = "head_camera"
+HEAD_LAMP = "head_lamp"
+PAYLOAD = "payload"
+ROOT_JOINT = "root"
+
+# Contact bits: a geom pair collides when (contype1 & conaffinity2) or (contype2 & conaffinity1).
+BODY_BIT = 1  # robot collision geoms; every surface has it in conaffinity
+FERRO_BIT = 2  # magnet pads; only ferromagnetic surfaces have it in conaffinity
+INERT_BIT = 4  # magnet housings; only non-magnetic surfaces have it in conaffinity
+STEEL_CONAFFINITY = BODY_BIT | FERRO_BIT
+INERT_CONAFFINITY = BODY_BIT | INERT_BIT
+
+# Geom groups, for rendering: 0 robot body, 1 spring visual, 2 scene, 3 collision-only.
+GROUP_BODY, GROUP_SPRING, GROUP_SCENE, GROUP_COLLISION = 0, 1, 2, 3
+
+
+def segment(k: int) -> str:
+    """Backbone segment body k (1-based, tail to head)."""
+    return f"seg{k}"
+
+
+def backbone_joint(k: int, dof: str) -> str:
+    """Joint of the k-th spring element (1-based); dof is pitch, yaw, twist or axial."""
+    return f"j{k}_{dof}"
+
+
+def corner_site(body: str, cable: int) -> str:
+    """Site on ``body`` through which cable ``cable`` (1..4) runs."""
+    return f"{body}_c{cable}"
+
+
+def cable(i: int) -> str:
+    """Spatial tendon of cable i (1..4)."""
+    return f"cable{i}"
+
+
+def reel(i: int) -> str:
+    """Reel actuator of cable i: position servo on reel angle (cable paid out / radius)."""
+    return f"reel{i}"
+
+
+def cable_length_sensor(i: int) -> str:
+    return f"cable{i}_length"
+
+
+def reel_torque_sensor(i: int) -> str:
+    """Torque of reel i (N m; negative = pulling): cable tension = -torque / reel radius."""
+    return f"reel{i}_torque"
+
+
+def claw_tab(claw: str, j: int) -> str:
+    """Cantilever body j (0..4) of a claw."""
+    return f"{claw}_tab{j}"
+
+
+def claw_tab_joint(claw: str, j: int) -> str:
+    return f"{claw}_tab{j}_bend"
+
+
+def magnet(claw: str, j: int) -> str:
+    """Electromagnet body j (0..4) of a claw; its geoms are the pads the magnet pulls through."""
+    return f"{claw}_magnet{j}"
+
+
+def magnet_actuator(claw: str, j: int) -> str:
+    return f"{claw}_magnet{j}"
+
+
+def scoped(name: str) -> str:
+    """Name of a robot element inside a scene."""
+    return PREFIX + name

@@ -1,0 +1,42 @@
+"""Output folders that appear whole or not at all, with the parameters saved beside them."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any, Iterator
+
+from springworm_sim.params import Params, save_params
+
+PARAMS_FILE = "params.toml"
+
+
+@contextmanager
+def output_dir(out: str | Path, params: Params) -> Iterator[Path]:
+    """Yield a scratch folder; on success move its files into ``out``, on error leave no trace.
+
+    The parameters used are saved as ``params.toml`` among the outputs.
+    """
+    out = Path(out)
+    parent = out.resolve().parent
+    parent.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix=f".{out.name}-", dir=parent))
+    try:
+        save_params(params, scratch / PARAMS_FILE)
+        yield scratch
+        out.mkdir(parents=True, exist_ok=True)
+        for item in scratch.iterdir():
+            target = out / item.name
+            if target.is_dir():
+                shutil.rmtree(target)
+            item.replace(target)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def write_json(path: Path, data: Any) -> None:
+    """JSON with a stable layout (sorted keys are not used: the order is the schema's)."""
+    path.write_text(json.dumps(data, indent=2) + "\n")

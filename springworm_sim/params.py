@@ -1,0 +1,378 @@
+"""Robot and simulation parameters: frozen dataclasses in SI units, each value with its source.
+
+Every field carries metadata (unit, allowed range, source and reason), so that validation, the
+README's parameter table and the error messages all come from one place. A source is one of:
+
+- ``article``: a number the article gives;
+- ``derived``: computed from article numbers with a stated formula;
+- ``assumed``: the article is silent (its Table 1 is missing); chosen to fit the robot's size;
+- ``calibrated``: an assumed value then fitted so the simulation reproduces an article figure.
+
+Parameters load from TOML (``load_params``), take dotted overrides (``with_overrides``), and save
+back to TOML (``save_params``). Any bad input raises ``ParamError`` whose message is one line that
+names the field or file and what is allowed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterator
+
+import tomli_w
+
+GRAVITY = 9.81  # m/s^2, standard gravity used for every weight below
+
+
+class ParamError(ValueError):
+    """A parameter, override or parameter file is invalid; the message is one line."""
+
+
+def _p(
+    default: Any,
+    unit: str,
+    source: str,
+    why: str,
+    lo: float | None = None,
+    hi: float | None = None,
+    choices: tuple[str, ...] | None = None,
+) -> Any:
+    """A dataclass field with its unit, allowed range or choices, source and reason."""
+    if source not in ("article", "derived", "assumed", "calibrated"):
+        raise AssertionError(f"unknown source {source!r}")
+    meta = {"unit": unit, "source": source, "why": why, "lo": lo, "hi": hi, "choices": choices}
+    return field(default=default, metadata=meta)
+
+
+def _check_fields(obj: Any, group: str) -> None:
+    """Check every field of a parameter group against its type and range metadata."""
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        name = f"{group}.{f.name}"
+        meta = f.metadata
+        if f.type in ("int", int):
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ParamError(f"{name}: expected an integer, got {value!r}")
+        elif f.type in ("float", float):
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ParamError(f"{name}: expected a number, got {value!r}")
+            if not math.isfinite(value):
+                raise ParamError(f"{name}: expected a finite number, got {value!r}")
+            object.__setattr__(obj, f.name, float(value))
+        elif f.type in ("str", str):
+            if not isinstance(value, str):
+                raise ParamError(f"{name}: expected a string, got {value!r}")
+        choices = meta.get("choices")
+        if choices is not None and value not in choices:
+            raise ParamError(f"{name}: must be one of {', '.join(choices)}, got {value!r}")
+        lo, hi = meta.get("lo"), meta.get("hi")
+        if (lo is not None and value < lo) or (hi is not None and value > hi):
+            raise ParamError(f"{name}: must be in [{_fmt(lo)}, {_fmt(hi)}] {meta['unit']}, "
+                             f"got {value!r}")
+
+
+def _fmt(x: float | None) -> str:
+    return "-inf" if x is None else f"{x:g}"
+
+
+@dataclass(frozen=True)
+class Backbone:
+    """The rectangular helix spring between the tail and head plates."""
+
+    section_x: float = _p(0.044, "m", "assumed",
+                          "wire-centre side along x0 (lateral); fits the 65 mm width with the "
+                          "cable holes inside the 56 mm plates", 0.01, 0.065)
+    section_y: float = _p(0.040, "m", "assumed",
+                          "wire-centre side along y0 (vertical); fits the 75 mm height above "
+                          "the claws", 0.01, 0.075)
+    wire_diameter: float = _p(0.003, "m", "assumed",
+                              "standard 3 mm spring wire: thick enough for the axial stiffness "
+                              "that the 17.3 mm precompression implies", 0.0005, 0.008)
+    active_coils: float = _p(7.424, "1", "calibrated",
+                             "effective active coils; fitted (scripts/calibrate.py) so that the "
+                             "simulated precompression is the article's 17.3 mm", 1.0, 40.0)
+    rest_length: float = _p(0.110, "m", "assumed",
+                            "plate-to-plate length at rest (precompressed): with the plates and "
+                            "claws the robot is the article's 206 mm long", 0.04, 0.2)
+    youngs_modulus: float = _p(206e9, "Pa", "article",
+                               "high-carbon spring steel (article: material); handbook E", 1e9,
+                               400e9)
+    shear_modulus: float = _p(79.3e9, "Pa", "article",
+                              "high-carbon spring steel (article: material); handbook G", 1e9,
+                              200e9)
+    density: float = _p(7850.0, "kg/m^3", "article",
+                        "high-carbon steel (article: material); handbook density", 1000.0,
+                        20000.0)
+    segments: int = _p(10, "1", "assumed",
+                       "rigid bodies between the plates; 10 gives validation within 0.5 mm of "
+                       "20 (tests/test_validation.py) at half the cost", 2, 60)
+    damping_ratio: float = _p(0.7, "1", "assumed",
+                              "damping of each joint's local mode; keeps the chain stable at the "
+                              "1 ms step with implicit damping, quasi-static gaits unaffected",
+                              0.0, 10.0)
+    precompression: float = _p(0.0173, "m", "article",
+                               "spring shortening at rest: the cable 1,4 displacement that holds "
+                               "the 283 g head parallel (article, Fig. 6c)", 0.0, 0.06)
+    plate_thickness: float = _p(0.003, "m", "assumed", "aluminium end plates", 0.0005, 0.02)
+    plate_x: float = _p(0.056, "m", "assumed", "end plate side along x0, covers the section",
+                        0.01, 0.065)
+    plate_y: float = _p(0.052, "m", "assumed", "end plate side along y0, covers the section",
+                        0.01, 0.075)
+
+    def __post_init__(self) -> None:
+        _check_fields(self, "backbone")
+        if self.plate_x < self.section_x or self.plate_y < self.section_y:
+            raise ParamError("backbone.plate_x/plate_y: the plates must cover the spring section "
+                             f"({self.section_x:g} x {self.section_y:g} m)")
+        if self.free_length - self.solid_length < self.precompression + 0.04:
+            raise ParamError(
+                f"backbone.active_coils: solid length {self.solid_length:g} m leaves less than "
+                f"the precompression plus a 40 mm stroke of the {self.free_length:g} m free length")
+
+    @property
+    def free_length(self) -> float:
+        """Unloaded spring length (m): rest length plus precompression."""
+        return self.rest_length + self.precompression
+
+    @property
+    def solid_length(self) -> float:
+        """Length with every active coil closed, the article's lower bound n1 d (m)."""
+        return (self.active_coils + 2.0) * self.wire_diameter  # two closed end coils
+
+    @property
+    def mass(self) -> float:
+        """Mass of the spring wire (m), active coils plus two closed end coils."""
+        wire = (self.active_coils + 2.0) * 2.0 * (self.section_x + self.section_y)
+        return self.density * math.pi * self.wire_diameter**2 / 4.0 * wire
+
+
+@dataclass(frozen=True)
+class Cables:
+    """The four braided cables, their reels and motors."""
+
+    reel_radius: float = _p(0.002, "m", "derived",
+                            "85 rpm x 2 pi x 2 mm = 17.8 mm/s of cable: two 34 mm strokes a "
+                            "cycle give the article's 8.9 mm/s", 0.0005, 0.02)
+    motor_speed_rpm: float = _p(85.0, "rpm", "article", "motor speed at top speed", 1.0, 1000.0)
+    force_limit: float = _p(40.0, "N", "assumed",
+                            "stall pull of a micromotor on a 2 mm reel (0.08 N m); above the "
+                            "about 30 N a 51 mm compression needs", 1.0, 500.0)
+    stiffness: float = _p(20000.0, "N/m", "assumed",
+                          "series stiffness of the reel servo and 0.3 mm PE line", 100.0, 1e6)
+    passive_tension: float = _p(0.3, "N", "assumed",
+                                "small force that keeps a passive cable taut on the bench, as in "
+                                "the article's FEM", 0.0, 5.0)
+    diameter: float = _p(0.0003, "m", "assumed", "braided PE line (drawn only)", 0.0001, 0.002)
+
+    def __post_init__(self) -> None:
+        _check_fields(self, "cables")
+
+    @property
+    def max_cable_speed(self) -> float:
+        """Cable speed (m/s) at the motor speed limit."""
+        return self.motor_speed_rpm * 2.0 * math.pi / 60.0 * self.reel_radius
+
+
+@dataclass(frozen=True)
+class Claws:
+    """The two flexible claws: a steel sheet with five cantilevers, one magnet on each."""
+
+    sheet_thickness: float = _p(0.0007, "m", "article", "0.7 mm stainless sheet", 0.0001, 0.005)
+    sheet_modulus: float = _p(193e9, "Pa", "article",
+                              "stainless steel (article: material); handbook E", 1e9, 400e9)
+    hub_radius: float = _p(0.010, "m", "assumed", "bolted centre of the sheet", 0.002, 0.03)
+    cantilever_length: float = _p(0.030, "m", "assumed",
+                                  "circumferential arm from hub to magnet; soft enough to wrap a "
+                                  "300 mm cylinder", 0.005, 0.08)
+    cantilever_width: float = _p(0.005, "m", "assumed", "arm width", 0.001, 0.03)
+    magnet_radius_on_claw: float = _p(0.021, "m", "assumed",
+                                      "distance of each magnet centre from the claw centre; "
+                                      "claw 62 mm across, inside the 65 mm width", 0.005, 0.05)
+    magnet_diameter: float = _p(0.020, "m", "article", "2 cm micro-electromagnets", 0.005, 0.05)
+    magnet_height: float = _p(0.010, "m", "assumed", "electromagnet body height", 0.002, 0.03)
+    magnet_force: float = _p(3.2, "N", "derived",
+                             "16 N per claw (article, 500 mm sphere) over 5 magnets", 0.0, 50.0)
+    contact_gap: float = _p(0.002, "m", "assumed",
+                            "range across which a magnet pulls before it touches", 0.0, 0.02)
+    relay_delay: float = _p(0.012, "s", "article",
+                            "relay response < 12 ms; the magnet force follows a first-order lag "
+                            "that completes 95 % of a switch in this time", 0.0, 0.2)
+    offset: float = _p(0.015, "m", "assumed",
+                       "claw centre beyond the plate's outer face; with the claw radius and "
+                       "plates the robot is 206 mm long", 0.0, 0.06)
+
+    def __post_init__(self) -> None:
+        _check_fields(self, "claws")
+
+
+@dataclass(frozen=True)
+class Masses:
+    """How the article's 670 g is distributed."""
+
+    total: float = _p(0.670, "kg", "article", "robot mass", 0.1, 5.0)
+    head: float = _p(0.283, "kg", "article",
+                     "head claw and motors, lumped at the head plate in the article's FEM", 0.05,
+                     2.0)
+    magnet: float = _p(0.012, "kg", "assumed", "one 2 cm electromagnet", 0.001, 0.1)
+    sheet: float = _p(0.010, "kg", "assumed", "one claw sheet with its connector", 0.001, 0.1)
+
+    def __post_init__(self) -> None:
+        _check_fields(self, "masses")
+
+    def claw(self) -> float:
+        """Mass of one claw (kg): sheet plus five magnets."""
+        return self.sheet + 5 * self.magnet
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Contact, friction and constraint-solver settings, the same in every scene."""
+
+    friction: float = _p(0.6, "1", "assumed", "dry steel on steel, static", 0.0, 3.0)
+    cone: str = _p("elliptic", "-", "assumed", "elliptic cones with impratio stop creep",
+                   choices=("elliptic", "pyramidal"))
+    impratio: float = _p(10.0, "1", "assumed", "stiff friction: a held claw does not creep", 1.0,
+                         100.0)
+    solver: str = _p("Newton", "-", "assumed", "fast convergence for a small chain",
+                     choices=("Newton", "CG", "PGS"))
+    iterations: int = _p(50, "1", "assumed", "solver iterations", 1, 1000)
+    noslip_iterations: int = _p(0, "1", "assumed", "extra no-slip passes", 0, 100)
+
+    def __post_init__(self) -> None:
+        _check_fields(self, "contact")
+
+
+@dataclass(frozen=True)
+class Sim:
+    """Time stepping."""
+
+    timestep: float = _p(0.001, "s", "assumed",
+                         "1 ms: the gaits' fastest events (12 ms relay) are resolved", 1e-5, 0.01)
+    integrator: str = _p("discrete", "-", "assumed",
+                         "MuJoCo 4's position-implicit integrator: the stiff spring joints and "
+                         "reel servos are stable at any segment count",
+                         choices=("discrete", "implicitfast", "implicit", "Euler", "RK4"))
+
+    def __post_init__(self) -> None:
+        _check_fields(self, "sim")
+
+
+@dataclass(frozen=True)
+class Params:
+    """Every parameter of the robot and the simulation."""
+
+    backbone: Backbone = field(default_factory=Backbone)
+    cables: Cables = field(default_factory=Cables)
+    claws: Claws = field(default_factory=Claws)
+    masses: Masses = field(default_factory=Masses)
+    contact: Contact = field(default_factory=Contact)
+    sim: Sim = field(default_factory=Sim)
+
+    def __post_init__(self) -> None:
+        tail = self.tail_mass
+        if tail < self.masses.claw():
+            raise ParamError(
+                f"masses.total: {self.masses.total:g} kg leaves {tail:.3f} kg for the tail "
+                f"assembly, less than one claw ({self.masses.claw():.3f} kg)")
+        if self.masses.head < self.masses.claw():
+            raise ParamError(f"masses.head: {self.masses.head:g} kg is less than one claw "
+                             f"({self.masses.claw():.3f} kg)")
+
+    @property
+    def tail_mass(self) -> float:
+        """Tail plate, tail claw and electronics (kg): what the total leaves."""
+        return self.masses.total - self.masses.head - self.backbone.mass
+
+
+GROUPS: dict[str, type] = {f.name: f.default_factory for f in dataclasses.fields(Params)}  # type: ignore[misc]
+
+
+def to_dict(params: Params) -> dict[str, dict[str, Any]]:
+    """Plain nested dict of every parameter (JSON and TOML friendly)."""
+    return dataclasses.asdict(params)
+
+
+def from_dict(data: dict[str, Any], base: Params | None = None, origin: str = "") -> Params:
+    """Build parameters from a nested dict, keeping ``base`` values for keys not given."""
+    base = base or Params()
+    where = f"{origin}: " if origin else ""
+    groups = {}
+    for group, values in data.items():
+        if group not in GROUPS:
+            raise ParamError(f"{where}unknown parameter group {group!r}; "
+                             f"allowed: {', '.join(GROUPS)}")
+        if not isinstance(values, dict):
+            raise ParamError(f"{where}{group}: expected a table of values")
+        allowed = {f.name for f in dataclasses.fields(GROUPS[group])}
+        for key in values:
+            if key not in allowed:
+                raise ParamError(f"{where}unknown parameter {group}.{key}; "
+                                 f"allowed: {', '.join(sorted(allowed))}")
+        groups[group] = dataclasses.replace(getattr(base, group), **values)
+    return dataclasses.replace(base, **groups)
+
+
+def load_params(path: str | Path) -> Params:
+    """Read a TOML parameter file; keys it leaves out keep their defaults."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise ParamError(f"{path}: parameter file not found") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ParamError(f"{path}: cannot read parameter file ({exc})") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ParamError(f"{path}: not valid TOML ({exc})") from None
+    return from_dict(data, origin=str(path))
+
+
+def save_params(params: Params, path: str | Path) -> None:
+    """Write every parameter to a TOML file that ``load_params`` reads back identically."""
+    Path(path).write_text(tomli_w.dumps(to_dict(params)))
+
+
+def _parse_value(text: str, kind: Any) -> Any:
+    """Parse an override's text as the field's type (bad text is left for validation)."""
+    if kind in ("int", int):
+        try:
+            return int(text)
+        except ValueError:
+            return text
+    if kind in ("float", float):
+        try:
+            return float(text)
+        except ValueError:
+            return text
+    return text
+
+
+def with_overrides(params: Params, overrides: list[str]) -> Params:
+    """Apply ``group.field=value`` overrides, one value at a time."""
+    for item in overrides:
+        key, sep, text = item.partition("=")
+        group, dot, name = key.strip().partition(".")
+        if not sep or not dot:
+            raise ParamError(f"--set {item!r}: expected GROUP.FIELD=VALUE, "
+                             "e.g. backbone.segments=8")
+        if group not in GROUPS:
+            raise ParamError(f"--set {item!r}: unknown parameter group {group!r}; "
+                             f"allowed: {', '.join(GROUPS)}")
+        kinds = {f.name: f.type for f in dataclasses.fields(GROUPS[group])}
+        if name not in kinds:
+            raise ParamError(f"--set {item!r}: unknown parameter {group}.{name}; "
+                             f"allowed: {', '.join(sorted(kinds))}")
+        params = from_dict({group: {name: _parse_value(text.strip(), kinds[name])}}, params)
+    return params
+
+
+def describe() -> Iterator[tuple[str, Any, str, str, str]]:
+    """Every default parameter as (dotted name, value, unit, source, why), for the docs."""
+    defaults = Params()
+    for group in GROUPS:
+        obj = getattr(defaults, group)
+        for f in dataclasses.fields(obj):
+            m = f.metadata
+            yield f"{group}.{f.name}", getattr(obj, f.name), m["unit"], m["source"], m["why"]

@@ -1,0 +1,137 @@
+"""A flexible claw: a 0.7 mm steel sheet whose five cantilevers each carry an electromagnet.
+
+The sheet's hub is bolted to the plate; each cantilever is a pseudo-rigid link with one hinge
+at the hub edge that bends out of the sheet's plane, so the claw conforms to a curved surface.
+Each electromagnet is a body of its own whose only geoms are three small pads: its adhesion
+actuator pulls through them, and they collide only with ferromagnetic surfaces, across the
+contact gap. The magnet housing (on the cantilever) touches non-magnetic surfaces instead.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from springworm_sim import names
+from springworm_sim.params import Params
+from springworm_sim.robot.backbone import joint_damping
+
+SHEET_RGBA = (0.70, 0.72, 0.76, 1.0)
+MAGNET_RGBA = (0.85, 0.45, 0.15, 1.0)
+PAD_RADIUS = 0.0015  # m, small spheres: one to three contacts on any surface, not four
+HOUSING_LIFT = 0.0005  # m, housing face above the pads: on steel only the pads touch
+PRB_STIFFNESS = 2.25  # gamma K_theta of the pseudo-rigid-body cantilever (Howell 2001)
+TAB_RANGE = math.radians(35.0)  # the sheet yields beyond this; a hard stop instead
+BRACKET_DROP = 0.004  # m, connector from the plate's lower edge down to the sheet
+
+
+def sheet_depth(params: Params) -> float:
+    """Depth (m) of the sheet's mid-plane below the backbone axis."""
+    return params.backbone.plate_y / 2 + BRACKET_DROP
+
+
+def standing_height(params: Params) -> float:
+    """Height (m) of the backbone axis above a plane that the magnet pads touch."""
+    return sheet_depth(params) + params.claws.sheet_thickness / 2 + params.claws.magnet_height
+
+
+def cantilever_stiffness(params: Params) -> float:
+    """Hinge stiffness (N m/rad) of one cantilever: K = 2.25 E I / L with I = w t^3 / 12."""
+    c = params.claws
+    second_moment = c.cantilever_width * c.sheet_thickness**3 / 12.0
+    return PRB_STIFFNESS * c.sheet_modulus * second_moment / c.cantilever_length
+
+
+def tab_mass(params: Params) -> float:
+    """Mass (kg) of one cantilever arm: half the sheet is arms, half the hub and connector."""
+    return params.masses.sheet / (2 * names.MAGNETS_PER_CLAW)
+
+
+def moving_mass(params: Params) -> float:
+    """Mass (kg) of one claw's arms and magnets, the parts that move against the plate."""
+    return names.MAGNETS_PER_CLAW * (params.masses.magnet + tab_mass(params))
+
+
+def build_claw(spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: float,
+               params: Params) -> None:
+    """Add a claw under ``plate``, centred ``claws.offset`` beyond its outer face.
+
+    ``outward`` is +1 for the head (claw ahead of the head plate) and -1 for the tail. The
+    sheet lies in the plate's x0-z0 plane below the plate; the magnets face -y0 (the ground).
+    """
+    c, bb = params.claws, params.backbone
+    centre = np.array([0.0, -sheet_depth(params), outward * (bb.plate_thickness + c.offset)])
+    # Hub disc and the connector bracket up to the plate: visual, rigid with the plate.
+    plate.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, pos=centre, quat=_Y_AXIS_QUAT,
+                   size=[c.hub_radius, c.sheet_thickness / 2, 0], rgba=SHEET_RGBA,
+                   contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)
+    bracket_top = np.array([0.0, -bb.plate_y / 2, outward * bb.plate_thickness / 2])
+    plate.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[*bracket_top, *centre],
+                   size=[0.003, 0, 0], rgba=SHEET_RGBA, contype=0, conaffinity=0,
+                   group=names.GROUP_BODY, mass=0)
+    k_tab = cantilever_stiffness(params)
+    arm = c.magnet_radius_on_claw - c.hub_radius
+    r_mag, h_mag = c.magnet_diameter / 2, c.magnet_height
+    m_mag = params.masses.magnet
+    for j in range(names.MAGNETS_PER_CLAW):
+        alpha = 2 * math.pi * j / names.MAGNETS_PER_CLAW
+        radial = np.array([math.sin(alpha), 0.0, outward * math.cos(alpha)])
+        tangent = np.array([radial[2], 0.0, -radial[0]])
+        tab = plate.add_body(name=names.claw_tab(claw, j), pos=centre + c.hub_radius * radial)
+        tab.mass = tab_mass(params)
+        tab.ipos = radial * arm / 2
+        tab.inertia = [tab.mass * arm**2 / 12 + 1e-9] * 3
+        tab.explicitinertial = True
+        inertia_hinge = m_mag * arm**2 + m_mag * (3 * r_mag**2 + h_mag**2) / 12
+        tab.add_joint(name=names.claw_tab_joint(claw, j), type=mujoco.mjtJoint.mjJNT_HINGE,
+                      axis=tangent, stiffness=k_tab,
+                      damping=joint_damping(k_tab, inertia_hinge, bb.damping_ratio),
+                      limited=mujoco.mjtLimited.mjLIMITED_TRUE, range=[-TAB_RANGE, TAB_RANGE])
+        tab.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=radial * arm / 2,
+                     quat=_yaw_quat(alpha, outward),
+                     size=[c.cantilever_width / 2, c.sheet_thickness / 2, arm / 2 + r_mag / 2],
+                     rgba=SHEET_RGBA, contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)
+        magnet_pos = radial * arm + np.array([0.0, -(c.sheet_thickness + h_mag) / 2, 0.0])
+        housing_pos = magnet_pos + np.array([0.0, HOUSING_LIFT / 2, 0.0])
+        tab.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, pos=housing_pos, quat=_Y_AXIS_QUAT,
+                     size=[r_mag, (h_mag - HOUSING_LIFT) / 2, 0], contype=names.INERT_BIT,
+                     conaffinity=0, group=names.GROUP_COLLISION, mass=0)
+        mag = tab.add_body(name=names.magnet(claw, j), pos=magnet_pos)
+        mag.mass = m_mag
+        mag.inertia = [m_mag * (3 * r_mag**2 + h_mag**2) / 12, m_mag * r_mag**2 / 2,
+                       m_mag * (3 * r_mag**2 + h_mag**2) / 12]
+        mag.explicitinertial = True
+        mag.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, quat=_Y_AXIS_QUAT,
+                     size=[r_mag, h_mag / 2, 0], rgba=MAGNET_RGBA, contype=0, conaffinity=0,
+                     group=names.GROUP_BODY, mass=0)
+        for p in range(3):
+            beta = 2 * math.pi * p / 3 + alpha
+            pad = [0.55 * r_mag * math.cos(beta), -h_mag / 2 + PAD_RADIUS,
+                   0.55 * r_mag * math.sin(beta)]
+            mag.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=pad, size=[PAD_RADIUS, 0, 0],
+                         contype=names.FERRO_BIT, conaffinity=0, gap=c.contact_gap,
+                         group=names.GROUP_COLLISION, mass=0, rgba=[0.2, 0.2, 0.2, 1])
+        act = spec.add_actuator(name=names.magnet_actuator(claw, j), target=mag.name,
+                                trntype=mujoco.mjtTrn.mjTRN_BODY)
+        act.set_to_adhesion(gain=c.magnet_force)
+        act.ctrlrange = [0.0, 1.0]
+        if c.relay_delay > 0:
+            # Relay and coil as a first-order lag: 95 % of a switch within the relay delay.
+            act.dyntype = mujoco.mjtDyn.mjDYN_FILTEREXACT
+            act.dynprm[0] = c.relay_delay / 3.0
+
+
+def _quat_about(axis: np.ndarray, angle: float) -> list[float]:
+    axis = np.asarray(axis, float) / np.linalg.norm(axis)
+    return [math.cos(angle / 2), *(math.sin(angle / 2) * axis)]
+
+
+def _yaw_quat(alpha: float, outward: float) -> list[float]:
+    """Rotation about y0 that points a box's z-axis along the arm at angle ``alpha``."""
+    heading = alpha if outward > 0 else math.pi - alpha
+    return _quat_about(np.array([0.0, 1.0, 0.0]), heading)
+
+
+_Y_AXIS_QUAT = _quat_about(np.array([1.0, 0.0, 0.0]), -math.pi / 2)  # cylinder axis z -> y

@@ -1,0 +1,92 @@
+"""Scene building blocks and the registry: a world (arena) into which the worm is attached.
+
+A scene builder takes the parameters and returns a ``Scene``: the compiled-ready MjSpec with
+the worm attached under ``names.PREFIX`` at its start pose. Scenes add their surfaces with
+``add_surface``, which marks each as ferromagnetic (magnets pull on it) or not.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import mujoco
+import numpy as np
+
+from springworm_sim import names
+from springworm_sim.params import ParamError, Params
+from springworm_sim.robot import build_worm
+from springworm_sim.robot.claws import standing_height
+from springworm_sim.robot.worm import LYING_QUAT, apply_options
+
+STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A world with the worm in it, ready to compile."""
+
+    name: str
+    spec: mujoco.MjSpec
+
+
+def new_world(name: str, params: Params) -> mujoco.MjSpec:
+    """An empty world with the simulation options, a sky, a light and a free camera look."""
+    spec = mujoco.MjSpec()
+    spec.modelname = f"springworm_{name}"
+    spec.compiler.degree = False
+    apply_options(spec, params)
+    spec.visual.global_.offwidth = 1280
+    spec.visual.global_.offheight = 960
+    spec.visual.quality.shadowsize = 2048
+    spec.stat.center = [0.1, 0.0, 0.05]
+    spec.stat.extent = 0.4
+    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.75, 0.82, 0.9],
+                     rgb2=[0.25, 0.3, 0.38], width=256, height=256)
+    spec.add_texture(name="steel", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, rgb1=[0.46, 0.49, 0.53],
+                     rgb2=[0.40, 0.43, 0.47], width=256, height=256)
+    spec.add_material(name="steel", textures=["", "steel"], texrepeat=[20, 20], reflectance=0.1)
+    spec.worldbody.add_light(name="sun", pos=[0, 0, 2.0], dir=[0.2, 0.1, -1.0],
+                             type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=True,
+                             diffuse=[0.7, 0.7, 0.7], ambient=[0.25, 0.25, 0.25])
+    return spec
+
+
+def add_surface(body: mujoco.MjsBody, ferromagnetic: bool, **geom: object) -> mujoco.MjsGeom:
+    """A static terrain geom; magnets pull only on ferromagnetic ones."""
+    affinity = names.STEEL_CONAFFINITY if ferromagnetic else names.INERT_CONAFFINITY
+    return body.add_geom(contype=0, conaffinity=affinity, group=names.GROUP_SCENE, **geom)
+
+
+def attach_worm(world: mujoco.MjSpec, params: Params, payload: float, pos: np.ndarray,
+                quat: np.ndarray | tuple[float, ...] = LYING_QUAT) -> None:
+    """Attach the free worm under ``names.PREFIX`` with its tail frame O0 at ``pos``/``quat``."""
+    frame = world.worldbody.add_frame(pos=list(pos), quat=list(quat))
+    robot = build_worm(params, payload=payload)
+    # The robot's own root orientation is replaced by the frame's.
+    robot.body(names.TAIL).quat = [1.0, 0.0, 0.0, 0.0]
+    world.attach(robot, frame=frame, prefix=names.PREFIX)
+
+
+def flat(params: Params, payload: float = 0.0) -> Scene:
+    """The worm on a steel floor, magnets just touching it."""
+    spec = new_world("flat", params)
+    add_surface(spec.worldbody, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
+                size=[2.0, 2.0, 0.05], material="steel", friction=[params.contact.friction,
+                                                                   0.005, 0.0001])
+    attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
+    return Scene("flat", spec)
+
+
+SceneBuilder = Callable[..., Scene]
+SCENES: dict[str, SceneBuilder] = {"flat": flat}
+"""Every scene by name; later scenes register here."""
+
+
+def build_scene(name: str, params: Params, payload: float = 0.0) -> Scene:
+    """Build a registered scene by name."""
+    if name not in SCENES:
+        raise ParamError(f"--scene {name!r}: unknown scene; allowed: {', '.join(SCENES)}")
+    return SCENES[name](params, payload=payload)

@@ -1,0 +1,253 @@
+"""The article's bench test in simulation: theory (constant curvature) against the simulated spring.
+
+As in the article's Figures 4-7: the tail plate is clamped, the driving cables are pulled by a
+prescribed displacement (slowly, quasi-static), and the passive cables are kept taut with a small
+force. For each sample the four cable length changes, the driving forces, the bending angle and
+the head-plate position are recorded; the theory is what the constant-curvature inverse and
+forward kinematics predict from the four measured cable length changes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from tqdm import tqdm
+
+from springworm_sim import kinematics
+from springworm_sim.params import Params
+from springworm_sim.robot import build_worm
+
+MIN_ANGLE_DEG = 5.0  # errors are taken over bending angles of 5 degrees and more (article)
+SPEED = 0.005  # m/s of cable: slow enough that the spring is quasi-static
+SETTLE_S = 2.0  # s, cables held at the passive tension before the drive starts
+SAMPLE_S = 0.01  # s between recorded samples
+
+
+@dataclass(frozen=True)
+class BenchTest:
+    """One bench experiment: which cables drive, how far, with or without gravity and load."""
+
+    name: str
+    driving: tuple[int, ...]
+    gravity: bool
+    max_displacement: float
+    plane: str | None  # "yaw" or "pitch": the plane the signed bending angle is measured in
+
+
+TESTS = (
+    BenchTest("yaw", (1, 2), False, 0.030, "yaw"),
+    BenchTest("pitch", (1, 4), True, 0.040, "pitch"),
+    BenchTest("axial_24", (2, 4), False, 0.030, None),
+    BenchTest("axial_all", (1, 2, 3, 4), False, 0.030, None),
+)
+
+
+@dataclass(frozen=True)
+class BenchRecord:
+    """Samples of one bench test; lengths in m, forces in N, angles in rad, in frame O0."""
+
+    test: BenchTest
+    time: np.ndarray  # (n,)
+    displacement: np.ndarray  # (n,) measured pull of the driving cables
+    cable_deltas: np.ndarray  # (n, 4) cable length change from the straight free spring
+    tension: np.ndarray  # (n, 4)
+    head_pos: np.ndarray  # (n, 3)
+    angle: np.ndarray  # (n,) signed bending angle in the test's plane (simulation)
+    theory_angle: np.ndarray  # (n,)
+    theory_pos: np.ndarray  # (n, 3)
+
+
+def signed_angle(z_axis: np.ndarray, plane: str | None) -> np.ndarray:
+    """Signed bending angle from the head's z-axis in O0: yaw towards -x0, pitch towards +y0."""
+    if plane == "yaw":
+        return np.arctan2(-z_axis[..., 0], z_axis[..., 2])
+    if plane == "pitch":
+        return np.arctan2(z_axis[..., 1], z_axis[..., 2])
+    return np.arccos(np.clip(z_axis[..., 2], -1.0, 1.0))
+
+
+def bench_model(params: Params, gravity: bool) -> tuple[mujoco.MjModel, mujoco.MjData]:
+    """Compiled bench specimen at its free length (springs relaxed), gravity on or off."""
+    model = build_worm(params, bench=True).compile()
+    if not gravity:
+        model.opt.gravity[:] = 0.0
+    data = mujoco.MjData(model)
+    data.qpos[:] = model.qpos_spring  # slides at springref: the unloaded free length
+    mujoco.mj_forward(model, data)
+    return model, data
+
+
+def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
+    """Settle under the passive tension, then pull the driving cables at ``SPEED``."""
+    model, data = bench_model(params, test.gravity)
+    bb, cb = params.backbone, params.cables
+    r, kp = cb.reel_radius, cb.stiffness * cb.reel_radius**2
+    rest_angle = bb.rest_length / r  # actuator length of a cable at the model's rest length
+    drive = np.array([i - 1 for i in test.driving], dtype=int)
+    passive = np.array([i - 1 for i in range(1, 5) if i not in test.driving], dtype=int)
+    dt = model.opt.timestep
+    n_settle = int(round(SETTLE_S / dt))
+    n_drive = int(round(test.max_displacement / SPEED / dt))
+    every = max(1, int(round(SAMPLE_S / dt)))
+    hold = cb.passive_tension * r / kp  # reel angle lead that gives the passive tension
+
+    def hold_taut(idx: np.ndarray) -> None:
+        data.ctrl[idx] = data.actuator_length[idx] - rest_angle - hold
+
+    for _ in range(n_settle):
+        hold_taut(np.arange(4))
+        mujoco.mj_step(model, data)
+    start = data.ten_length[drive].copy()
+    rows = []
+    for step in range(n_drive + 1):
+        s = SPEED * step * dt
+        data.ctrl[drive] = (start - s) / r - rest_angle
+        hold_taut(passive)
+        mujoco.mj_step(model, data)
+        if step % every == 0:
+            rows.append((data.time, data.ten_length.copy(), -data.actuator_force / r,
+                         data.sensor("head_pos").data.copy(),
+                         data.sensor("head_quat").data.copy()))
+    time = np.array([row[0] for row in rows])
+    lengths = np.array([row[1] for row in rows])
+    quats = np.array([row[4] for row in rows])
+    z_axes = np.array([_quat_z_axis(q) for q in quats])
+    deltas = lengths - bb.free_length  # cables run face to face: straight free length = l0
+    l, theta, phi = kinematics.cable_deltas_to_arc(deltas, a=bb.section_x / 2,
+                                                   b=bb.section_y / 2, l0=bb.free_length,
+                                                   tol=0.01)
+    pose = kinematics.arc_to_head_pose(l, theta, phi)
+    theory_angle = signed_angle(pose[:, :3, 2], test.plane)
+    return BenchRecord(test=test, time=time, displacement=np.mean(start - lengths[:, drive], 1),
+                       cable_deltas=deltas, tension=np.array([row[2] for row in rows]),
+                       head_pos=np.array([row[3] for row in rows]),
+                       angle=signed_angle(z_axes, test.plane), theory_angle=theory_angle,
+                       theory_pos=pose[:, :3, 3])
+
+
+def _quat_z_axis(quat: np.ndarray) -> np.ndarray:
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, quat)
+    return mat.reshape(3, 3)[:, 2]
+
+
+def r_squared(x: np.ndarray, y: np.ndarray) -> float:
+    """Coefficient of determination of the least-squares line through (x, y)."""
+    slope, intercept = np.polyfit(x, y, 1)
+    residual = y - (slope * x + intercept)
+    total = np.sum((y - np.mean(y)) ** 2)
+    return float(1.0 - np.sum(residual**2) / total) if total > 0 else 0.0
+
+
+def bending_figures(rec: BenchRecord) -> dict[str, float]:
+    """The article's bending figures: linearity, and theory-vs-simulation errors over >= 5 deg."""
+    big = np.abs(rec.angle) >= np.radians(MIN_ANGLE_DEG)
+    if not np.any(big):
+        raise RuntimeError(f"{rec.test.name}: the bending angle never reached {MIN_ANGLE_DEG} deg")
+    angle_err = np.abs(rec.theory_angle - rec.angle)[big] / np.abs(rec.angle[big])
+    pos_err = np.linalg.norm(rec.theory_pos - rec.head_pos, axis=1)[big]
+    return {
+        "max_displacement_mm": float(rec.displacement.max() * 1e3),
+        "angle_vs_displacement_r2": r_squared(rec.displacement, rec.angle),
+        "max_angle_error_pct": float(angle_err.max() * 100.0),
+        "max_top_position_error_mm": float(pos_err.max() * 1e3),
+    }
+
+
+def driving_force(rec: BenchRecord) -> np.ndarray:
+    """Sum of the driving cables' tensions (N)."""
+    return rec.tension[:, [i - 1 for i in rec.test.driving]].sum(axis=1)
+
+
+def axial_figures(rec: BenchRecord) -> dict[str, float]:
+    """Hooke's law: slope of the total driving force against displacement, and its r^2."""
+    force = driving_force(rec)
+    slope = np.polyfit(rec.displacement, force, 1)[0]
+    return {"stiffness_n_per_m": float(slope),
+            "force_vs_displacement_r2": r_squared(rec.displacement, force)}
+
+
+def precompression(rec: BenchRecord) -> float:
+    """Pull of cables 1 and 4 (m) at which the loaded head plate is parallel to the tail again."""
+    above = np.nonzero(rec.angle >= 0.0)[0]
+    if rec.angle[0] >= 0.0 or above.size == 0:
+        raise RuntimeError("pitch: the loaded head never came back parallel to the tail plate")
+    k = above[0]
+    x0, x1, y0, y1 = rec.displacement[k - 1], rec.displacement[k], rec.angle[k - 1], rec.angle[k]
+    return float(x0 + (x1 - x0) * (-y0) / (y1 - y0))
+
+
+def run_all(params: Params, progress: bool = True) -> dict[str, BenchRecord]:
+    """Every bench test, by name."""
+    tests = tqdm(TESTS, desc="bench tests", unit="test", disable=not progress, leave=False)
+    return {test.name: run_bench_test(params, test) for test in tests}
+
+
+def summarise(records: dict[str, BenchRecord]) -> dict:
+    """The figures of ``validation.json``, with exactly the keys the issue names."""
+    axial_24, axial_all = axial_figures(records["axial_24"]), axial_figures(records["axial_all"])
+    return {
+        "yaw": bending_figures(records["yaw"]),
+        "pitch": bending_figures(records["pitch"]),
+        "axial": {"stiffness_n_per_m": axial_all["stiffness_n_per_m"],
+                  "force_vs_displacement_r2": min(axial_24["force_vs_displacement_r2"],
+                                                  axial_all["force_vs_displacement_r2"])},
+        "precompression_mm": precompression(records["pitch"]) * 1e3,
+    }
+
+
+def segment_study(params: Params, counts: tuple[int, ...], progress: bool = True) -> dict:
+    """Validation figures for several segment counts: the evidence for the default count."""
+    out = {}
+    for n in tqdm(counts, desc="segment counts", disable=not progress, leave=False):
+        p = replace(params, backbone=replace(params.backbone, segments=n))
+        recs = {t.name: run_bench_test(p, t) for t in TESTS}
+        out[n] = {"summary": summarise(recs), "records": recs}
+    return out
+
+
+def write_curves(records: dict[str, BenchRecord], path: Path) -> None:
+    """Every sample of every test as CSV (mm, N, deg)."""
+    header = ("test,time_s,displacement_mm,dl1_mm,dl2_mm,dl3_mm,dl4_mm,t1_n,t2_n,t3_n,t4_n,"
+              "head_x_mm,head_y_mm,head_z_mm,angle_deg,theory_angle_deg,theory_x_mm,"
+              "theory_y_mm,theory_z_mm")
+    lines = [header]
+    for name, rec in records.items():
+        cols = np.column_stack([rec.time, rec.displacement * 1e3, rec.cable_deltas * 1e3,
+                                rec.tension, rec.head_pos * 1e3, np.degrees(rec.angle),
+                                np.degrees(rec.theory_angle), rec.theory_pos * 1e3])
+        lines += [name + "," + ",".join(f"{v:.6g}" for v in row) for row in cols]
+    path.write_text("\n".join(lines) + "\n")
+
+
+__all__ = ["TESTS", "BenchRecord", "BenchTest", "run_all", "run_bench_test", "segment_study",
+           "summarise", "write_curves"]
+
+
+PITCH = next(t for t in TESTS if t.name == "pitch")
+ARTICLE_PRECOMPRESSION = 0.0173  # m, the article's precompression under the 283 g head
+
+
+def calibrate_active_coils(params: Params, target: float = ARTICLE_PRECOMPRESSION,
+                           tol: float = 1e-5) -> float:
+    """Effective active coils whose simulated precompression is ``target`` (secant method).
+
+    The precompression is close to proportional to the coil count (the spring's compliance is),
+    so a few secant steps from the current value converge.
+    """
+    def measure(coils: float) -> float:
+        p = replace(params, backbone=replace(params.backbone, active_coils=coils))
+        return precompression(run_bench_test(p, PITCH)) - target
+
+    x0 = params.backbone.active_coils
+    f0 = measure(x0)
+    x1 = x0 * (1.0 - f0 / (f0 + target))
+    for _ in range(8):
+        f1 = measure(x1)
+        if abs(f1) < tol:
+            break
+        x0, x1, f0 = x1, x1 - f1 * (x1 - x0) / (f1 - f0), f1
+    return float(x1)
