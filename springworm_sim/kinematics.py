@@ -209,7 +209,7 @@ def arc_to_head_pose(l: ArrayLike, theta: ArrayLike, phi: ArrayLike) -> NDArray[
     )
     radial = length * np.sin(th / 2.0) * np.sinc(th / _TWO_PI)  # (1 - cos theta) / kappa
     axial = length * np.sinc(th / np.pi)  # sin theta / kappa
-    pose = np.zeros(length.shape + (4, 4))
+    pose = np.zeros((*length.shape, 4, 4))
     pose[..., :3, :3] = _bend_rotation(th, ph)
     pose[..., 0, 3] = np.cos(ph) * radial
     pose[..., 1, 3] = np.sin(ph) * radial

@@ -18,9 +18,10 @@ from __future__ import annotations
 import dataclasses
 import math
 import tomllib
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 import tomli_w
 
@@ -62,9 +63,8 @@ def _check_fields(obj: Any, group: str) -> None:
             if not math.isfinite(value):
                 raise ParamError(f"{name}: expected a finite number, got {value!r}")
             object.__setattr__(obj, f.name, float(value))
-        elif f.type in ("str", str):
-            if not isinstance(value, str):
-                raise ParamError(f"{name}: expected a string, got {value!r}")
+        elif f.type in ("str", str) and not isinstance(value, str):
+            raise ParamError(f"{name}: expected a string, got {value!r}")
         choices = meta.get("choices")
         if choices is not None and value not in choices:
             raise ParamError(f"{name}: must be one of {', '.join(choices)}, got {value!r}")
@@ -91,7 +91,7 @@ class Backbone:
     wire_diameter: float = _p(0.003, "m", "assumed",
                               "standard 3 mm spring wire: thick enough for the axial stiffness "
                               "that the 17.3 mm precompression implies", 0.0005, 0.008)
-    active_coils: float = _p(7.424, "1", "calibrated",
+    active_coils: float = _p(7.50, "1", "calibrated",
                              "effective active coils; fitted (scripts/calibrate.py) so that the "
                              "simulated precompression is the article's 17.3 mm", 1.0, 40.0)
     rest_length: float = _p(0.110, "m", "assumed",
@@ -107,8 +107,8 @@ class Backbone:
                         "high-carbon steel (article: material); handbook density", 1000.0,
                         20000.0)
     segments: int = _p(10, "1", "assumed",
-                       "rigid bodies between the plates; 10 gives validation within 0.5 mm of "
-                       "20 (tests/test_validation.py) at half the cost", 2, 60)
+                       "rigid bodies between the plates; 10 gives the validation figures within "
+                       "0.3 mm of 20 (tests/test_validation.py) at a third of the cost", 2, 60)
     damping_ratio: float = _p(0.7, "1", "assumed",
                               "damping of each joint's local mode; keeps the chain stable at the "
                               "1 ms step with implicit damping, quasi-static gaits unaffected",
@@ -117,6 +117,9 @@ class Backbone:
                                "spring shortening at rest: the cable 1,4 displacement that holds "
                                "the 283 g head parallel (article, Fig. 6c)", 0.0, 0.06)
     plate_thickness: float = _p(0.003, "m", "assumed", "aluminium end plates", 0.0005, 0.02)
+    plate_density: float = _p(2700.0, "kg/m^3", "assumed",
+                              "aluminium plates; only the bare bench specimen needs it", 500.0,
+                              20000.0)
     plate_x: float = _p(0.056, "m", "assumed", "end plate side along x0, covers the section",
                         0.01, 0.065)
     plate_y: float = _p(0.052, "m", "assumed", "end plate side along y0, covers the section",
@@ -141,6 +144,11 @@ class Backbone:
     def solid_length(self) -> float:
         """Length with every active coil closed, the article's lower bound n1 d (m)."""
         return (self.active_coils + 2.0) * self.wire_diameter  # two closed end coils
+
+    @property
+    def plate_mass(self) -> float:
+        """Mass of one bare end plate (kg)."""
+        return self.plate_density * self.plate_x * self.plate_y * self.plate_thickness
 
     @property
     def mass(self) -> float:
@@ -188,9 +196,9 @@ class Claws:
                                   "circumferential arm from hub to magnet; soft enough to wrap a "
                                   "300 mm cylinder", 0.005, 0.08)
     cantilever_width: float = _p(0.005, "m", "assumed", "arm width", 0.001, 0.03)
-    magnet_radius_on_claw: float = _p(0.021, "m", "assumed",
-                                      "distance of each magnet centre from the claw centre; "
-                                      "claw 62 mm across, inside the 65 mm width", 0.005, 0.05)
+    magnet_radius_on_claw: float = _p(0.0237, "m", "assumed",
+                                      "distance of each magnet centre from the claw centre: "
+                                      "the claws span the robot's 65 mm width", 0.005, 0.05)
     magnet_diameter: float = _p(0.020, "m", "article", "2 cm micro-electromagnets", 0.005, 0.05)
     magnet_height: float = _p(0.010, "m", "assumed", "electromagnet body height", 0.002, 0.03)
     magnet_force: float = _p(3.2, "N", "derived",
@@ -200,7 +208,7 @@ class Claws:
     relay_delay: float = _p(0.012, "s", "article",
                             "relay response < 12 ms; the magnet force follows a first-order lag "
                             "that completes 95 % of a switch in this time", 0.0, 0.2)
-    offset: float = _p(0.015, "m", "assumed",
+    offset: float = _p(0.0123, "m", "assumed",
                        "claw centre beyond the plate's outer face; with the claw radius and "
                        "plates the robot is 206 mm long", 0.0, 0.06)
 
@@ -232,6 +240,12 @@ class Contact:
     """Contact, friction and constraint-solver settings, the same in every scene."""
 
     friction: float = _p(0.6, "1", "assumed", "dry steel on steel, static", 0.0, 3.0)
+    timeconst: float = _p(0.004, "s", "assumed",
+                          "contact stiffness (solref): stiff enough that 1.5 mm pads sink "
+                          "well under their own size, resolved by the 1 ms step", 0.0005, 0.1)
+    solimp_width: float = _p(0.0002, "m", "assumed",
+                             "penetration over which the contact impedance builds (solimp)",
+                             1e-6, 0.01)
     cone: str = _p("elliptic", "-", "assumed", "elliptic cones with impratio stop creep",
                    choices=("elliptic", "pyramidal"))
     impratio: float = _p(10.0, "1", "assumed", "stiff friction: a held claw does not creep", 1.0,

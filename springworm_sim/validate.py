@@ -16,9 +16,11 @@ import mujoco
 import numpy as np
 from tqdm import tqdm
 
-from springworm_sim import kinematics
-from springworm_sim.params import Params
+from springworm_sim import kinematics, plots
+from springworm_sim.outputs import write_json
+from springworm_sim.params import GRAVITY, Params
 from springworm_sim.robot import build_worm
+from springworm_sim.robot.backbone import spring_stiffness
 
 MIN_ANGLE_DEG = 5.0  # errors are taken over bending angles of 5 degrees and more (article)
 SPEED = 0.005  # m/s of cable: slow enough that the spring is quasi-static
@@ -33,15 +35,17 @@ class BenchTest:
     name: str
     driving: tuple[int, ...]
     gravity: bool
+    head_load: bool  # the 283 g of claw and motors on the head plate, or the bare plate
     max_displacement: float
     plane: str | None  # "yaw" or "pitch": the plane the signed bending angle is measured in
 
 
 TESTS = (
-    BenchTest("yaw", (1, 2), False, 0.030, "yaw"),
-    BenchTest("pitch", (1, 4), True, 0.040, "pitch"),
-    BenchTest("axial_24", (2, 4), False, 0.030, None),
-    BenchTest("axial_all", (1, 2, 3, 4), False, 0.030, None),
+    BenchTest("yaw", (1, 2), False, False, 0.030, "yaw"),
+    BenchTest("pitch", (1, 4), True, True, 0.040, "pitch"),
+    BenchTest("pitch_unloaded", (1, 4), True, False, 0.030, "pitch"),
+    BenchTest("axial_24", (2, 4), False, False, 0.030, None),
+    BenchTest("axial_all", (1, 2, 3, 4), False, False, 0.030, None),
 )
 
 
@@ -69,10 +73,10 @@ def signed_angle(z_axis: np.ndarray, plane: str | None) -> np.ndarray:
     return np.arccos(np.clip(z_axis[..., 2], -1.0, 1.0))
 
 
-def bench_model(params: Params, gravity: bool) -> tuple[mujoco.MjModel, mujoco.MjData]:
+def bench_model(params: Params, test: BenchTest) -> tuple[mujoco.MjModel, mujoco.MjData]:
     """Compiled bench specimen at its free length (springs relaxed), gravity on or off."""
-    model = build_worm(params, bench=True).compile()
-    if not gravity:
+    model = build_worm(params, bench=True, head_load=test.head_load).compile()
+    if not test.gravity:
         model.opt.gravity[:] = 0.0
     data = mujoco.MjData(model)
     data.qpos[:] = model.qpos_spring  # slides at springref: the unloaded free length
@@ -82,16 +86,16 @@ def bench_model(params: Params, gravity: bool) -> tuple[mujoco.MjModel, mujoco.M
 
 def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     """Settle under the passive tension, then pull the driving cables at ``SPEED``."""
-    model, data = bench_model(params, test.gravity)
+    model, data = bench_model(params, test)
     bb, cb = params.backbone, params.cables
     r, kp = cb.reel_radius, cb.stiffness * cb.reel_radius**2
     rest_angle = bb.rest_length / r  # actuator length of a cable at the model's rest length
     drive = np.array([i - 1 for i in test.driving], dtype=int)
     passive = np.array([i - 1 for i in range(1, 5) if i not in test.driving], dtype=int)
     dt = model.opt.timestep
-    n_settle = int(round(SETTLE_S / dt))
-    n_drive = int(round(test.max_displacement / SPEED / dt))
-    every = max(1, int(round(SAMPLE_S / dt)))
+    n_settle = round(SETTLE_S / dt)
+    n_drive = round(test.max_displacement / SPEED / dt)
+    every = max(1, round(SAMPLE_S / dt))
     hold = cb.passive_tension * r / kp  # reel angle lead that gives the passive tension
 
     def hold_taut(idx: np.ndarray) -> None:
@@ -199,16 +203,6 @@ def summarise(records: dict[str, BenchRecord]) -> dict:
     }
 
 
-def segment_study(params: Params, counts: tuple[int, ...], progress: bool = True) -> dict:
-    """Validation figures for several segment counts: the evidence for the default count."""
-    out = {}
-    for n in tqdm(counts, desc="segment counts", disable=not progress, leave=False):
-        p = replace(params, backbone=replace(params.backbone, segments=n))
-        recs = {t.name: run_bench_test(p, t) for t in TESTS}
-        out[n] = {"summary": summarise(recs), "records": recs}
-    return out
-
-
 def write_curves(records: dict[str, BenchRecord], path: Path) -> None:
     """Every sample of every test as CSV (mm, N, deg)."""
     header = ("test,time_s,displacement_mm,dl1_mm,dl2_mm,dl3_mm,dl4_mm,t1_n,t2_n,t3_n,t4_n,"
@@ -221,10 +215,6 @@ def write_curves(records: dict[str, BenchRecord], path: Path) -> None:
                                 np.degrees(rec.theory_angle), rec.theory_pos * 1e3])
         lines += [name + "," + ",".join(f"{v:.6g}" for v in row) for row in cols]
     path.write_text("\n".join(lines) + "\n")
-
-
-__all__ = ["TESTS", "BenchRecord", "BenchTest", "run_all", "run_bench_test", "segment_study",
-           "summarise", "write_curves"]
 
 
 PITCH = next(t for t in TESTS if t.name == "pitch")
@@ -251,3 +241,131 @@ def calibrate_active_coils(params: Params, target: float = ARTICLE_PRECOMPRESSIO
             break
         x0, x1, f0 = x1, x1 - f1 * (x1 - x0) / (f1 - f0), f1
     return float(x1)
+
+
+@dataclass(frozen=True)
+class Check:
+    """One figure against the threshold the article sets for it."""
+
+    figure: str
+    value: float
+    threshold: str
+    passed: bool
+    source: str
+
+
+def checks(summary: dict) -> list[Check]:
+    """The issue's must-show figures: thresholds from the article's theory-vs-experiment errors."""
+    out = []
+    for plane, angle_limit, article in (("yaw", 6.0, "5.369 %"), ("pitch", 12.0, "11.646 %")):
+        fig = summary[plane]
+        out += [
+            Check(f"{plane} r2 (angle vs displacement)", fig["angle_vs_displacement_r2"],
+                  ">= 0.98", fig["angle_vs_displacement_r2"] >= 0.98, "Fig. 6: linear"),
+            Check(f"{plane} displacement range (mm)", fig["max_displacement_mm"], ">= 20",
+                  fig["max_displacement_mm"] >= 20.0, "Fig. 6"),
+            Check(f"{plane} max angle error (%)", fig["max_angle_error_pct"],
+                  f"<= {angle_limit:g}", fig["max_angle_error_pct"] <= angle_limit,
+                  f"Fig. 6: theory vs exp {article}"),
+            Check(f"{plane} max head position error (mm)", fig["max_top_position_error_mm"],
+                  "<= 2", fig["max_top_position_error_mm"] <= 2.0,
+                  "Fig. 7: theory vs exp 1.597 / 1.899 mm"),
+        ]
+    ax = summary["axial"]
+    out.append(Check("axial r2 (force vs displacement)", ax["force_vs_displacement_r2"],
+                     ">= 0.98", ax["force_vs_displacement_r2"] >= 0.98, "Fig. 5c-d: Hooke"))
+    pre = summary["precompression_mm"]
+    out.append(Check("precompression (mm)", pre, "17.3 +- 2", abs(pre - 17.3) <= 2.0,
+                     "Fig. 6c: 17.3 mm"))
+    return out
+
+
+def load_shape_error(params: Params) -> float:
+    """Head position error (m) that constant curvature must make under the 283 g head load.
+
+    A tip load P bends a cantilever with curvature growing linearly towards the clamp, which no
+    single arc represents: at small angles the tip lies P L^2 / (12 K) from the arc with the same
+    end angle, K the spring's pitch stiffness (N m/rad), whatever the cables add (uniform
+    moment). The spring's own weight adds a little more.
+    """
+    bb = params.backbone
+    return params.masses.head * GRAVITY * bb.free_length**2 / (
+        12.0 * spring_stiffness(bb).pitch)
+
+
+SEGMENT_COUNTS = (10, 20)  # the default and a finer chain: the evidence for the default
+
+
+def report(summary: dict, params: Params, study: dict[int, dict]) -> str:
+    """Markdown report: every check, the segment-count study and what the figures mean."""
+    lines = ["# Validation against the article's bench test", "",
+             "Tail plate clamped, driving cables pulled at 5 mm/s, passive cables held at "
+             f"{params.cables.passive_tension:g} N; theory = constant-curvature inverse then "
+             "forward kinematics of the four measured cable length changes. Errors are over "
+             f"bending angles of {MIN_ANGLE_DEG:g} degrees and more.", "",
+             "| figure | simulation | threshold | pass | article |", "|---|---|---|---|---|"]
+    for c in checks(summary):
+        lines.append(f"| {c.figure} | {c.value:.4g} | {c.threshold} | "
+                     f"{'yes' if c.passed else '**no**'} | {c.source} |")
+    lines += ["", f"Axial stiffness: {summary['axial']['stiffness_n_per_m']:.1f} N/m "
+              f"(spring formula: {spring_stiffness(params.backbone).axial:.1f} N/m).", ""]
+    unloaded = study[params.backbone.segments]["unloaded"]
+    lines += [
+        "## Pitch under the 283 g head load", "",
+        "The head position error in pitch is set by physics, not by the chain: a tip load bends "
+        "the spring with a curvature that grows linearly towards the clamp, and no single arc "
+        "follows it. For small angles the head lies P L^2 / (12 K) = "
+        f"{load_shape_error(params) * 1e3:.1f} mm from the constant-curvature arc with the same "
+        "end angle (P the 2.78 N load, L the free length, K the spring's pitch stiffness); the "
+        "spring's own weight adds a little. The cables cannot remove it: a cable at a fixed "
+        "offset adds a uniform moment. The error converges with the segment count (below) to "
+        "this value. With the bare head plate (gravity on the spring alone, which is how the "
+        "article's FEM ran its pitch test) the same bench gives "
+        f"{unloaded['max_top_position_error_mm']:.2f} mm "
+        f"(angle error {unloaded['max_angle_error_pct']:.3f} %, r2 "
+        f"{unloaded['angle_vs_displacement_r2']:.5f}). The bending angle itself is exact in "
+        "both: a cable's length change integrates the curvature, whatever its distribution.",
+        "", "## Segment count", "",
+        "| segments | yaw angle err % | yaw pos err mm | pitch pos err mm | "
+        "unloaded pitch pos err mm | axial N/m | precompression mm |",
+        "|---|---|---|---|---|---|---|"]
+    for n, entry in study.items():
+        sm = entry["summary"]
+        lines.append(
+            f"| {n} | {sm['yaw']['max_angle_error_pct']:.4f} | "
+            f"{sm['yaw']['max_top_position_error_mm']:.3f} | "
+            f"{sm['pitch']['max_top_position_error_mm']:.3f} | "
+            f"{entry['unloaded']['max_top_position_error_mm']:.3f} | "
+            f"{sm['axial']['stiffness_n_per_m']:.1f} | {sm['precompression_mm']:.2f} |")
+    lines += ["", "Plots: `bending_angle.png` (Fig. 6), `top_position.png` (Fig. 7), "
+              "`driving_force.png` (Fig. 5); every sample in `validation_curves.csv`.", ""]
+    return "\n".join(lines)
+
+
+def run_validation(params: Params, out: Path, progress: bool = True) -> dict:
+    """Run the bench tests (and the segment study), write every output into ``out``."""
+    counts = tuple(sorted({params.backbone.segments, *SEGMENT_COUNTS}))
+    study: dict[int, dict] = {}
+    bar = tqdm(total=len(counts) * len(TESTS), desc="validation", unit="test",
+               disable=not progress)
+    for n in counts:
+        p = replace(params, backbone=replace(params.backbone, segments=n))
+        recs = {}
+        for test in TESTS:
+            bar.set_postfix_str(f"{n} segments, {test.name}")
+            recs[test.name] = run_bench_test(p, test)
+            bar.update()
+        study[n] = {"summary": summarise(recs), "records": recs,
+                    "unloaded": bending_figures(recs["pitch_unloaded"])}
+    bar.close()
+    main = study[params.backbone.segments]
+    summary, records = main["summary"], main["records"]
+    write_json(out / "validation.json", summary)
+    write_curves(records, out / "validation_curves.csv")
+    plots.bending_angle(records, summary["precompression_mm"], out / "bending_angle.png")
+    errors = {name: bending_figures(records[name])["max_top_position_error_mm"]
+              for name in ("yaw", "pitch", "pitch_unloaded")}
+    plots.top_position(records, errors, out / "top_position.png")
+    plots.driving_forces(records, out / "driving_force.png")
+    (out / "validation_report.md").write_text(report(summary, params, study))
+    return summary

@@ -222,7 +222,7 @@ def rot_y(angle: float) -> np.ndarray:
 def test_head_rotation_is_rz_ry_rz() -> None:
     l, theta, phi = random_arcs(seed=10, n=50)
     rot = kin.arc_to_head_pose(l, theta, phi)[:, :3, :3]
-    expected = np.array([rot_z(p) @ rot_y(t) @ rot_z(-p) for t, p in zip(theta, phi)])
+    expected = np.array([rot_z(p) @ rot_y(t) @ rot_z(-p) for t, p in zip(theta, phi, strict=False)])
     np.testing.assert_allclose(rot, expected, atol=1e-15)
 
 

@@ -8,6 +8,7 @@ element's share of the coils. Four corner sites on every body carry the cables.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -20,6 +21,7 @@ from springworm_sim.params import Backbone, Params
 SPRING_RGBA = (0.62, 0.64, 0.68, 1.0)
 PLATE_RGBA = (0.78, 0.78, 0.80, 1.0)
 CABLE_RGBA = (0.95, 0.95, 0.85, 1.0)
+MIN_PIECE = 1e-4  # m, helix pieces shorter than this (a cut at a corner) are not drawn
 
 
 @dataclass(frozen=True)
@@ -80,7 +82,7 @@ def helix_pieces(bb: Backbone, n_elements: int) -> list[tuple[int, np.ndarray, n
     length, coils = bb.rest_length, bb.active_coils + 2.0
     h = length / n_elements
     corners = np.array([[a, b], [-a, b], [-a, -b], [a, -b]])
-    quarters = int(math.ceil(coils * 4))
+    quarters = math.ceil(coils * 4)
     points = []
     for q in range(quarters + 1):
         frac = min(q, coils * 4) - (q - 1)  # 1 except on a last, partial quarter turn
@@ -89,12 +91,14 @@ def helix_pieces(bb: Backbone, n_elements: int) -> list[tuple[int, np.ndarray, n
         points.append(np.array([xy[0], xy[1], length * min(q / 4.0, coils) / coils]))
     cuts = [(k + 0.5) * h for k in range(n_elements)]
     pieces = []
-    for p0, p1 in zip(points[:-1], points[1:]):
+    for p0, p1 in itertools.pairwise(points):
         zs = [z for z in cuts if min(p0[2], p1[2]) < z < max(p0[2], p1[2])]
         ts = [0.0] + [(z - p0[2]) / (p1[2] - p0[2]) for z in zs] + [1.0]
-        for t0, t1 in zip(ts[:-1], ts[1:]):
+        for t0, t1 in itertools.pairwise(ts):
             q0, q1 = p0 + t0 * (p1 - p0), p0 + t1 * (p1 - p0)
-            node = min(n_elements, max(0, int(round(((q0[2] + q1[2]) / 2) / h))))
+            if np.linalg.norm(q1 - q0) < MIN_PIECE:
+                continue
+            node = min(n_elements, max(0, round(((q0[2] + q1[2]) / 2) / h)))
             shift = np.array([0.0, 0.0, node * h])
             pieces.append((node, q0 - shift, q1 - shift))
     return pieces
@@ -108,7 +112,7 @@ def joint_damping(stiffness: float, inertia: float, ratio: float) -> float:
 def _add_corner_sites(body: mujoco.MjsBody, name: str, offsets: np.ndarray) -> None:
     for i, (x, y) in enumerate(offsets, start=1):
         body.add_site(name=names.corner_site(name, i), pos=[x, y, 0.0], size=[0.0015, 0, 0],
-                      rgba=[0.9, 0.3, 0.2, 1.0], group=names.GROUP_SPRING)
+                      rgba=[0.9, 0.3, 0.2, 1.0], group=names.GROUP_COLLISION)
 
 
 def _add_element_joints(body: mujoco.MjsBody, k: int, h: float, joint_k: SpringStiffness,

@@ -22,7 +22,7 @@ SHEET_RGBA = (0.70, 0.72, 0.76, 1.0)
 MAGNET_RGBA = (0.85, 0.45, 0.15, 1.0)
 PAD_RADIUS = 0.0015  # m, small spheres: one to three contacts on any surface, not four
 HOUSING_LIFT = 0.0005  # m, housing face above the pads: on steel only the pads touch
-PRB_STIFFNESS = 2.25  # gamma K_theta of the pseudo-rigid-body cantilever (Howell 2001)
+PRB_GAMMA, PRB_K_THETA = 0.85, 2.65  # pseudo-rigid-body cantilever constants (Howell 2001)
 TAB_RANGE = math.radians(35.0)  # the sheet yields beyond this; a hard stop instead
 BRACKET_DROP = 0.004  # m, connector from the plate's lower edge down to the sheet
 
@@ -38,10 +38,22 @@ def standing_height(params: Params) -> float:
 
 
 def cantilever_stiffness(params: Params) -> float:
-    """Hinge stiffness (N m/rad) of one cantilever: K = 2.25 E I / L with I = w t^3 / 12."""
+    """Hinge stiffness (N m/rad) that gives each magnet its cantilever's compliance.
+
+    A cantilever of length L, width w and thickness t is a pseudo-rigid link (Howell 2001):
+    a hinge at gamma L from its tip with stiffness gamma K_theta E I / L, I = w t^3 / 12, so a
+    force at the tip sees 3.1 E I / L^3. Our hinge sits at the hub edge, ``arm`` from the magnet,
+    so it gets the stiffness that keeps that tip compliance: K (arm / (gamma L))^2.
+    """
     c = params.claws
     second_moment = c.cantilever_width * c.sheet_thickness**3 / 12.0
-    return PRB_STIFFNESS * c.sheet_modulus * second_moment / c.cantilever_length
+    prb = PRB_GAMMA * PRB_K_THETA * c.sheet_modulus * second_moment / c.cantilever_length
+    return prb * (magnet_arm(params) / (PRB_GAMMA * c.cantilever_length)) ** 2
+
+
+def magnet_arm(params: Params) -> float:
+    """Distance (m) from a cantilever's hinge at the hub edge to its magnet's centre."""
+    return params.claws.magnet_radius_on_claw - params.claws.hub_radius
 
 
 def tab_mass(params: Params) -> float:
@@ -72,7 +84,7 @@ def build_claw(spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: f
                    size=[0.003, 0, 0], rgba=SHEET_RGBA, contype=0, conaffinity=0,
                    group=names.GROUP_BODY, mass=0)
     k_tab = cantilever_stiffness(params)
-    arm = c.magnet_radius_on_claw - c.hub_radius
+    arm = magnet_arm(params)
     r_mag, h_mag = c.magnet_diameter / 2, c.magnet_height
     m_mag = params.masses.magnet
     for j in range(names.MAGNETS_PER_CLAW):

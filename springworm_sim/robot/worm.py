@@ -2,7 +2,8 @@
 
 ``build_worm`` gives the free robot (tail plate as the floating root) that scenes attach; with
 ``bench=True`` it gives the article's bench specimen instead: no claws, the tail plate clamped
-and the 283 g of claw and motors lumped at the head plate, as in the article's FEM.
+and, with ``head_load``, the 283 g of claw and motors lumped at the head plate, as in the
+article's FEM (without it, the bare plate).
 """
 
 from __future__ import annotations
@@ -42,6 +43,14 @@ def apply_options(spec: mujoco.MjSpec, params: Params) -> None:
     opt.noslip_iterations = ct.noslip_iterations
 
 
+def set_contact(geom: mujoco.MjsGeom, params: Params) -> None:
+    """The one set of contact properties used by every colliding geom, robot and terrain."""
+    ct = params.contact
+    geom.friction = [ct.friction, 0.005, 0.0001]
+    geom.solref = [ct.timeconst, 1.0]
+    geom.solimp = [0.95, 0.99, ct.solimp_width, 0.5, 2.0]
+
+
 def box_inertia(mass: float, size: tuple[float, float, float]) -> list[float]:
     """Principal inertia of a solid box with full side lengths ``size``."""
     x, y, z = size
@@ -52,7 +61,8 @@ def box_inertia(mass: float, size: tuple[float, float, float]) -> list[float]:
 LYING_QUAT = (0.5, 0.5, 0.5, 0.5)
 
 
-def build_worm(params: Params, payload: float = 0.0, bench: bool = False) -> mujoco.MjSpec:
+def build_worm(params: Params, payload: float = 0.0, bench: bool = False,
+               head_load: bool = True) -> mujoco.MjSpec:
     """MjSpec of the robot alone, its tail plate frame at the world origin, lying forward."""
     if payload < 0 or not math.isfinite(payload):
         raise ParamError(f"payload: must be a finite mass >= 0 kg, got {payload!r}")
@@ -67,7 +77,7 @@ def build_worm(params: Params, payload: float = 0.0, bench: bool = False) -> muj
     spring_end = bb.mass / n_el / 2  # each plate carries half an element of wire
     if bench:
         # The article's FEM: 283 g lumped on the head plate; the tail plate is clamped.
-        head_mass = params.masses.head
+        head_mass = params.masses.head if head_load else bb.plate_mass
         head_com = np.array([0.0, 0.0, t / 2])
         head_inertia = box_inertia(head_mass, (bb.plate_x, bb.plate_y, t))
         tail.mass, tail.inertia = 0.01, box_inertia(0.01, (bb.plate_x, bb.plate_y, t))
@@ -93,6 +103,9 @@ def build_worm(params: Params, payload: float = 0.0, bench: bool = False) -> muj
         _add_tail_box(tail, params)
         if payload > 0:
             _add_payload(tail, params, payload)
+    for geom in spec.geoms:
+        if geom.contype or geom.conaffinity:
+            set_contact(geom, params)
     return spec
 
 
@@ -129,7 +142,7 @@ def _add_motors(head: mujoco.MjsBody, params: Params) -> None:
 def _add_camera_and_lamp(head: mujoco.MjsBody, params: Params) -> None:
     """Inspection camera and head lamp on top of the head plate, looking ahead and down."""
     bb = params.backbone
-    pos = [0.0, bb.plate_y / 2 + 0.006, bb.plate_thickness + 0.012]
+    pos = [0.0, bb.plate_y / 2 + 0.002, bb.plate_thickness + 0.012]
     c, s = math.cos(CAMERA_TILT), math.sin(CAMERA_TILT)
     head.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=pos, size=[0.008, 0.006, 0.008],
                   rgba=MOTOR_RGBA, contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)

@@ -7,8 +7,8 @@ the worm attached under ``names.PREFIX`` at its start pose. Scenes add their sur
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import mujoco
 import numpy as np
@@ -17,7 +17,7 @@ from springworm_sim import names
 from springworm_sim.params import ParamError, Params
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.claws import standing_height
-from springworm_sim.robot.worm import LYING_QUAT, apply_options
+from springworm_sim.robot.worm import LYING_QUAT, apply_options, set_contact
 
 STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
 
@@ -38,7 +38,7 @@ def new_world(name: str, params: Params) -> mujoco.MjSpec:
     apply_options(spec, params)
     spec.visual.global_.offwidth = 1280
     spec.visual.global_.offheight = 960
-    spec.visual.quality.shadowsize = 2048
+    spec.visual.quality.shadowsize = 4096
     spec.stat.center = [0.1, 0.0, 0.05]
     spec.stat.extent = 0.4
     spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
@@ -47,17 +47,23 @@ def new_world(name: str, params: Params) -> mujoco.MjSpec:
     spec.add_texture(name="steel", type=mujoco.mjtTexture.mjTEXTURE_2D,
                      builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, rgb1=[0.46, 0.49, 0.53],
                      rgb2=[0.40, 0.43, 0.47], width=256, height=256)
-    spec.add_material(name="steel", textures=["", "steel"], texrepeat=[20, 20], reflectance=0.1)
-    spec.worldbody.add_light(name="sun", pos=[0, 0, 2.0], dir=[0.2, 0.1, -1.0],
-                             type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=True,
-                             diffuse=[0.7, 0.7, 0.7], ambient=[0.25, 0.25, 0.25])
+    spec.add_material(name="steel", textures=["", "steel"], texrepeat=[20, 20], reflectance=0.0)
+    spec.worldbody.add_light(name="sun", pos=[0, 0, 3.0], dir=[0.1, 0.05, -1.0],
+                             type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False,
+                             diffuse=[0.55, 0.55, 0.55], ambient=[0.3, 0.3, 0.3])
+    spec.worldbody.add_light(name="key", pos=[0.4, -0.6, 1.2], dir=[-0.3, 0.45, -1.0],
+                             type=mujoco.mjtLightType.mjLIGHT_SPOT, castshadow=True, cutoff=35,
+                             diffuse=[0.45, 0.45, 0.45])
     return spec
 
 
-def add_surface(body: mujoco.MjsBody, ferromagnetic: bool, **geom: object) -> mujoco.MjsGeom:
+def add_surface(body: mujoco.MjsBody, params: Params, ferromagnetic: bool,
+                **geom: object) -> mujoco.MjsGeom:
     """A static terrain geom; magnets pull only on ferromagnetic ones."""
     affinity = names.STEEL_CONAFFINITY if ferromagnetic else names.INERT_CONAFFINITY
-    return body.add_geom(contype=0, conaffinity=affinity, group=names.GROUP_SCENE, **geom)
+    surface = body.add_geom(contype=0, conaffinity=affinity, group=names.GROUP_SCENE, **geom)
+    set_contact(surface, params)
+    return surface
 
 
 def attach_worm(world: mujoco.MjSpec, params: Params, payload: float, pos: np.ndarray,
@@ -73,9 +79,8 @@ def attach_worm(world: mujoco.MjSpec, params: Params, payload: float, pos: np.nd
 def flat(params: Params, payload: float = 0.0) -> Scene:
     """The worm on a steel floor, magnets just touching it."""
     spec = new_world("flat", params)
-    add_surface(spec.worldbody, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
-                size=[2.0, 2.0, 0.05], material="steel", friction=[params.contact.friction,
-                                                                   0.005, 0.0001])
+    add_surface(spec.worldbody, params, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
+                size=[2.0, 2.0, 0.05], material="steel")
     attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
     return Scene("flat", spec)
 

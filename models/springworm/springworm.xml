@@ -1,0 +1,426 @@
+<mujoco model="springworm">
+  <compiler angle="radian"/>
+
+  <option timestep="0.001" impratio="10" integrator="discrete" cone="elliptic" iterations="50"/>
+
+  <worldbody>
+    <body name="tail" quat="0.5 0.5 0.5 0.5">
+      <inertial pos="0 0 -0.013" mass="0.237466" diaginertia="7.13189e-05 7.98677e-05 0.000115567"/>
+      <joint name="root" type="free"/>
+      <geom size="0.028 0.026 0.0015" pos="0 0 -0.0015" type="box" conaffinity="0" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.78 0.78 0.8 1" mass="0"/>
+      <geom size="0.0015 0.0220476" pos="0 0.02 0.00144737" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+      <geom size="0.0015 0.0145835" pos="-0.022 0.00545455 0.00394737" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+      <geom size="0.01 0.00035" pos="0 -0.03 -0.0153" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+      <geom size="0.003 0.00718401" pos="0 -0.028 -0.0084" quat="0.990067 -0.140595 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+      <geom size="0.0154 0.012 0.01" pos="0 0.004 -0.013" type="box" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
+      <site name="tail_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+      <site name="tail_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+      <site name="tail_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+      <site name="tail_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+      <site name="tail_origin" size="0.002" group="3"/>
+      <body name="seg1" pos="0 0 0.01">
+        <joint name="j1_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+        <joint name="j1_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+        <joint name="j1_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+        <joint name="j1_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+        <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+        <geom size="0.0015 0.00546881" pos="-0.022 -0.0145455 -0.00460526" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+        <geom size="0.0015 0.0220476" pos="0 -0.02 -0.00276316" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+        <geom size="0.0015 0.0200523" pos="0.022 0 0.000131579" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+        <geom size="0.0015 0.0220476" pos="0 0.02 0.00302632" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+        <geom size="0.0015 0.00364587" pos="-0.022 0.0163636 0.00473684" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+        <site name="seg1_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+        <site name="seg1_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+        <site name="seg1_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+        <site name="seg1_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+        <body name="seg2" pos="0 0 0.01">
+          <joint name="j2_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+          <joint name="j2_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+          <joint name="j2_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+          <joint name="j2_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+          <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+          <geom size="0.0015 0.0164064" pos="-0.022 -0.00363636 -0.00381579" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <geom size="0.0015 0.0220476" pos="0 -0.02 -0.00118421" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <geom size="0.0015 0.0200523" pos="0.022 0 0.00171053" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <geom size="0.0015 0.0140303" pos="0.008 0.02 0.00407895" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <site name="seg2_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+          <site name="seg2_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+          <site name="seg2_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+          <site name="seg2_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+          <body name="seg3" pos="0 0 0.01">
+            <joint name="j3_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+            <joint name="j3_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+            <joint name="j3_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+            <joint name="j3_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+            <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+            <geom size="0.0015 0.00801729" pos="-0.014 0.02 -0.00447368" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <geom size="0.0015 0.0200523" pos="-0.022 0 -0.0025" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <geom size="0.0015 0.0220476" pos="0 -0.02 0.000394737" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <geom size="0.0015 0.0200523" pos="0.022 0 0.00328947" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <geom size="0.0015 0.00200432" pos="0.02 0.02 0.00486842" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <site name="seg3_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+            <site name="seg3_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+            <site name="seg3_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+            <site name="seg3_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+            <body name="seg4" pos="0 0 0.01">
+              <joint name="j4_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+              <joint name="j4_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+              <joint name="j4_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+              <joint name="j4_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+              <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+              <geom size="0.0015 0.0200432" pos="-0.002 0.02 -0.00368421" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <geom size="0.0015 0.0200523" pos="-0.022 0 -0.000921053" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <geom size="0.0015 0.0220476" pos="0 -0.02 0.00197368" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <geom size="0.0015 0.0109376" pos="0.022 -0.00909091 0.00421053" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <site name="seg4_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+              <site name="seg4_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+              <site name="seg4_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+              <site name="seg4_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+              <body name="seg5" pos="0 0 0.01">
+                <joint name="j5_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+                <joint name="j5_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+                <joint name="j5_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+                <joint name="j5_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                <geom size="0.0015 0.00911468" pos="0.022 0.0109091 -0.00434211" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                <geom size="0.0015 0.0220476" pos="0 0.02 -0.00223684" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                <geom size="0.0015 0.0200523" pos="-0.022 0 0.000657895" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                <geom size="0.0015 0.0220476" pos="0 -0.02 0.00355263" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                <site name="seg5_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                <site name="seg5_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                <site name="seg5_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                <site name="seg5_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                <body name="seg6" pos="0 0 0.01">
+                  <joint name="j6_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+                  <joint name="j6_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+                  <joint name="j6_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+                  <joint name="j6_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                  <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                  <geom size="0.0015 0.0200523" pos="0.022 0 -0.00355263" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <geom size="0.0015 0.0220476" pos="0 0.02 -0.000657895" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <geom size="0.0015 0.0200523" pos="-0.022 0 0.00223684" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <geom size="0.0015 0.0100216" pos="-0.012 -0.02 0.00434211" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <site name="seg6_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                  <site name="seg6_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                  <site name="seg6_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                  <site name="seg6_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                  <body name="seg7" pos="0 0 0.01">
+                    <joint name="j7_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+                    <joint name="j7_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+                    <joint name="j7_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+                    <joint name="j7_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                    <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                    <geom size="0.0015 0.0120259" pos="0.01 -0.02 -0.00421053" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                    <geom size="0.0015 0.0200523" pos="0.022 0 -0.00197368" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                    <geom size="0.0015 0.0220476" pos="0 0.02 0.000921053" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                    <geom size="0.0015 0.0182294" pos="-0.022 0.00181818 0.00368421" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                    <site name="seg7_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                    <site name="seg7_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                    <site name="seg7_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                    <site name="seg7_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                    <body name="seg8" pos="0 0 0.01">
+                      <joint name="j8_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+                      <joint name="j8_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+                      <joint name="j8_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+                      <joint name="j8_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                      <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                      <geom size="0.0015 0.00182294" pos="-0.022 -0.0181818 -0.00486842" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.0220476" pos="0 -0.02 -0.00328947" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.0200523" pos="0.022 0 -0.000394737" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.0220476" pos="0 0.02 0.0025" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.00729175" pos="-0.022 0.0127273 0.00447368" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <site name="seg8_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                      <site name="seg8_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                      <site name="seg8_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                      <site name="seg8_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                      <body name="seg9" pos="0 0 0.01">
+                        <joint name="j9_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+                        <joint name="j9_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+                        <joint name="j9_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+                        <joint name="j9_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                        <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                        <geom size="0.0015 0.0127606" pos="-0.022 -0.00727273 -0.00407895" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                        <geom size="0.0015 0.0220476" pos="0 -0.02 -0.00171053" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                        <geom size="0.0015 0.0200523" pos="0.022 0 0.00118421" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                        <geom size="0.0015 0.0180389" pos="0.004 0.02 0.00381579" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                        <site name="seg9_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                        <site name="seg9_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                        <site name="seg9_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                        <site name="seg9_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                        <body name="seg10" pos="0 0 0.01">
+                          <joint name="j10_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+                          <joint name="j10_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+                          <joint name="j10_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+                          <joint name="j10_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                          <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                          <geom size="0.0015 0.00400865" pos="-0.018 0.02 -0.00473684" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.0200523" pos="-0.022 0 -0.00302632" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.0220476" pos="0 -0.02 -0.000131579" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.0200523" pos="0.022 0 0.00276316" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.00601297" pos="0.016 0.02 0.00460526" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <site name="seg10_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                          <site name="seg10_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                          <site name="seg10_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                          <site name="seg10_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                          <body name="head" pos="0 0 0.01">
+                            <inertial pos="0 0 0.013" mass="0.222025" diaginertia="6.54727e-05 7.33207e-05 0.000106093"/>
+                            <joint name="j11_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
+                            <joint name="j11_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
+                            <joint name="j11_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
+                            <joint name="j11_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                            <geom size="0.0015 0.0160346" pos="-0.006 0.02 -0.00394737" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                            <geom size="0.0015 0.0200523" pos="-0.022 0 -0.00144737" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                            <geom size="0.028 0.026 0.0015" pos="0 0 0.0015" type="box" conaffinity="0" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.78 0.78 0.8 1" mass="0"/>
+                            <geom size="0.0055 0.0125" pos="-0.0132 0.012 0.0155" type="cylinder" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
+                            <geom size="0.004 0.003" pos="-0.0132 0.012 0.031" type="cylinder" contype="0" conaffinity="0" rgba="0.78 0.78 0.8 1" mass="0"/>
+                            <geom size="0.0055 0.0125" pos="-0.0132 -0.012 0.0155" type="cylinder" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
+                            <geom size="0.004 0.003" pos="-0.0132 -0.012 0.031" type="cylinder" contype="0" conaffinity="0" rgba="0.78 0.78 0.8 1" mass="0"/>
+                            <geom size="0.0055 0.0125" pos="0.0132 -0.012 0.0155" type="cylinder" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
+                            <geom size="0.004 0.003" pos="0.0132 -0.012 0.031" type="cylinder" contype="0" conaffinity="0" rgba="0.78 0.78 0.8 1" mass="0"/>
+                            <geom size="0.0055 0.0125" pos="0.0132 0.012 0.0155" type="cylinder" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
+                            <geom size="0.004 0.003" pos="0.0132 0.012 0.031" type="cylinder" contype="0" conaffinity="0" rgba="0.78 0.78 0.8 1" mass="0"/>
+                            <geom size="0.01 0.00035" pos="0 -0.03 0.0153" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+                            <geom size="0.003 0.00718401" pos="0 -0.028 0.0084" quat="0.140595 -0.990067 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+                            <geom size="0.008 0.006 0.008" pos="0 0.028 0.015" type="box" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
+                            <site name="head_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                            <site name="head_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                            <site name="head_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                            <site name="head_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
+                            <site name="head_origin" size="0.002" group="3"/>
+                            <camera name="head_camera" quat="0 0 0.984808 0.173648" pos="0 0.028 0.024" fovy="70"/>
+                            <light name="head_lamp" castshadow="false" pos="0 0.032 0.024" dir="0 -0.34202 0.939693" cutoff="50" exponent="4" diffuse="0.9 0.9 0.85"/>
+                            <body name="head_tab0" pos="0 -0.03 0.0253">
+                              <inertial pos="0 0 0.00685" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+                              <joint name="head_tab0_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="1 0 0" limited="true"/>
+                              <geom size="0.0025 0.00035 0.01185" pos="0 0 0.00685" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+                              <geom size="0.01 0.00475" pos="0 -0.0051 0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+                              <body name="head_magnet0" pos="0 -0.00535 0.0137">
+                                <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+                                <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="-0.00275 -0.0035 -0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                              </body>
+                            </body>
+                            <body name="head_tab1" pos="0.00951057 -0.03 0.0183902">
+                              <inertial pos="0.00651474 0 0.00211677" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+                              <joint name="head_tab1_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="0.309017 0 -0.951057" limited="true"/>
+                              <geom size="0.0025 0.00035 0.01185" pos="0.00651474 0 0.00211677" quat="0.809017 0 0.587785 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+                              <geom size="0.01 0.00475" pos="0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+                              <body name="head_magnet1" pos="0.0130295 -0.00535 0.00423353">
+                                <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+                                <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="0.00368022 -0.0035 -0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                              </body>
+                            </body>
+                            <body name="head_tab2" pos="0.00587785 -0.03 0.00720983">
+                              <inertial pos="0.00402633 0 -0.00554177" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+                              <joint name="head_tab2_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="-0.809017 0 -0.587785" limited="true"/>
+                              <geom size="0.0025 0.00035 0.01185" pos="0.00402633 0 -0.00554177" quat="0.309017 0 0.951057 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+                              <geom size="0.01 0.00475" pos="0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+                              <body name="head_magnet2" pos="0.00805266 -0.00535 -0.0110835">
+                                <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+                                <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="0.0050245 -0.0035 0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                              </body>
+                            </body>
+                            <body name="head_tab3" pos="-0.00587785 -0.03 0.00720983">
+                              <inertial pos="-0.00402633 0 -0.00554177" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+                              <joint name="head_tab3_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="-0.809017 0 0.587785" limited="true"/>
+                              <geom size="0.0025 0.00035 0.01185" pos="-0.00402633 0 -0.00554177" quat="-0.309017 0 0.951057 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+                              <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+                              <body name="head_magnet3" pos="-0.00805266 -0.00535 -0.0110835">
+                                <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+                                <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="-0.000574907 -0.0035 0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                              </body>
+                            </body>
+                            <body name="head_tab4" pos="-0.00951057 -0.03 0.0183902">
+                              <inertial pos="-0.00651474 0 0.00211677" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+                              <joint name="head_tab4_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="0.309017 0 0.951057" limited="true"/>
+                              <geom size="0.0025 0.00035 0.01185" pos="-0.00651474 0 0.00211677" quat="-0.809017 0 0.587785 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+                              <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+                              <body name="head_magnet4" pos="-0.0130295 -0.00535 0.00423353">
+                                <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+                                <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                <geom size="0.0015" pos="-0.00537981 -0.0035 0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+                              </body>
+                            </body>
+                          </body>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="tail_tab0" pos="0 -0.03 -0.0253">
+        <inertial pos="0 0 -0.00685" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+        <joint name="tail_tab0_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="-1 0 0" limited="true"/>
+        <geom size="0.0025 0.00035 0.01185" pos="0 0 -0.00685" quat="0 0 1 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+        <geom size="0.01 0.00475" pos="0 -0.0051 -0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+        <body name="tail_magnet0" pos="0 -0.00535 -0.0137">
+          <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+          <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="-0.00275 -0.0035 -0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+        </body>
+      </body>
+      <body name="tail_tab1" pos="0.00951057 -0.03 -0.0183902">
+        <inertial pos="0.00651474 0 -0.00211677" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+        <joint name="tail_tab1_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="-0.309017 0 -0.951057" limited="true"/>
+        <geom size="0.0025 0.00035 0.01185" pos="0.00651474 0 -0.00211677" quat="0.587785 0 0.809017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+        <geom size="0.01 0.00475" pos="0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+        <body name="tail_magnet1" pos="0.0130295 -0.00535 -0.00423353">
+          <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+          <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="0.00368022 -0.0035 -0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+        </body>
+      </body>
+      <body name="tail_tab2" pos="0.00587785 -0.03 -0.00720983">
+        <inertial pos="0.00402633 0 0.00554177" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+        <joint name="tail_tab2_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="0.809017 0 -0.587785" limited="true"/>
+        <geom size="0.0025 0.00035 0.01185" pos="0.00402633 0 0.00554177" quat="0.951057 0 0.309017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+        <geom size="0.01 0.00475" pos="0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+        <body name="tail_magnet2" pos="0.00805266 -0.00535 0.0110835">
+          <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+          <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="0.0050245 -0.0035 0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+        </body>
+      </body>
+      <body name="tail_tab3" pos="-0.00587785 -0.03 -0.00720983">
+        <inertial pos="-0.00402633 0 0.00554177" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+        <joint name="tail_tab3_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="0.809017 0 0.587785" limited="true"/>
+        <geom size="0.0025 0.00035 0.01185" pos="-0.00402633 0 0.00554177" quat="0.951057 0 -0.309017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+        <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+        <body name="tail_magnet3" pos="-0.00805266 -0.00535 0.0110835">
+          <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+          <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="-0.000574907 -0.0035 0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+        </body>
+      </body>
+      <body name="tail_tab4" pos="-0.00951057 -0.03 -0.0183902">
+        <inertial pos="-0.00651474 0 -0.00211677" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
+        <joint name="tail_tab4_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="-0.309017 0 0.951057" limited="true"/>
+        <geom size="0.0025 0.00035 0.01185" pos="-0.00651474 0 -0.00211677" quat="0.587785 0 -0.809017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
+        <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
+        <body name="tail_magnet4" pos="-0.0130295 -0.00535 -0.00423353">
+          <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
+          <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+          <geom size="0.0015" pos="-0.00537981 -0.0035 0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+
+  <tendon>
+    <spatial name="cable1" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+      <site site="tail_c1"/>
+      <site site="seg1_c1"/>
+      <site site="seg2_c1"/>
+      <site site="seg3_c1"/>
+      <site site="seg4_c1"/>
+      <site site="seg5_c1"/>
+      <site site="seg6_c1"/>
+      <site site="seg7_c1"/>
+      <site site="seg8_c1"/>
+      <site site="seg9_c1"/>
+      <site site="seg10_c1"/>
+      <site site="head_c1"/>
+    </spatial>
+    <spatial name="cable2" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+      <site site="tail_c2"/>
+      <site site="seg1_c2"/>
+      <site site="seg2_c2"/>
+      <site site="seg3_c2"/>
+      <site site="seg4_c2"/>
+      <site site="seg5_c2"/>
+      <site site="seg6_c2"/>
+      <site site="seg7_c2"/>
+      <site site="seg8_c2"/>
+      <site site="seg9_c2"/>
+      <site site="seg10_c2"/>
+      <site site="head_c2"/>
+    </spatial>
+    <spatial name="cable3" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+      <site site="tail_c3"/>
+      <site site="seg1_c3"/>
+      <site site="seg2_c3"/>
+      <site site="seg3_c3"/>
+      <site site="seg4_c3"/>
+      <site site="seg5_c3"/>
+      <site site="seg6_c3"/>
+      <site site="seg7_c3"/>
+      <site site="seg8_c3"/>
+      <site site="seg9_c3"/>
+      <site site="seg10_c3"/>
+      <site site="head_c3"/>
+    </spatial>
+    <spatial name="cable4" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+      <site site="tail_c4"/>
+      <site site="seg1_c4"/>
+      <site site="seg2_c4"/>
+      <site site="seg3_c4"/>
+      <site site="seg4_c4"/>
+      <site site="seg5_c4"/>
+      <site site="seg6_c4"/>
+      <site site="seg7_c4"/>
+      <site site="seg8_c4"/>
+      <site site="seg9_c4"/>
+      <site site="seg10_c4"/>
+      <site site="head_c4"/>
+    </spatial>
+  </tendon>
+
+  <actuator>
+    <general name="reel1" tendon="cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000232575"/>
+    <general name="reel2" tendon="cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000291233"/>
+    <general name="reel3" tendon="cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000291233"/>
+    <general name="reel4" tendon="cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000232575"/>
+    <general name="head_magnet0" body="head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="head_magnet1" body="head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="head_magnet2" body="head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="head_magnet3" body="head_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="head_magnet4" body="head_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="tail_magnet0" body="tail_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="tail_magnet1" body="tail_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="tail_magnet2" body="tail_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="tail_magnet3" body="tail_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="tail_magnet4" body="tail_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+  </actuator>
+
+  <sensor>
+
+    <tendonpos tendon="cable1" name="cable1_length"/>
+
+    <actuatorfrc actuator="reel1" name="reel1_torque"/>
+
+    <tendonpos tendon="cable2" name="cable2_length"/>
+
+    <actuatorfrc actuator="reel2" name="reel2_torque"/>
+
+    <tendonpos tendon="cable3" name="cable3_length"/>
+
+    <actuatorfrc actuator="reel3" name="reel3_torque"/>
+
+    <tendonpos tendon="cable4" name="cable4_length"/>
+
+    <actuatorfrc actuator="reel4" name="reel4_torque"/>
+    <framepos objtype="site" objname="head_origin" reftype="site" refname="tail_origin" name="head_pos"/>
+    <framequat objtype="site" objname="head_origin" reftype="site" refname="tail_origin" name="head_quat"/>
+    <accelerometer site="tail_origin" name="tail_accel"/>
+    <gyro site="tail_origin" name="tail_gyro"/>
+    <accelerometer site="head_origin" name="head_accel"/>
+    <gyro site="head_origin" name="head_gyro"/>
+  </sensor>
+</mujoco>

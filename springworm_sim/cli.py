@@ -1,0 +1,176 @@
+"""The ``springworm`` command: parse, call, report. Bad input is one line and exit status 2."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import NoReturn
+
+from springworm_sim.params import ParamError, Params, describe, load_params, with_overrides
+
+EXIT_BAD_INPUT = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a usage error as one line (and exit 2), not a usage block."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
+
+
+def _add_param_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--params", metavar="FILE", help="TOML parameter file (see 'params')")
+    parser.add_argument("--set", metavar="GROUP.FIELD=VALUE", action="append", default=[],
+                        dest="overrides", help="override one parameter; repeatable")
+    parser.add_argument("--segments", type=int, metavar="N",
+                        help="backbone segments (same as --set backbone.segments=N)")
+
+
+def _params(args: argparse.Namespace) -> Params:
+    """Parameters from the defaults, the file, then each override, in that order."""
+    params = load_params(args.params) if args.params else Params()
+    overrides = list(args.overrides)
+    if args.segments is not None:
+        overrides.append(f"backbone.segments={args.segments}")
+    return with_overrides(params, overrides)
+
+
+def _out_dir(path: str) -> Path:
+    out = Path(path)
+    if out.exists() and not out.is_dir():
+        raise ParamError(f"--out {path}: exists and is not a folder")
+    return out
+
+
+def cmd_model(args: argparse.Namespace) -> None:
+    from springworm_sim.export import write_model_files
+    from springworm_sim.outputs import output_dir
+
+    params = _params(args)
+    out = _out_dir(args.out)
+    with output_dir(out, params) as scratch:
+        written = write_model_files(params, scratch)
+    for path in written:
+        print(out / path.name)
+
+
+def cmd_validate(args: argparse.Namespace) -> None:
+    from springworm_sim.outputs import output_dir
+    from springworm_sim.validate import checks, run_validation
+
+    params = _params(args)
+    out = _out_dir(args.out)
+    start = time.perf_counter()
+    with output_dir(out, params) as scratch:
+        summary = run_validation(params, scratch, progress=not args.quiet)
+    results = checks(summary)
+    width = max(len(c.figure) for c in results)
+    for c in results:
+        verdict = "pass" if c.passed else "FAIL"
+        print(f"{c.figure:<{width}}  {c.value:10.4g}  {c.threshold:<10}  {verdict}")
+    failed = sum(not c.passed for c in results)
+    print(f"checks: {len(results) - failed} pass, {failed} fail "
+          f"({time.perf_counter() - start:.0f} s); report: {out / 'validation_report.md'}")
+
+
+def cmd_render(args: argparse.Namespace) -> None:
+    import mujoco
+
+    from springworm_sim.scenes import build_scene
+    from springworm_sim.sim.render import render_frame, save_png, tracking_camera
+
+    params = _params(args)
+    out = Path(args.out)
+    if out.suffix.lower() != ".png":
+        raise ParamError(f"--out {args.out}: expected a .png file")
+    model = build_scene(args.scene, params).spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    while data.time < args.settle:
+        mujoco.mj_step(model, data)
+    camera = tracking_camera(model, data, args.distance, args.azimuth, args.elevation)
+    image = render_frame(model, data, args.width, args.height, camera)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    save_png(image, out)
+    print(out)
+
+
+def cmd_params(args: argparse.Namespace) -> None:
+    from springworm_sim.params import save_params
+
+    params = _params(args)
+    if args.markdown:
+        print(parameter_table())
+    elif args.out:
+        save_params(params, args.out)
+        print(args.out)
+    else:
+        import tomli_w
+
+        from springworm_sim.params import to_dict
+
+        print(tomli_w.dumps(to_dict(params)), end="")
+
+
+def parameter_table() -> str:
+    """Markdown table of every default parameter with its unit, source and reason."""
+    rows = ["| parameter | value | unit | source | why |", "|---|---|---|---|---|"]
+    for name, value, unit, source, why in describe():
+        shown = f"{value:g}" if isinstance(value, float) else str(value)
+        rows.append(f"| `{name}` | {shown} | {unit} | {source} | {why} |")
+    return "\n".join(rows)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="springworm", description="SpringWorm simulation in MuJoCo")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("model", help="write the MJCF of the robot and every scene")
+    p.add_argument("--out", required=True, metavar="DIR")
+    _add_param_options(p)
+    p.set_defaults(func=cmd_model)
+
+    p = sub.add_parser("validate", help="the article's bench test: theory against simulation")
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_param_options(p)
+    p.set_defaults(func=cmd_validate)
+
+    p = sub.add_parser("render", help="a picture of the worm in a scene (PNG)")
+    p.add_argument("--out", required=True, metavar="FILE.png")
+    p.add_argument("--scene", default="flat")
+    p.add_argument("--width", type=int, default=960)
+    p.add_argument("--height", type=int, default=720)
+    p.add_argument("--distance", type=float, default=0.36, help="camera distance (m)")
+    p.add_argument("--azimuth", type=float, default=140.0, help="degrees")
+    p.add_argument("--elevation", type=float, default=-22.0, help="degrees")
+    p.add_argument("--settle", type=float, default=0.5, help="seconds simulated first")
+    _add_param_options(p)
+    p.set_defaults(func=cmd_render)
+
+    p = sub.add_parser("params", help="print or save the parameters (TOML), or their table")
+    p.add_argument("--out", metavar="FILE.toml")
+    p.add_argument("--markdown", action="store_true", help="the README's parameter table")
+    _add_param_options(p)
+    p.set_defaults(func=cmd_params)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        args.func(args)
+    except ParamError as exc:
+        print(f"springworm: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except OSError as exc:
+        print(f"springworm: error: {exc}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

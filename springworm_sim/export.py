@@ -1,0 +1,33 @@
+"""The generated MJCF files: the robot alone and every scene, as ``spec.to_xml()`` writes them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from springworm_sim.params import Params
+from springworm_sim.robot import build_worm
+from springworm_sim.scenes import SCENES
+
+ROBOT_FILE = "springworm.xml"
+
+
+def scene_file(name: str) -> str:
+    return f"scene_{name}.xml"
+
+
+def model_files(params: Params) -> dict[str, str]:
+    """File name -> MJCF text for the robot and each registered scene (default arguments)."""
+    files = {ROBOT_FILE: build_worm(params).to_xml()}
+    for name, builder in SCENES.items():
+        files[scene_file(name)] = builder(params).spec.to_xml()
+    return files
+
+
+def write_model_files(params: Params, out: Path) -> list[Path]:
+    """Write every model file into ``out``; returns the paths written."""
+    paths = []
+    for name, xml in model_files(params).items():
+        path = out / name
+        path.write_text(xml)
+        paths.append(path)
+    return paths

@@ -1,0 +1,1 @@
+"""Headless simulation: rollout, metrics and rendering of recorded states."""

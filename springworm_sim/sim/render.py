@@ -1,0 +1,66 @@
+"""Offscreen rendering of a model state (software EGL on a headless machine), never in physics.
+
+The package sets ``MUJOCO_GL=egl`` before MuJoCo is first imported (see ``springworm_sim``),
+so these functions work on a machine without a display.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import imageio.v3 as iio
+import mujoco
+import numpy as np
+
+from springworm_sim import names
+
+
+def use_offscreen_gl() -> None:
+    """Render with EGL on a machine without a display, even if MuJoCo was imported first.
+
+    MuJoCo chooses its GL backend when first imported (from ``MUJOCO_GL``); a script that
+    imported mujoco before this package gets GLFW, which needs a display. A backend the user
+    chose explicitly is left alone.
+    """
+    if os.environ.get("DISPLAY") or os.environ.get("MUJOCO_GL", "egl") not in ("", "egl"):
+        return
+    from mujoco.egl import GLContext
+    from mujoco.rendering.classic import gl_context
+
+    os.environ["MUJOCO_GL"] = "egl"
+    gl_context.GLContext = GLContext
+
+
+def tracking_camera(model: mujoco.MjModel, data: mujoco.MjData, distance: float = 0.42,
+                    azimuth: float = 135.0, elevation: float = -25.0) -> mujoco.MjvCamera:
+    """A free camera looking at the worm's middle segment from a three-quarter view."""
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    mid = data.xpos[_middle_body(model)]
+    cam.lookat[:] = mid
+    cam.distance, cam.azimuth, cam.elevation = distance, azimuth, elevation
+    return cam
+
+
+def _middle_body(model: mujoco.MjModel) -> int:
+    """Id of the middle backbone segment (the worm's centre, whatever its segment count)."""
+    segs = [i for i in range(model.nbody) if model.body(i).name.startswith(names.PREFIX + "seg")]
+    if not segs:
+        segs = [i for i in range(model.nbody) if model.body(i).name.startswith("seg")]
+    return segs[len(segs) // 2]
+
+
+def render_frame(model: mujoco.MjModel, data: mujoco.MjData, width: int = 960,
+                 height: int = 720, camera: mujoco.MjvCamera | str | None = None) -> np.ndarray:
+    """RGB image (height, width, 3) of the current state from ``camera`` (default: tracking)."""
+    use_offscreen_gl()
+    cam = tracking_camera(model, data) if camera is None else camera
+    with mujoco.Renderer(model, height=height, width=width) as renderer:
+        renderer.update_scene(data, camera=cam)
+        return renderer.render().copy()
+
+
+def save_png(image: np.ndarray, path: str | Path) -> None:
+    """Write an RGB image as PNG."""
+    iio.imwrite(path, image)

@@ -1,0 +1,86 @@
+"""The command line: outputs appear whole, and bad input is one line, exit 2, no output."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from springworm_sim.cli import main, parameter_table
+from springworm_sim.params import describe, load_params
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "springworm_sim.cli", *args],
+                          capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (["model", "--set", "backbone.segments=1"], "backbone.segments: must be in [2, 60]"),
+        (["model", "--set", "backbone.bogus=1"], "unknown parameter backbone.bogus"),
+        (["model", "--segments", "x"], "argument --segments: invalid int value"),
+        (["model", "--params", "missing.toml"], "missing.toml: parameter file not found"),
+        (["validate", "--set", "claws.magnet_force=-3"], "claws.magnet_force: must be in"),
+        (["model", "--segments", "4", "NO_OUT"], "the following arguments are required: --out"),
+        (["fly", "--out", "x"], "invalid choice: 'fly'"),
+        (["render", "--out", "picture.jpg"], "expected a .png file"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(tmp_path, args, fragment):
+    out = tmp_path / "out"
+    if "NO_OUT" in args:
+        args = [a for a in args if a != "NO_OUT"]
+    elif "--out" not in args:
+        args = [*args, "--out", str(out)]
+    result = run(*args)
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], result.stderr
+    assert "Traceback" not in result.stderr
+    assert not out.exists()
+    assert not any(tmp_path.iterdir())  # no half-finished output, no scratch folder
+
+
+def test_bad_toml_file_is_named(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[backbone]\nsegments = 'many'\n")
+    assert main(["model", "--params", str(bad), "--out", str(tmp_path / "o")]) == 2
+    assert not (tmp_path / "o").exists()
+
+
+def test_model_writes_robot_scenes_and_params(tmp_path):
+    out = tmp_path / "models"
+    assert main(["model", "--out", str(out), "--segments", "6"]) == 0
+    assert {p.name for p in out.iterdir()} >= {"springworm.xml", "scene_flat.xml", "params.toml"}
+    assert load_params(out / "params.toml").backbone.segments == 6
+    assert "seg6" in (out / "springworm.xml").read_text()
+    assert "seg7" not in (out / "springworm.xml").read_text()
+
+
+def test_validate_writes_the_report(tmp_path):
+    out = tmp_path / "v"
+    result = run("validate", "--out", str(out), "--quiet")
+    assert result.returncode == 0, result.stderr
+    names = {p.name for p in out.iterdir()}
+    assert names >= {"validation.json", "validation_curves.csv", "validation_report.md",
+                     "bending_angle.png", "top_position.png", "driving_force.png", "params.toml"}
+    summary = json.loads((out / "validation.json").read_text())
+    assert set(summary) == {"yaw", "pitch", "axial", "precompression_mm"}
+    assert "checks:" in result.stdout and "report:" in result.stdout
+
+
+def test_params_round_trip_and_table(tmp_path):
+    path = tmp_path / "p.toml"
+    assert main(["params", "--out", str(path), "--set", "contact.friction=0.8"]) == 0
+    assert load_params(path).contact.friction == 0.8
+    table = parameter_table()
+    assert all(f"`{name}`" in table for name, *_ in describe())
+
+
+def test_readme_parameter_table_is_current():
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    assert parameter_table() in readme, "README table stale: springworm params --markdown"
