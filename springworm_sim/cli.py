@@ -28,6 +28,11 @@ def _add_param_options(parser: argparse.ArgumentParser) -> None:
                         help="backbone segments (same as --set backbone.segments=N)")
 
 
+def _add_payload_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--payload", type=float, default=0.0, metavar="KG",
+                        help="a steel block of this mass strapped on top of the tail plate")
+
+
 def _params(args: argparse.Namespace) -> Params:
     """Parameters from the defaults, the file, then each override, in that order."""
     params = load_params(args.params) if args.params else Params()
@@ -51,7 +56,7 @@ def cmd_model(args: argparse.Namespace) -> None:
     params = _params(args)
     out = _out_dir(args.out)
     with output_dir(out, params) as scratch:
-        written = write_model_files(params, scratch)
+        written = write_model_files(params, scratch, args.payload)
     for path in written:
         print(out / path.name)
 
@@ -85,7 +90,7 @@ def cmd_render(args: argparse.Namespace) -> None:
     out = Path(args.out)
     if out.suffix.lower() != ".png":
         raise ParamError(f"--out {args.out}: expected a .png file")
-    model = build_scene(args.scene, params).spec.compile()
+    model = build_scene(args.scene, params, args.payload).spec.compile()
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     while data.time < args.settle:
@@ -129,6 +134,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("model", help="write the MJCF of the robot and every scene")
     p.add_argument("--out", required=True, metavar="DIR")
+    _add_payload_option(p)
     _add_param_options(p)
     p.set_defaults(func=cmd_model)
 
@@ -141,6 +147,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("render", help="a picture of the worm in a scene (PNG)")
     p.add_argument("--out", required=True, metavar="FILE.png")
     p.add_argument("--scene", default="flat")
+    _add_payload_option(p)
     p.add_argument("--width", type=int, default=960)
     p.add_argument("--height", type=int, default=720)
     p.add_argument("--distance", type=float, default=0.36, help="camera distance (m)")

@@ -15,18 +15,18 @@ def scene_file(name: str) -> str:
     return f"scene_{name}.xml"
 
 
-def model_files(params: Params) -> dict[str, str]:
+def model_files(params: Params, payload: float = 0.0) -> dict[str, str]:
     """File name -> MJCF text for the robot and each registered scene (default arguments)."""
-    files = {ROBOT_FILE: build_worm(params).to_xml()}
+    files = {ROBOT_FILE: build_worm(params, payload=payload).to_xml()}
     for name, builder in SCENES.items():
-        files[scene_file(name)] = builder(params).spec.to_xml()
+        files[scene_file(name)] = builder(params, payload=payload).spec.to_xml()
     return files
 
 
-def write_model_files(params: Params, out: Path) -> list[Path]:
+def write_model_files(params: Params, out: Path, payload: float = 0.0) -> list[Path]:
     """Write every model file into ``out``; returns the paths written."""
     paths = []
-    for name, xml in model_files(params).items():
+    for name, xml in model_files(params, payload).items():
         path = out / name
         path.write_text(xml)
         paths.append(path)

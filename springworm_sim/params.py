@@ -94,9 +94,10 @@ class Backbone:
     active_coils: float = _p(7.50, "1", "calibrated",
                              "effective active coils; fitted (scripts/calibrate.py) so that the "
                              "simulated precompression is the article's 17.3 mm", 1.0, 40.0)
-    rest_length: float = _p(0.110, "m", "assumed",
-                            "plate-to-plate length at rest (precompressed): with the plates and "
-                            "claws the robot is the article's 206 mm long", 0.04, 0.2)
+    free_length: float = _p(0.1273, "m", "assumed",
+                            "unloaded plate-to-plate length: precompressed by 17.3 mm at rest, "
+                            "with plates and claws the robot is the article's 206 mm long",
+                            0.04, 0.25)
     youngs_modulus: float = _p(206e9, "Pa", "article",
                                "high-carbon spring steel (article: material); handbook E", 1e9,
                                400e9)
@@ -136,9 +137,9 @@ class Backbone:
                 f"the precompression plus a 40 mm stroke of the {self.free_length:g} m free length")
 
     @property
-    def free_length(self) -> float:
-        """Unloaded spring length (m): rest length plus precompression."""
-        return self.rest_length + self.precompression
+    def rest_length(self) -> float:
+        """Plate-to-plate length at rest (m): the free length less the precompression."""
+        return self.free_length - self.precompression
 
     @property
     def solid_length(self) -> float:
@@ -161,6 +162,12 @@ class Backbone:
 class Cables:
     """The four braided cables, their reels and motors."""
 
+    hole_x: float = _p(0.022, "m", "assumed",
+                       "x0 offset of the cable holes: at the section's wire corners", 0.002,
+                       0.0325)
+    hole_y: float = _p(0.020, "m", "assumed",
+                       "y0 offset of the cable holes: at the section's wire corners", 0.002,
+                       0.0375)
     reel_radius: float = _p(0.002, "m", "derived",
                             "85 rpm x 2 pi x 2 mm = 17.8 mm/s of cable: two 34 mm strokes a "
                             "cycle give the article's 8.9 mm/s", 0.0005, 0.02)
@@ -286,6 +293,10 @@ class Params:
     sim: Sim = field(default_factory=Sim)
 
     def __post_init__(self) -> None:
+        bb, cb = self.backbone, self.cables
+        if cb.hole_x > bb.plate_x / 2 or cb.hole_y > bb.plate_y / 2:
+            raise ParamError(f"cables.hole_x/hole_y: the holes must lie on the plates "
+                             f"(|x| <= {bb.plate_x / 2:g} m, |y| <= {bb.plate_y / 2:g} m)")
         tail = self.tail_mass
         if tail < self.masses.claw():
             raise ParamError(

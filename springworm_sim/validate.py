@@ -120,9 +120,8 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     quats = np.array([row[4] for row in rows])
     z_axes = np.array([_quat_z_axis(q) for q in quats])
     deltas = lengths - bb.free_length  # cables run face to face: straight free length = l0
-    l, theta, phi = kinematics.cable_deltas_to_arc(deltas, a=bb.section_x / 2,
-                                                   b=bb.section_y / 2, l0=bb.free_length,
-                                                   tol=0.01)
+    l, theta, phi = kinematics.cable_deltas_to_arc(deltas, a=cb.hole_x, b=cb.hole_y,
+                                                   l0=bb.free_length, tol=0.01)
     pose = kinematics.arc_to_head_pose(l, theta, phi)
     theory_angle = signed_angle(pose[:, :3, 2], test.plane)
     return BenchRecord(test=test, time=time, displacement=np.mean(start - lengths[:, drive], 1),

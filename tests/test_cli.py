@@ -26,6 +26,7 @@ def run(*args: str) -> subprocess.CompletedProcess:
         (["model", "--segments", "4", "NO_OUT"], "the following arguments are required: --out"),
         (["fly", "--out", "x"], "invalid choice: 'fly'"),
         (["render", "--out", "picture.jpg"], "expected a .png file"),
+        (["model", "--payload", "-1"], "payload: must be a finite mass >= 0 kg"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(tmp_path, args, fragment):
@@ -69,6 +70,16 @@ def test_validate_writes_the_report(tmp_path):
     summary = json.loads((out / "validation.json").read_text())
     assert set(summary) == {"yaw", "pitch", "axial", "precompression_mm"}
     assert "checks:" in result.stdout and "report:" in result.stdout
+
+
+def test_payload_adds_its_mass(tmp_path):
+    import mujoco
+
+    out = tmp_path / "m"
+    assert main(["model", "--out", str(out), "--payload", "0.5"]) == 0
+    model = mujoco.MjModel.from_xml_path(str(out / "scene_flat.xml"))
+    assert model.body("worm/payload").mass[0] == 0.5
+    assert model.body_subtreemass[model.body("worm/tail").id] == pytest.approx(1.17)
 
 
 def test_params_round_trip_and_table(tmp_path):

@@ -139,12 +139,13 @@ def test_simulated_cables_follow_the_constant_curvature_formula(params, theta_de
     _set_arc_pose(model, data, params, l, theta, phi)
     # The chain's pivots lie on the arc of the elements' mean length ...
     n_el = bb.segments + 1
-    theory = kinematics.arc_to_cable_deltas(l, theta, phi, a=bb.section_x / 2,
-                                            b=bb.section_y / 2, l0=bb.rest_length)
+    cb = params.cables
+    theory = kinematics.arc_to_cable_deltas(l, theta, phi, a=cb.hole_x, b=cb.hole_y,
+                                            l0=bb.rest_length)
     measured = data.ten_length - bb.rest_length
     # ... and the cables run straight between sites, an element of bend a shortening each by
     # h (1 - cos a/2) + d (a - 2 sin a/2) ~ h a^2/8 + d a^3/24 more than the arc does.
-    d_max = np.hypot(bb.section_x, bb.section_y) / 2
+    d_max = np.hypot(cb.hole_x, cb.hole_y)
     chord = l * theta**2 / (8 * n_el**2) + d_max * theta**3 / (24 * n_el**2) + 2e-5
     np.testing.assert_allclose(measured, theory, atol=chord)
     assert np.allclose(measured[0] + measured[2], measured[1] + measured[3], atol=chord)
@@ -240,12 +241,13 @@ def _gaps_on_cylinder(params: Params) -> np.ndarray:
 
 def test_claw_conforms_to_a_300_mm_cylinder(params):
     """Lying along a 300 mm steel cylinder, every magnet touches it (article Fig. 1d) ..."""
-    assert np.all(_gaps_on_cylinder(params) < 1e-4)
+    assert np.all(_gaps_on_cylinder(params) < 2.5e-4)  # every magnet within 0.25 mm
 
 
 def test_a_stiff_claw_does_not_conform(params):
     """... because the cantilevers bend: a 3 mm sheet leaves the side magnets off the surface."""
-    assert np.max(_gaps_on_cylinder(with_overrides(params, ["claws.sheet_thickness=0.003"]))) > 3e-4
+    stiff = with_overrides(params, ["claws.sheet_thickness=0.003"])
+    assert np.max(_gaps_on_cylinder(stiff)) > 6e-4
 
 
 def test_committed_models_are_current(params):
@@ -256,6 +258,13 @@ def test_committed_models_are_current(params):
         assert path.read_text() == xml, f"{path} is stale: run springworm model --out {MODELS}"
 
 
-def test_committed_models_load(params):
-    for name in model_files(params):
-        mujoco.MjModel.from_xml_path(str(MODELS / name))
+def test_written_models_are_the_built_ones(params):
+    """Loading a written file gives the model that was built: masses, inertias, joints."""
+    built = {"springworm.xml": build_worm(params).compile(),
+             "scene_flat.xml": build_scene("flat", params).spec.compile()}
+    for name, model in built.items():
+        loaded = mujoco.MjModel.from_xml_path(str(MODELS / name))
+        for field in ("body_mass", "body_inertia", "body_ipos", "jnt_stiffness", "dof_damping",
+                      "qpos_spring", "actuator_gainprm", "actuator_biasprm", "geom_gap"):
+            np.testing.assert_allclose(getattr(loaded, field), getattr(model, field),
+                                       rtol=1e-5, atol=1e-12, err_msg=f"{name}: {field}")

@@ -39,6 +39,7 @@
         <site name="worm/tail_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
         <site name="worm/tail_origin" size="0.002" group="3"/>
         <body name="worm/seg1" pos="0 0 0.01">
+          <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
           <joint name="worm/j1_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
           <joint name="worm/j1_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
           <joint name="worm/j1_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -54,6 +55,7 @@
           <site name="worm/seg1_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
           <site name="worm/seg1_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
           <body name="worm/seg2" pos="0 0 0.01">
+            <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
             <joint name="worm/j2_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
             <joint name="worm/j2_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
             <joint name="worm/j2_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -68,6 +70,7 @@
             <site name="worm/seg2_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
             <site name="worm/seg2_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
             <body name="worm/seg3" pos="0 0 0.01">
+              <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
               <joint name="worm/j3_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
               <joint name="worm/j3_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
               <joint name="worm/j3_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -83,6 +86,7 @@
               <site name="worm/seg3_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
               <site name="worm/seg3_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
               <body name="worm/seg4" pos="0 0 0.01">
+                <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                 <joint name="worm/j4_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                 <joint name="worm/j4_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                 <joint name="worm/j4_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -97,6 +101,7 @@
                 <site name="worm/seg4_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                 <site name="worm/seg4_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                 <body name="worm/seg5" pos="0 0 0.01">
+                  <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                   <joint name="worm/j5_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                   <joint name="worm/j5_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                   <joint name="worm/j5_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -111,6 +116,7 @@
                   <site name="worm/seg5_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                   <site name="worm/seg5_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                   <body name="worm/seg6" pos="0 0 0.01">
+                    <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                     <joint name="worm/j6_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                     <joint name="worm/j6_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                     <joint name="worm/j6_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -125,6 +131,7 @@
                     <site name="worm/seg6_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                     <site name="worm/seg6_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                     <body name="worm/seg7" pos="0 0 0.01">
+                      <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                       <joint name="worm/j7_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                       <joint name="worm/j7_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                       <joint name="worm/j7_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -139,6 +146,7 @@
                       <site name="worm/seg7_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                       <site name="worm/seg7_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                       <body name="worm/seg8" pos="0 0 0.01">
+                        <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                         <joint name="worm/j8_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                         <joint name="worm/j8_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                         <joint name="worm/j8_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -154,6 +162,7 @@
                         <site name="worm/seg8_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                         <site name="worm/seg8_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                         <body name="worm/seg9" pos="0 0 0.01">
+                          <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                           <joint name="worm/j9_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                           <joint name="worm/j9_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                           <joint name="worm/j9_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -168,6 +177,7 @@
                           <site name="worm/seg9_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                           <site name="worm/seg9_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                           <body name="worm/seg10" pos="0 0 0.01">
+                            <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                             <joint name="worm/j10_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                             <joint name="worm/j10_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                             <joint name="worm/j10_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -215,6 +225,7 @@
                                 <geom size="0.0025 0.00035 0.01185" pos="0 0 0.00685" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                                 <geom size="0.01 0.00475" pos="0 -0.0051 0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet0" pos="0 -0.00535 0.0137">
+                                  <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                   <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                   <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -227,6 +238,7 @@
                                 <geom size="0.0025 0.00035 0.01185" pos="0.00651474 0 0.00211677" quat="0.809017 0 0.587785 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                                 <geom size="0.01 0.00475" pos="0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet1" pos="0.0130295 -0.00535 0.00423353">
+                                  <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                   <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                   <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -239,6 +251,7 @@
                                 <geom size="0.0025 0.00035 0.01185" pos="0.00402633 0 -0.00554177" quat="0.309017 0 0.951057 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                                 <geom size="0.01 0.00475" pos="0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet2" pos="0.00805266 -0.00535 -0.0110835">
+                                  <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                   <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                   <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -251,6 +264,7 @@
                                 <geom size="0.0025 0.00035 0.01185" pos="-0.00402633 0 -0.00554177" quat="-0.309017 0 0.951057 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                                 <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet3" pos="-0.00805266 -0.00535 -0.0110835">
+                                  <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                   <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                   <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -263,6 +277,7 @@
                                 <geom size="0.0025 0.00035 0.01185" pos="-0.00651474 0 0.00211677" quat="-0.809017 0 0.587785 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                                 <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet4" pos="-0.0130295 -0.00535 0.00423353">
+                                  <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                   <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                   <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -286,6 +301,7 @@
           <geom size="0.0025 0.00035 0.01185" pos="0 0 -0.00685" quat="0 0 1 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
           <geom size="0.01 0.00475" pos="0 -0.0051 -0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet0" pos="0 -0.00535 -0.0137">
+            <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
             <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
             <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -298,6 +314,7 @@
           <geom size="0.0025 0.00035 0.01185" pos="0.00651474 0 -0.00211677" quat="0.587785 0 0.809017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
           <geom size="0.01 0.00475" pos="0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet1" pos="0.0130295 -0.00535 -0.00423353">
+            <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
             <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
             <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -310,6 +327,7 @@
           <geom size="0.0025 0.00035 0.01185" pos="0.00402633 0 0.00554177" quat="0.951057 0 0.309017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
           <geom size="0.01 0.00475" pos="0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet2" pos="0.00805266 -0.00535 0.0110835">
+            <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
             <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
             <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -322,6 +340,7 @@
           <geom size="0.0025 0.00035 0.01185" pos="-0.00402633 0 0.00554177" quat="0.951057 0 -0.309017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
           <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet3" pos="-0.00805266 -0.00535 0.0110835">
+            <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
             <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
             <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -334,6 +353,7 @@
           <geom size="0.0025 0.00035 0.01185" pos="-0.00651474 0 -0.00211677" quat="0.587785 0 -0.809017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
           <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet4" pos="-0.0130295 -0.00535 -0.00423353">
+            <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
             <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
             <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -404,10 +424,10 @@
   </tendon>
 
   <actuator>
-    <general name="worm/reel1" tendon="worm/cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000232575"/>
-    <general name="worm/reel2" tendon="worm/cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000291233"/>
-    <general name="worm/reel3" tendon="worm/cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000291233"/>
-    <general name="worm/reel4" tendon="worm/cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000232575"/>
+    <general name="worm/reel1" tendon="worm/cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219655"/>
+    <general name="worm/reel2" tendon="worm/cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000267367"/>
+    <general name="worm/reel3" tendon="worm/cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000267367"/>
+    <general name="worm/reel4" tendon="worm/cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219655"/>
     <general name="worm/head_magnet0" body="worm/head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
     <general name="worm/head_magnet1" body="worm/head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
     <general name="worm/head_magnet2" body="worm/head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>

@@ -19,6 +19,7 @@
       <site name="tail_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
       <site name="tail_origin" size="0.002" group="3"/>
       <body name="seg1" pos="0 0 0.01">
+        <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
         <joint name="j1_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
         <joint name="j1_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
         <joint name="j1_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -34,6 +35,7 @@
         <site name="seg1_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
         <site name="seg1_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
         <body name="seg2" pos="0 0 0.01">
+          <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
           <joint name="j2_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
           <joint name="j2_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
           <joint name="j2_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -48,6 +50,7 @@
           <site name="seg2_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
           <site name="seg2_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
           <body name="seg3" pos="0 0 0.01">
+            <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
             <joint name="j3_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
             <joint name="j3_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
             <joint name="j3_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -63,6 +66,7 @@
             <site name="seg3_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
             <site name="seg3_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
             <body name="seg4" pos="0 0 0.01">
+              <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
               <joint name="j4_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
               <joint name="j4_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
               <joint name="j4_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -77,6 +81,7 @@
               <site name="seg4_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
               <site name="seg4_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
               <body name="seg5" pos="0 0 0.01">
+                <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                 <joint name="j5_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                 <joint name="j5_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                 <joint name="j5_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -91,6 +96,7 @@
                 <site name="seg5_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                 <site name="seg5_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                 <body name="seg6" pos="0 0 0.01">
+                  <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                   <joint name="j6_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                   <joint name="j6_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                   <joint name="j6_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -105,6 +111,7 @@
                   <site name="seg6_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                   <site name="seg6_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                   <body name="seg7" pos="0 0 0.01">
+                    <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                     <joint name="j7_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                     <joint name="j7_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                     <joint name="j7_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -119,6 +126,7 @@
                     <site name="seg7_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                     <site name="seg7_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                     <body name="seg8" pos="0 0 0.01">
+                      <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                       <joint name="j8_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                       <joint name="j8_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                       <joint name="j8_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -134,6 +142,7 @@
                       <site name="seg8_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                       <site name="seg8_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                       <body name="seg9" pos="0 0 0.01">
+                        <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                         <joint name="j9_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                         <joint name="j9_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                         <joint name="j9_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -148,6 +157,7 @@
                         <site name="seg9_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                         <site name="seg9_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                         <body name="seg10" pos="0 0 0.01">
+                          <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
                           <joint name="j10_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
                           <joint name="j10_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
                           <joint name="j10_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
@@ -195,6 +205,7 @@
                               <geom size="0.0025 0.00035 0.01185" pos="0 0 0.00685" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                               <geom size="0.01 0.00475" pos="0 -0.0051 0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                               <body name="head_magnet0" pos="0 -0.00535 0.0137">
+                                <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                 <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                 <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -207,6 +218,7 @@
                               <geom size="0.0025 0.00035 0.01185" pos="0.00651474 0 0.00211677" quat="0.809017 0 0.587785 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                               <geom size="0.01 0.00475" pos="0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                               <body name="head_magnet1" pos="0.0130295 -0.00535 0.00423353">
+                                <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                 <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                 <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -219,6 +231,7 @@
                               <geom size="0.0025 0.00035 0.01185" pos="0.00402633 0 -0.00554177" quat="0.309017 0 0.951057 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                               <geom size="0.01 0.00475" pos="0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                               <body name="head_magnet2" pos="0.00805266 -0.00535 -0.0110835">
+                                <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                 <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                 <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -231,6 +244,7 @@
                               <geom size="0.0025 0.00035 0.01185" pos="-0.00402633 0 -0.00554177" quat="-0.309017 0 0.951057 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                               <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                               <body name="head_magnet3" pos="-0.00805266 -0.00535 -0.0110835">
+                                <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                 <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                 <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -243,6 +257,7 @@
                               <geom size="0.0025 0.00035 0.01185" pos="-0.00651474 0 0.00211677" quat="-0.809017 0 0.587785 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
                               <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                               <body name="head_magnet4" pos="-0.0130295 -0.00535 0.00423353">
+                                <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                 <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
                                 <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -266,6 +281,7 @@
         <geom size="0.0025 0.00035 0.01185" pos="0 0 -0.00685" quat="0 0 1 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
         <geom size="0.01 0.00475" pos="0 -0.0051 -0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
         <body name="tail_magnet0" pos="0 -0.00535 -0.0137">
+          <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
           <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
           <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
           <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -278,6 +294,7 @@
         <geom size="0.0025 0.00035 0.01185" pos="0.00651474 0 -0.00211677" quat="0.587785 0 0.809017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
         <geom size="0.01 0.00475" pos="0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
         <body name="tail_magnet1" pos="0.0130295 -0.00535 -0.00423353">
+          <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
           <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
           <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
           <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -290,6 +307,7 @@
         <geom size="0.0025 0.00035 0.01185" pos="0.00402633 0 0.00554177" quat="0.951057 0 0.309017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
         <geom size="0.01 0.00475" pos="0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
         <body name="tail_magnet2" pos="0.00805266 -0.00535 0.0110835">
+          <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
           <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
           <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
           <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -302,6 +320,7 @@
         <geom size="0.0025 0.00035 0.01185" pos="-0.00402633 0 0.00554177" quat="0.951057 0 -0.309017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
         <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
         <body name="tail_magnet3" pos="-0.00805266 -0.00535 0.0110835">
+          <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
           <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
           <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
           <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -314,6 +333,7 @@
         <geom size="0.0025 0.00035 0.01185" pos="-0.00651474 0 -0.00211677" quat="0.587785 0 -0.809017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
         <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
         <body name="tail_magnet4" pos="-0.0130295 -0.00535 -0.00423353">
+          <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
           <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
           <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
           <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.002" rgba="0.2 0.2 0.2 1" mass="0"/>
@@ -383,10 +403,10 @@
   </tendon>
 
   <actuator>
-    <general name="reel1" tendon="cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000232575"/>
-    <general name="reel2" tendon="cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000291233"/>
-    <general name="reel3" tendon="cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000291233"/>
-    <general name="reel4" tendon="cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000232575"/>
+    <general name="reel1" tendon="cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219655"/>
+    <general name="reel2" tendon="cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000267367"/>
+    <general name="reel3" tendon="cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000267367"/>
+    <general name="reel4" tendon="cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219655"/>
     <general name="head_magnet0" body="head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
     <general name="head_magnet1" body="head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
     <general name="head_magnet2" body="head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>

@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
 from springworm_sim import kinematics, names
-from springworm_sim.params import Backbone, Params
+from springworm_sim.params import Backbone, Cables, Params
 
 SPRING_RGBA = (0.62, 0.64, 0.68, 1.0)
 PLATE_RGBA = (0.78, 0.78, 0.80, 1.0)
@@ -55,9 +56,9 @@ def spring_stiffness(bb: Backbone) -> SpringStiffness:
     )
 
 
-def corner_offsets(bb: Backbone) -> np.ndarray:
+def corner_offsets(cables: Cables) -> np.ndarray:
     """Cable hole positions (x_i, y_i) in the section, cables 1..4, as in ``kinematics``."""
-    return kinematics.cable_offsets(bb.section_x / 2.0, bb.section_y / 2.0)
+    return kinematics.cable_offsets(cables.hole_x, cables.hole_y)
 
 
 def ring_inertia(mass: float, a: float, b: float, length: float) -> np.ndarray:
@@ -102,6 +103,17 @@ def helix_pieces(bb: Backbone, n_elements: int) -> list[tuple[int, np.ndarray, n
             shift = np.array([0.0, 0.0, node * h])
             pieces.append((node, q0 - shift, q1 - shift))
     return pieces
+
+
+def set_inertial(body: mujoco.MjsBody, mass: float, inertia: Sequence[float],
+                 com: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
+    """Give a body its own mass, principal inertia and centre of mass; its geoms add none.
+
+    The centre of mass is always set: ``MjSpec.to_xml`` (MuJoCo 4.0.1) drops the <inertial>
+    of a body whose ``ipos`` was never assigned, and the written file would lose its mass.
+    """
+    body.mass, body.inertia, body.ipos = mass, list(inertia), list(com)
+    body.explicitinertial = True
 
 
 def joint_damping(stiffness: float, inertia: float, ratio: float) -> float:
@@ -153,7 +165,7 @@ def build_backbone(tail: mujoco.MjsBody, params: Params, head_mass: float,
     joint_k = SpringStiffness(*(n_el * v for v in (whole.axial, whole.pitch, whole.yaw,
                                                    whole.twist)))
     m_node = bb.mass / n_el
-    offsets = corner_offsets(bb)
+    offsets = corner_offsets(params.cables)
     pieces = helix_pieces(bb, n_el)
 
     def dress(body: mujoco.MjsBody, node: int) -> None:
@@ -173,16 +185,15 @@ def build_backbone(tail: mujoco.MjsBody, params: Params, head_mass: float,
         name = names.HEAD if is_head else names.segment(k)
         body = parent.add_body(name=name, pos=[0, 0, h])
         if is_head:
-            body.mass, body.ipos, body.inertia = head_mass + m_node / 2, head_com, head_inertia
+            set_inertial(body, head_mass + m_node / 2, head_inertia, head_com)
         else:
-            body.mass, body.inertia = m_node, ring_inertia(m_node, a, b, h)
+            set_inertial(body, m_node, ring_inertia(m_node, a, b, h))
             # A thin box on the wire outline: the belly and flanks touch the terrain.
             body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX,
                           size=[a + bb.wire_diameter / 2, b + bb.wire_diameter / 2,
                                 bb.wire_diameter / 2],
                           contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_COLLISION,
                           rgba=[0.5, 0.5, 0.9, 0.3])
-        body.explicitinertial = True
         ring = ring_inertia(m_node, a, b, h)
         _add_element_joints(body, k, h, joint_k, ring, m_node, bb)
         _add_corner_sites(body, name, offsets)

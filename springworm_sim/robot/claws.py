@@ -16,7 +16,7 @@ import numpy as np
 
 from springworm_sim import names
 from springworm_sim.params import Params
-from springworm_sim.robot.backbone import joint_damping
+from springworm_sim.robot.backbone import joint_damping, set_inertial
 
 SHEET_RGBA = (0.70, 0.72, 0.76, 1.0)
 MAGNET_RGBA = (0.85, 0.45, 0.15, 1.0)
@@ -92,10 +92,8 @@ def build_claw(spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: f
         radial = np.array([math.sin(alpha), 0.0, outward * math.cos(alpha)])
         tangent = np.array([radial[2], 0.0, -radial[0]])
         tab = plate.add_body(name=names.claw_tab(claw, j), pos=centre + c.hub_radius * radial)
-        tab.mass = tab_mass(params)
-        tab.ipos = radial * arm / 2
-        tab.inertia = [tab.mass * arm**2 / 12 + 1e-9] * 3
-        tab.explicitinertial = True
+        m_tab = tab_mass(params)
+        set_inertial(tab, m_tab, [m_tab * arm**2 / 12 + 1e-9] * 3, radial * arm / 2)
         inertia_hinge = m_mag * arm**2 + m_mag * (3 * r_mag**2 + h_mag**2) / 12
         tab.add_joint(name=names.claw_tab_joint(claw, j), type=mujoco.mjtJoint.mjJNT_HINGE,
                       axis=tangent, stiffness=k_tab,
@@ -111,10 +109,8 @@ def build_claw(spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: f
                      size=[r_mag, (h_mag - HOUSING_LIFT) / 2, 0], contype=names.INERT_BIT,
                      conaffinity=0, group=names.GROUP_COLLISION, mass=0)
         mag = tab.add_body(name=names.magnet(claw, j), pos=magnet_pos)
-        mag.mass = m_mag
-        mag.inertia = [m_mag * (3 * r_mag**2 + h_mag**2) / 12, m_mag * r_mag**2 / 2,
-                       m_mag * (3 * r_mag**2 + h_mag**2) / 12]
-        mag.explicitinertial = True
+        i_mag = m_mag * (3 * r_mag**2 + h_mag**2) / 12
+        set_inertial(mag, m_mag, [i_mag, m_mag * r_mag**2 / 2, i_mag])
         mag.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, quat=_Y_AXIS_QUAT,
                      size=[r_mag, h_mag / 2, 0], rgba=MAGNET_RGBA, contype=0, conaffinity=0,
                      group=names.GROUP_BODY, mass=0)

@@ -80,16 +80,16 @@ def build_worm(params: Params, payload: float = 0.0, bench: bool = False,
         head_mass = params.masses.head if head_load else bb.plate_mass
         head_com = np.array([0.0, 0.0, t / 2])
         head_inertia = box_inertia(head_mass, (bb.plate_x, bb.plate_y, t))
-        tail.mass, tail.inertia = 0.01, box_inertia(0.01, (bb.plate_x, bb.plate_y, t))
+        backbone.set_inertial(tail, 0.01, box_inertia(0.01, (bb.plate_x, bb.plate_y, t)))
     else:
         tail.add_freejoint(name=names.ROOT_JOINT)
         head_mass = params.masses.head - claws.moving_mass(params)
         head_com = np.array([0.0, 0.0, t + 0.01])
         head_inertia = box_inertia(head_mass, (bb.plate_x, bb.plate_y, 0.03))
         tail_mass = params.tail_mass - claws.moving_mass(params) + spring_end
-        tail.mass, tail.ipos = tail_mass, [0.0, 0.0, -(t + 0.01)]
-        tail.inertia = box_inertia(tail_mass, (bb.plate_x, bb.plate_y, 0.03))
-    tail.explicitinertial = True
+        backbone.set_inertial(tail, tail_mass,
+                              box_inertia(tail_mass, (bb.plate_x, bb.plate_y, 0.03)),
+                              (0.0, 0.0, -(t + 0.01)))
     backbone.add_plate(tail, bb, -1.0)
     head = backbone.build_backbone(tail, params, head_mass, np.array(head_inertia), head_com)
     backbone.add_plate(head, bb, +1.0)
@@ -167,7 +167,6 @@ def _add_payload(tail: mujoco.MjsBody, params: Params, mass: float) -> None:
     side = (mass / 7850.0) ** (1 / 3)
     body = tail.add_body(name=names.PAYLOAD,
                          pos=[0.0, bb.plate_y / 2 + side / 2, -(bb.plate_thickness + side / 2)])
-    body.mass, body.inertia = mass, box_inertia(mass, (side, side, side))
-    body.explicitinertial = True
+    backbone.set_inertial(body, mass, box_inertia(mass, (side, side, side)))
     body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[side / 2] * 3, rgba=PAYLOAD_RGBA,
                   contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_BODY, mass=0)
