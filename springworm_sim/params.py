@@ -91,7 +91,7 @@ class Backbone:
     wire_diameter: float = _p(0.003, "m", "assumed",
                               "standard 3 mm spring wire: thick enough for the axial stiffness "
                               "that the 17.3 mm precompression implies", 0.0005, 0.008)
-    active_coils: float = _p(7.50, "1", "calibrated",
+    active_coils: float = _p(7.644, "1", "calibrated",
                              "effective active coils; fitted (scripts/calibrate.py) so that the "
                              "simulated precompression is the article's 17.3 mm", 1.0, 40.0)
     free_length: float = _p(0.1273, "m", "assumed",

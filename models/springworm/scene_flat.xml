@@ -25,11 +25,11 @@
     <light name="key" pos="0.4 -0.6 1.2" dir="-0.26388 0.39582 -0.879599" cutoff="35" diffuse="0.45 0.45 0.45"/>
     <frame pos="0 0 0.04035" quat="0.5 0.5 0.5 0.5">
       <body name="worm/tail">
-        <inertial pos="0 0 -0.013" mass="0.237466" diaginertia="7.13189e-05 7.98677e-05 0.000115567"/>
+        <inertial pos="0 0 -0.013" mass="0.236185" diaginertia="7.09341e-05 7.94368e-05 0.000114943"/>
         <joint name="worm/root" type="free"/>
         <geom size="0.028 0.026 0.0015" pos="0 0 -0.0015" type="box" conaffinity="0" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.78 0.78 0.8 1" mass="0"/>
-        <geom size="0.0015 0.0220476" pos="0 0.02 0.00144737" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-        <geom size="0.0015 0.0145835" pos="-0.022 0.00545455 0.00394737" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+        <geom size="0.0015 0.0220462" pos="0 0.02 0.00142576" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+        <geom size="0.0015 0.0151073" pos="-0.022 0.00493091 0.00392576" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
         <geom size="0.01 0.00035" pos="0 -0.03 -0.0153" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
         <geom size="0.003 0.00718401" pos="0 -0.028 -0.0084" quat="0.990067 -0.140595 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
         <geom size="0.0154 0.012 0.01" pos="0 0.004 -0.013" type="box" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
@@ -39,167 +39,169 @@
         <site name="worm/tail_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
         <site name="worm/tail_origin" size="0.002" group="3"/>
         <body name="worm/seg1" pos="0 0 0.01">
-          <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-          <joint name="worm/j1_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-          <joint name="worm/j1_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-          <joint name="worm/j1_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-          <joint name="worm/j1_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+          <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+          <joint name="worm/j1_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+          <joint name="worm/j1_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+          <joint name="worm/j1_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+          <joint name="worm/j1_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
           <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-          <geom size="0.0015 0.00546881" pos="-0.022 -0.0145455 -0.00460526" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-          <geom size="0.0015 0.0220476" pos="0 -0.02 -0.00276316" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-          <geom size="0.0015 0.0200523" pos="0.022 0 0.000131579" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-          <geom size="0.0015 0.0220476" pos="0 0.02 0.00302632" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-          <geom size="0.0015 0.00364587" pos="-0.022 0.0163636 0.00473684" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <geom size="0.0015 0.00494342" pos="-0.022 -0.0150691 -0.00464849" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <geom size="0.0015 0.0220462" pos="0 -0.02 -0.00287122" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <geom size="0.0015 0.0200508" pos="0.022 0 -1.97014e-05" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <geom size="0.0015 0.0220462" pos="0 0.02 0.00283181" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+          <geom size="0.0015 0.00522049" pos="-0.022 0.0147927 0.00462878" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
           <site name="worm/seg1_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
           <site name="worm/seg1_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
           <site name="worm/seg1_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
           <site name="worm/seg1_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
           <body name="worm/seg2" pos="0 0 0.01">
-            <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-            <joint name="worm/j2_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-            <joint name="worm/j2_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-            <joint name="worm/j2_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-            <joint name="worm/j2_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+            <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+            <joint name="worm/j2_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+            <joint name="worm/j2_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+            <joint name="worm/j2_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+            <joint name="worm/j2_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
             <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-            <geom size="0.0015 0.0164064" pos="-0.022 -0.00363636 -0.00381579" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-            <geom size="0.0015 0.0220476" pos="0 -0.02 -0.00118421" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-            <geom size="0.0015 0.0200523" pos="0.022 0 0.00171053" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-            <geom size="0.0015 0.0140303" pos="0.008 0.02 0.00407895" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <geom size="0.0015 0.0148303" pos="-0.022 -0.00520727 -0.00394546" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <geom size="0.0015 0.0220462" pos="0 -0.02 -0.00146516" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <geom size="0.0015 0.0200508" pos="0.022 0 0.00138635" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+            <geom size="0.0015 0.0169154" pos="0.00512 0.02 0.00390606" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
             <site name="worm/seg2_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
             <site name="worm/seg2_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
             <site name="worm/seg2_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
             <site name="worm/seg2_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
             <body name="worm/seg3" pos="0 0 0.01">
-              <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-              <joint name="worm/j3_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-              <joint name="worm/j3_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-              <joint name="worm/j3_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-              <joint name="worm/j3_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+              <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+              <joint name="worm/j3_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+              <joint name="worm/j3_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+              <joint name="worm/j3_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+              <joint name="worm/j3_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
               <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-              <geom size="0.0015 0.00801729" pos="-0.014 0.02 -0.00447368" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-              <geom size="0.0015 0.0200523" pos="-0.022 0 -0.0025" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-              <geom size="0.0015 0.0220476" pos="0 -0.02 0.000394737" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-              <geom size="0.0015 0.0200523" pos="0.022 0 0.00328947" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-              <geom size="0.0015 0.00200432" pos="0.02 0.02 0.00486842" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <geom size="0.0015 0.00513074" pos="-0.01688 0.02 -0.00466819" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <geom size="0.0015 0.0200508" pos="-0.022 0 -0.00291062" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <geom size="0.0015 0.0220462" pos="0 -0.02 -5.91041e-05" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <geom size="0.0015 0.0200508" pos="0.022 0 0.00279241" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+              <geom size="0.0015 0.00604465" pos="0.015968 0.02 0.00460908" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
               <site name="worm/seg3_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
               <site name="worm/seg3_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
               <site name="worm/seg3_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
               <site name="worm/seg3_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
               <body name="worm/seg4" pos="0 0 0.01">
-                <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-                <joint name="worm/j4_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-                <joint name="worm/j4_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-                <joint name="worm/j4_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-                <joint name="worm/j4_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+                <joint name="worm/j4_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+                <joint name="worm/j4_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+                <joint name="worm/j4_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+                <joint name="worm/j4_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
                 <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-                <geom size="0.0015 0.0200432" pos="-0.002 0.02 -0.00368421" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                <geom size="0.0015 0.0200523" pos="-0.022 0 -0.000921053" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                <geom size="0.0015 0.0220476" pos="0 -0.02 0.00197368" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                <geom size="0.0015 0.0109376" pos="0.022 -0.00909091 0.00421053" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                <geom size="0.0015 0.0160015" pos="-0.006032 0.02 -0.00396516" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                <geom size="0.0015 0.0200508" pos="-0.022 0 -0.00150456" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                <geom size="0.0015 0.0220462" pos="0 -0.02 0.00134695" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                <geom size="0.0015 0.0156615" pos="0.022 -0.00437818 0.00388635" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                 <site name="worm/seg4_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                 <site name="worm/seg4_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                 <site name="worm/seg4_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                 <site name="worm/seg4_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                 <body name="worm/seg5" pos="0 0 0.01">
-                  <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-                  <joint name="worm/j5_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-                  <joint name="worm/j5_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-                  <joint name="worm/j5_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-                  <joint name="worm/j5_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                  <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+                  <joint name="worm/j5_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+                  <joint name="worm/j5_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+                  <joint name="worm/j5_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+                  <joint name="worm/j5_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
                   <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-                  <geom size="0.0015 0.00911468" pos="0.022 0.0109091 -0.00434211" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                  <geom size="0.0015 0.0220476" pos="0 0.02 -0.00223684" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                  <geom size="0.0015 0.0200523" pos="-0.022 0 0.000657895" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                  <geom size="0.0015 0.0220476" pos="0 -0.02 0.00355263" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <geom size="0.0015 0.00438929" pos="0.022 0.0156218 -0.00468789" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <geom size="0.0015 0.0220462" pos="0 0.02 -0.00295002" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <geom size="0.0015 0.0200508" pos="-0.022 0 -9.85068e-05" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <geom size="0.0015 0.0220462" pos="0 -0.02 0.00275301" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                  <geom size="0.0015 0.00577462" pos="0.022 -0.01424 0.00458938" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                   <site name="worm/seg5_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                   <site name="worm/seg5_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                   <site name="worm/seg5_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                   <site name="worm/seg5_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                   <body name="worm/seg6" pos="0 0 0.01">
-                    <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-                    <joint name="worm/j6_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-                    <joint name="worm/j6_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-                    <joint name="worm/j6_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-                    <joint name="worm/j6_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                    <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+                    <joint name="worm/j6_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+                    <joint name="worm/j6_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+                    <joint name="worm/j6_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+                    <joint name="worm/j6_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
                     <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-                    <geom size="0.0015 0.0200523" pos="0.022 0 -0.00355263" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                    <geom size="0.0015 0.0220476" pos="0 0.02 -0.000657895" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                    <geom size="0.0015 0.0200523" pos="-0.022 0 0.00223684" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                    <geom size="0.0015 0.0100216" pos="-0.012 -0.02 0.00434211" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                    <geom size="0.0015 0.0142761" pos="0.022 0.00576 -0.00398486" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                    <geom size="0.0015 0.0220462" pos="0 0.02 -0.00154397" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                    <geom size="0.0015 0.0200508" pos="-0.022 0 0.00130755" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                    <geom size="0.0015 0.0175247" pos="-0.004512 -0.02 0.00386665" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                     <site name="worm/seg6_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                     <site name="worm/seg6_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                     <site name="worm/seg6_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                     <site name="worm/seg6_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                     <body name="worm/seg7" pos="0 0 0.01">
-                      <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-                      <joint name="worm/j7_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-                      <joint name="worm/j7_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-                      <joint name="worm/j7_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-                      <joint name="worm/j7_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                      <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+                      <joint name="worm/j7_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+                      <joint name="worm/j7_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+                      <joint name="worm/j7_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+                      <joint name="worm/j7_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
                       <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-                      <geom size="0.0015 0.0120259" pos="0.01 -0.02 -0.00421053" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                      <geom size="0.0015 0.0200523" pos="0.022 0 -0.00197368" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                      <geom size="0.0015 0.0220476" pos="0 0.02 0.000921053" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                      <geom size="0.0015 0.0182294" pos="-0.022 0.00181818 0.00368421" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.00452147" pos="0.017488 -0.02 -0.00470759" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.0200508" pos="0.022 0 -0.00298942" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.0220462" pos="0 0.02 -0.00013791" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.0200508" pos="-0.022 0 0.0027136" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                      <geom size="0.0015 0.00665393" pos="-0.01536 -0.02 0.00456968" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                       <site name="worm/seg7_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                       <site name="worm/seg7_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                       <site name="worm/seg7_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                       <site name="worm/seg7_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                       <body name="worm/seg8" pos="0 0 0.01">
-                        <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-                        <joint name="worm/j8_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-                        <joint name="worm/j8_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-                        <joint name="worm/j8_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-                        <joint name="worm/j8_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                        <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+                        <joint name="worm/j8_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+                        <joint name="worm/j8_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+                        <joint name="worm/j8_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+                        <joint name="worm/j8_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
                         <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-                        <geom size="0.0015 0.00182294" pos="-0.022 -0.0181818 -0.00486842" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                        <geom size="0.0015 0.0220476" pos="0 -0.02 -0.00328947" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                        <geom size="0.0015 0.0200523" pos="0.022 0 -0.000394737" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                        <geom size="0.0015 0.0220476" pos="0 0.02 0.0025" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                        <geom size="0.0015 0.00729175" pos="-0.022 0.0127273 0.00447368" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                        <geom size="0.0015 0.0153922" pos="0.00664 -0.02 -0.00400456" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                        <geom size="0.0015 0.0200508" pos="0.022 0 -0.00158337" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                        <geom size="0.0015 0.0220462" pos="0 0.02 0.00126815" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                        <geom size="0.0015 0.0162156" pos="-0.022 0.00382545 0.00384695" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                         <site name="worm/seg8_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                         <site name="worm/seg8_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                         <site name="worm/seg8_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                         <site name="worm/seg8_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                         <body name="worm/seg9" pos="0 0 0.01">
-                          <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-                          <joint name="worm/j9_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-                          <joint name="worm/j9_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-                          <joint name="worm/j9_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-                          <joint name="worm/j9_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                          <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+                          <joint name="worm/j9_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+                          <joint name="worm/j9_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+                          <joint name="worm/j9_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+                          <joint name="worm/j9_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
                           <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-                          <geom size="0.0015 0.0127606" pos="-0.022 -0.00727273 -0.00407895" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                          <geom size="0.0015 0.0220476" pos="0 -0.02 -0.00171053" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                          <geom size="0.0015 0.0200523" pos="0.022 0 0.00118421" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                          <geom size="0.0015 0.0180389" pos="0.004 0.02 0.00381579" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.00383516" pos="-0.022 -0.0161745 -0.00472729" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.0220462" pos="0 -0.02 -0.00302883" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.0200508" pos="0.022 0 -0.000177312" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.0220462" pos="0 0.02 0.0026742" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                          <geom size="0.0015 0.00632875" pos="-0.022 0.0136873 0.00454998" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                           <site name="worm/seg9_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                           <site name="worm/seg9_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                           <site name="worm/seg9_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                           <site name="worm/seg9_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                           <body name="worm/seg10" pos="0 0 0.01">
-                            <inertial pos="0 0 0" mass="0.00805086" diaginertia="2.2651e-06 2.60298e-06 4.73391e-06"/>
-                            <joint name="worm/j10_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-                            <joint name="worm/j10_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-                            <joint name="worm/j10_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-                            <joint name="worm/j10_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
+                            <inertial pos="0 0 0" mass="0.00817289" diaginertia="2.29944e-06 2.64244e-06 4.80566e-06"/>
+                            <joint name="worm/j10_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+                            <joint name="worm/j10_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+                            <joint name="worm/j10_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+                            <joint name="worm/j10_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
                             <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
-                            <geom size="0.0015 0.00400865" pos="-0.018 0.02 -0.00473684" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                            <geom size="0.0015 0.0200523" pos="-0.022 0 -0.00302632" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                            <geom size="0.0015 0.0220476" pos="0 -0.02 -0.000131579" quat="0.683503 0 -0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                            <geom size="0.0015 0.0200523" pos="0.022 0 0.00276316" quat="0.68111 0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                            <geom size="0.0015 0.00601297" pos="0.016 0.02 0.00460526" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                            <geom size="0.0015 0.013722" pos="-0.022 -0.00631273 -0.00402426" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                            <geom size="0.0015 0.0220462" pos="0 -0.02 -0.00162277" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                            <geom size="0.0015 0.0200508" pos="0.022 0 0.00122874" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                            <geom size="0.0015 0.018134" pos="0.003904 0.02 0.00382725" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                             <site name="worm/seg10_c1" size="0.0015" pos="-0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                             <site name="worm/seg10_c2" size="0.0015" pos="-0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                             <site name="worm/seg10_c3" size="0.0015" pos="0.022 -0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                             <site name="worm/seg10_c4" size="0.0015" pos="0.022 0.02 0" group="3" rgba="0.9 0.3 0.2 1"/>
                             <body name="worm/head" pos="0 0 0.01">
-                              <inertial pos="0 0 0.013" mass="0.222025" diaginertia="6.54727e-05 7.33207e-05 0.000106093"/>
-                              <joint name="worm/j11_pitch" stiffness="6.18273" damping="0.00523917" pos="0 0 -0.005" axis="1 0 0"/>
-                              <joint name="worm/j11_yaw" stiffness="6.25976" damping="0.00565123" pos="0 0 -0.005" axis="0 1 0"/>
-                              <joint name="worm/j11_twist" stiffness="7.15063" damping="0.00814535" pos="0 0 -0.005"/>
-                              <joint name="worm/j11_axial" type="slide" stiffness="9938.32" springref="0.00157273" damping="12.5229"/>
-                              <geom size="0.0015 0.0160346" pos="-0.006 0.02 -0.00394737" quat="0.683503 0 0.729948 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                              <geom size="0.0015 0.0200523" pos="-0.022 0 -0.00144737" quat="0.68111 -0.732182 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                              <inertial pos="0 0 0.013" mass="0.222086" diaginertia="6.54727e-05 7.33207e-05 0.000106093"/>
+                              <joint name="worm/j11_pitch" stiffness="6.06626" damping="0.00522877" pos="0 0 -0.005" axis="1 0 0"/>
+                              <joint name="worm/j11_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
+                              <joint name="worm/j11_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
+                              <joint name="worm/j11_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
+                              <geom size="0.0015 0.00391219" pos="-0.018096 0.02 -0.00474699" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                              <geom size="0.0015 0.0200508" pos="-0.022 0 -0.00306823" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
+                              <geom size="0.0015 0.0126986" pos="-0.009328 -0.02 -0.000821236" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                               <geom size="0.028 0.026 0.0015" pos="0 0 0.0015" type="box" conaffinity="0" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.78 0.78 0.8 1" mass="0"/>
                               <geom size="0.0055 0.0125" pos="-0.0132 0.012 0.0155" type="cylinder" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
                               <geom size="0.004 0.003" pos="-0.0132 0.012 0.031" type="cylinder" contype="0" conaffinity="0" rgba="0.78 0.78 0.8 1" mass="0"/>
@@ -424,10 +426,10 @@
   </tendon>
 
   <actuator>
-    <general name="worm/reel1" tendon="worm/cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219655"/>
-    <general name="worm/reel2" tendon="worm/cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000267367"/>
-    <general name="worm/reel3" tendon="worm/cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000267367"/>
-    <general name="worm/reel4" tendon="worm/cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219655"/>
+    <general name="worm/reel1" tendon="worm/cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219458"/>
+    <general name="worm/reel2" tendon="worm/cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
+    <general name="worm/reel3" tendon="worm/cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
+    <general name="worm/reel4" tendon="worm/cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219458"/>
     <general name="worm/head_magnet0" body="worm/head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
     <general name="worm/head_magnet1" body="worm/head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
     <general name="worm/head_magnet2" body="worm/head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
