@@ -80,6 +80,45 @@ def cmd_validate(args: argparse.Namespace) -> None:
           f"({time.perf_counter() - start:.0f} s); report: {out / 'validation_report.md'}")
 
 
+def cmd_rollout(args: argparse.Namespace) -> None:
+    import mujoco
+
+    from springworm_sim.control.gaits import build_gait
+    from springworm_sim.outputs import write_json
+    from springworm_sim.params import to_dict
+    from springworm_sim.scenes import build_scene
+    from springworm_sim.sim import metrics
+    from springworm_sim.sim.render import render_video
+    from springworm_sim.sim.rollout import rollout
+
+    params = _params(args)
+    if not args.duration > 0:
+        raise ParamError(f"--duration {args.duration:g}: must be > 0 s")
+    if args.video and Path(args.video).suffix.lower() not in (".mp4", ".gif"):
+        raise ParamError(f"--video {args.video}: expected an .mp4 or .gif file")
+    scene = build_scene(args.scene, params, args.payload)
+    controller = build_gait(args.gait, params)
+    if args.camera not in ("track", "head"):
+        raise ParamError(f"--camera {args.camera}: expected track or head")
+    traj = rollout(scene, controller, args.duration, progress=not args.quiet, seed=args.seed)
+    result = {"scene": args.scene, "gait": args.gait, "seed": args.seed,
+              **metrics.summarise(traj, scene.surface, controller.direction),
+              "payload_kg": args.payload, "mujoco_version": mujoco.__version__,
+              "params": to_dict(params)}
+    metrics_path = Path(args.metrics)
+    metrics_path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = metrics_path.with_name(f".{metrics_path.name}.tmp")
+    write_json(tmp, result)
+    if args.video:
+        camera = "track" if args.camera == "track" else "worm/head_camera"
+        render_video(scene.spec.compile(), traj.time, traj.qpos, args.video, camera,
+                     progress=not args.quiet)
+    tmp.replace(metrics_path)
+    print(f"{args.scene} {args.gait}: {result['distance_mm']:.1f} mm, "
+          f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
+          f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}")
+
+
 def cmd_render(args: argparse.Namespace) -> None:
     import mujoco
 
@@ -143,6 +182,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_param_options(p)
     p.set_defaults(func=cmd_validate)
+
+    p = sub.add_parser("rollout", help="run a gait headless, write metrics (and a video)")
+    p.add_argument("--scene", default="flat", help="NAME[:key=value,...], e.g. wall")
+    p.add_argument("--gait", default="forward", help="NAME[:key=value,...], e.g. turn:angle_deg=90")
+    p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--metrics", required=True, metavar="FILE.json")
+    p.add_argument("--video", metavar="FILE.mp4")
+    p.add_argument("--camera", default="track", help="track (follows the worm) or head")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_payload_option(p)
+    _add_param_options(p)
+    p.set_defaults(func=cmd_rollout)
 
     p = sub.add_parser("render", help="a picture of the worm in a scene (PNG)")
     p.add_argument("--out", required=True, metavar="FILE.png")

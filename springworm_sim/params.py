@@ -401,3 +401,15 @@ def describe() -> Iterator[tuple[str, Any, str, str, str]]:
         for f in dataclasses.fields(obj):
             m = f.metadata
             yield f"{group}.{f.name}", getattr(obj, f.name), m["unit"], m["source"], m["why"]
+
+
+def parse_spec(spec: str, what: str) -> tuple[str, dict[str, str]]:
+    """``NAME[:key=value,...]`` as (name, options)."""
+    name, _, rest = spec.partition(":")
+    options: dict[str, str] = {}
+    for item in filter(None, rest.split(",")):
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ParamError(f"--{what} {spec}: expected key=value, got {item!r}")
+        options[key.strip()] = value.strip()
+    return name.strip(), options

@@ -1,5 +1,41 @@
-"""MjSpec builders for each world; each attaches the worm."""
+"""MjSpec builders for each world; each attaches the worm. ``SCENES`` is the registry."""
 
-from springworm_sim.scenes.base import SCENES, Scene, build_scene
+from __future__ import annotations
 
-__all__ = ["SCENES", "Scene", "build_scene"]
+import inspect
+
+from springworm_sim.params import ParamError, Params, parse_spec
+from springworm_sim.scenes.base import Scene, SceneBuilder, Surface, flat
+from springworm_sim.scenes.terrains import wall
+
+SCENES: dict[str, SceneBuilder] = {"flat": flat, "wall": wall}
+"""Every scene by name; its keyword arguments (in metres) are its parameters."""
+
+
+def scene_options(name: str) -> dict[str, float]:
+    """A scene's parameters and their defaults."""
+    sig = inspect.signature(SCENES[name])
+    return {k: v.default for k, v in sig.parameters.items() if k not in ("params", "payload")}
+
+
+def build_scene(spec: str, params: Params, payload: float = 0.0) -> Scene:
+    """Build a scene from ``NAME[:key=value,...]``, e.g. ``wall:start_height=0.3``."""
+    name, options = parse_spec(spec, "scene")
+    if name not in SCENES:
+        raise ParamError(f"--scene {spec}: unknown scene {name!r}; allowed: {', '.join(SCENES)}")
+    allowed = scene_options(name)
+    values = {}
+    for key, text in options.items():
+        if key not in allowed:
+            names = ", ".join(allowed) or "none"
+            raise ParamError(f"--scene {spec}: unknown option {key!r}; allowed: {names}")
+        try:
+            values[key] = float(text)
+        except ValueError:
+            raise ParamError(f"--scene {spec}: {key} must be a number, got {text!r}") from None
+        if not values[key] > 0:
+            raise ParamError(f"--scene {spec}: {key} must be > 0 m, got {text}")
+    return SCENES[name](params, payload=payload, **values)
+
+
+__all__ = ["SCENES", "Scene", "Surface", "build_scene", "scene_options"]

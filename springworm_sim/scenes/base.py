@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
-from springworm_sim.params import ParamError, Params
+from springworm_sim.params import Params
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.robot.worm import LYING_QUAT, apply_options, set_contact
@@ -23,11 +23,34 @@ STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
 
 
 @dataclass(frozen=True)
+class Surface:
+    """The surface the worm moves on, for metrics: a plane through ``origin``.
+
+    ``forward`` is the gait's forward direction at the start (unit, in the plane) and
+    ``normal`` points away from the surface, towards the worm.
+    """
+
+    origin: np.ndarray
+    normal: np.ndarray
+    forward: np.ndarray
+
+    @property
+    def left(self) -> np.ndarray:
+        """Unit vector in the plane, to the worm's left when it faces ``forward``."""
+        return np.cross(self.normal, self.forward)
+
+    def height(self, points: np.ndarray) -> np.ndarray:
+        """Distance (m) of points (..., 3) above the surface."""
+        return (np.asarray(points) - self.origin) @ self.normal
+
+
+@dataclass(frozen=True)
 class Scene:
-    """A world with the worm in it, ready to compile."""
+    """A world with the worm in it, ready to compile, and the surface it starts on."""
 
     name: str
     spec: mujoco.MjSpec
+    surface: Surface
 
 
 def new_world(name: str, params: Params) -> mujoco.MjSpec:
@@ -82,16 +105,7 @@ def flat(params: Params, payload: float = 0.0) -> Scene:
     add_surface(spec.worldbody, params, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
                 size=[2.0, 2.0, 0.05], material="steel")
     attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
-    return Scene("flat", spec)
+    return Scene("flat", spec, Surface(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0])))
 
 
 SceneBuilder = Callable[..., Scene]
-SCENES: dict[str, SceneBuilder] = {"flat": flat}
-"""Every scene by name; later scenes register here."""
-
-
-def build_scene(name: str, params: Params, payload: float = 0.0) -> Scene:
-    """Build a registered scene by name."""
-    if name not in SCENES:
-        raise ParamError(f"--scene {name!r}: unknown scene; allowed: {', '.join(SCENES)}")
-    return SCENES[name](params, payload=payload)

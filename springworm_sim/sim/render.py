@@ -64,3 +64,36 @@ def render_frame(model: mujoco.MjModel, data: mujoco.MjData, width: int = 960,
 def save_png(image: np.ndarray, path: str | Path) -> None:
     """Write an RGB image as PNG."""
     iio.imwrite(path, image)
+
+
+def render_video(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
+                 path: str | Path, camera: str = "track", width: int = 640, height: int = 480,
+                 fps: int = 25, progress: bool = True) -> int:
+    """Replay recorded states to mp4 (or gif, by the extension) at the rollout's real pace.
+
+    ``camera`` is ``track`` (a free camera that follows the worm) or a model camera's name,
+    e.g. the inspection camera ``worm/head_camera``. Returns the number of frames.
+    """
+    from tqdm import tqdm
+
+    use_offscreen_gl()
+    data = mujoco.MjData(model)
+    frame_times = np.arange(times[0], times[-1] + 1e-9, 1.0 / fps)
+    index = np.clip(np.searchsorted(times, frame_times), 0, len(times) - 1)
+    frames = []
+    with mujoco.Renderer(model, height=height, width=width) as renderer:
+        for k in tqdm(index, desc="video", unit="frame", disable=not progress, leave=False):
+            data.qpos[:] = qpos[k]
+            mujoco.mj_forward(model, data)
+            cam = tracking_camera(model, data) if camera == "track" else camera
+            renderer.update_scene(data, camera=cam)
+            # Software GL: shadows and reflections cost ~4x the frame time, so videos skip them.
+            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
+            frames.append(renderer.render().copy())
+    path = Path(path)
+    if path.suffix.lower() == ".gif":
+        iio.imwrite(path, np.stack(frames), duration=1000 / fps, loop=0)
+    else:
+        iio.imwrite(path, np.stack(frames), fps=fps, codec="libx264", macro_block_size=8)
+    return len(frames)

@@ -1,0 +1,1 @@
+"""Controllers: gait phase machines and the remote-control command stream."""

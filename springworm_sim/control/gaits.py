@@ -1,0 +1,249 @@
+"""Gait controllers: phase machines in arc space (l, theta, phi) turned into reel angles.
+
+A gait is a list of phases. Each phase names the claw that holds (its magnets switch on first,
+then the other claw's switch off, each after the relay delay) and the backbone arc to reach.
+The inverse kinematics turns the arc into the four cable length changes and the reel angles;
+the reels move together, the fastest at the motor's 85 rpm limit; the bending angle is
+quantised at the article's 2 degree resolution. The controller uses only what the robot
+knows: its own reel commands (motor encoders) and time.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from springworm_sim import kinematics
+from springworm_sim.params import ParamError, Params, parse_spec
+
+ANGLE_RESOLUTION = math.radians(2.0)  # article: angle control with a resolution of 2 degrees
+SETTLE_S = 0.05  # s of dwell after the reels arrive, before the next phase switches magnets
+YAW_LEFT = 0.0  # phi that bends the spring towards +x0, the robot's left: a left turn
+YAW_RIGHT = math.pi  # towards -x0 (cables 1 and 2 pulled): a right turn
+PITCH_UP = math.pi / 2
+
+
+@dataclass(frozen=True)
+class Phase:
+    """Hold with ``anchor`` ('head', 'tail' or 'both') and move the backbone to an arc."""
+
+    anchor: str
+    contraction: float  # m the centreline is shorter than at rest
+    theta: float = 0.0  # rad
+    phi: float = 0.0  # rad
+    cycle_end: bool = False  # the gait's cycle is complete when this phase is
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What the robot senses: its tail IMU's orientation (the tail plate's axes in the world)."""
+
+    tail_axes: np.ndarray  # (3, 3) columns x0, y0, z0 of the tail plate
+
+
+def yaw_about(axes: np.ndarray, start_axes: np.ndarray) -> float:
+    """Heading change (rad, + to the left) of the tail's z0 about the start's y0 (surface up)."""
+    up, fwd, left = start_axes[:, 1], start_axes[:, 2], start_axes[:, 0]
+    z = axes[:, 2] - (axes[:, 2] @ up) * up
+    return math.atan2(z @ left, z @ fwd)
+
+
+@dataclass
+class Command:
+    """What the controller asks of the hardware this step."""
+
+    reel_angles: np.ndarray  # rad paid out from rest, cables 1..4
+    head_on: bool
+    tail_on: bool
+
+
+@dataclass
+class GaitController:
+    """Runs a cyclic list of phases (or a finite one, then holds with both claws)."""
+
+    params: Params
+    phases: list[Phase]
+    repeat: bool = True
+    name: str = ""
+    turn_to: float | None = None  # rad of heading change to reach, closing the loop on the IMU
+    direction: str = "forward"  # the direction of travel the metrics measure
+    cycles: int = 0
+    phase_log: list[tuple[float, int, str]] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self._index = -1
+        self._reels = np.zeros(4)
+        self._target = np.zeros(4)
+        self._head_on = self._tail_on = True
+        self._timer = 0.0
+        self._stage = "done"
+        self._rate = self.params.cables.max_cable_speed / self.params.cables.reel_radius
+        self._start_axes: np.ndarray | None = None
+        self._heading = 0.0
+        self._done_turning = False
+
+    @property
+    def finished(self) -> bool:
+        if self.turn_to is not None:
+            return self._done_turning and self._stage == "done"
+        return not self.repeat and self._index >= len(self.phases) - 1 and self._stage == "done"
+
+    def _plan_turn(self) -> None:
+        """Closed loop on heading: another turning cycle for what is left, until within 2 deg."""
+        left = self.turn_to - self._heading
+        if abs(left) < ANGLE_RESOLUTION:
+            self._done_turning = True
+            return
+        self.phases = turn_phases(left, TURN_STEP, TURN_CONTRACTION)[:2]
+        self._index = -1
+
+    def reel_targets(self, phase: Phase) -> np.ndarray:
+        """Reel angles (rad) for a phase's arc: inverse kinematics from arc to cables to reels."""
+        bb, cb = self.params.backbone, self.params.cables
+        theta = round(phase.theta / ANGLE_RESOLUTION) * ANGLE_RESOLUTION
+        dl = kinematics.arc_to_cable_deltas(bb.rest_length - phase.contraction, theta,
+                                            phase.phi, a=cb.hole_x, b=cb.hole_y,
+                                            l0=bb.rest_length)
+        return kinematics.cable_deltas_to_reel_angles(dl, reel_radius=cb.reel_radius)
+
+    def _start(self, t: float) -> None:
+        self._index += 1
+        if self._index >= len(self.phases):
+            self._index = 0
+        phase = self.phases[self._index]
+        self._target = self.reel_targets(phase)
+        self._stage = "grip"
+        self._timer = t
+        self.phase_log.append((t, self._index, phase.anchor))
+
+    def __call__(self, t: float, dt: float, obs: Observation) -> Command:
+        """The command for time ``t``; ``dt`` is the control period."""
+        relay = self.params.claws.relay_delay + 0.01
+        if self._start_axes is None:
+            self._start_axes = obs.tail_axes.copy()
+        self._heading = _unwrap(self._heading, yaw_about(obs.tail_axes, self._start_axes))
+        if self.turn_to is not None and self._stage == "done" and (
+                self._index < 0 or self._index >= len(self.phases) - 1):
+            self._plan_turn()
+        if self._stage == "done" and not self.finished:
+            self._start(t)
+        phase = self.phases[self._index] if self._index >= 0 else None
+        if phase is not None and self._stage == "grip":
+            # The holding claw grips first, so the worm is never loose.
+            self._head_on |= phase.anchor in ("head", "both")
+            self._tail_on |= phase.anchor in ("tail", "both")
+            if t - self._timer >= relay:
+                self._head_on = phase.anchor in ("head", "both")
+                self._tail_on = phase.anchor in ("tail", "both")
+                self._stage, self._timer = "release", t
+        elif phase is not None and self._stage == "release":
+            if t - self._timer >= relay:
+                self._stage = "move"
+        elif phase is not None and self._stage == "move":
+            step = self._target - self._reels
+            biggest = np.max(np.abs(step))
+            limit = self._rate * dt
+            self._reels = self._target.copy() if biggest <= limit else (
+                self._reels + step * (limit / biggest))
+            if biggest <= limit:
+                self._stage, self._timer = "settle", t
+        elif phase is not None and self._stage == "settle" and t - self._timer >= SETTLE_S:
+            self._stage = "done"
+            self.cycles += int(phase.cycle_end)
+        if self.finished:
+            self._head_on = self._tail_on = True
+        return Command(self._reels.copy(), self._head_on, self._tail_on)
+
+
+def _unwrap(previous: float, angle: float) -> float:
+    """``angle`` shifted by whole turns to lie within pi of ``previous``."""
+    return angle + 2 * math.pi * round((previous - angle) / (2 * math.pi))
+
+
+def _number(spec: str, options: dict[str, str], key: str, default: float, lo: float,
+            hi: float) -> float:
+    if key not in options:
+        return default
+    try:
+        value = float(options[key])
+    except ValueError:
+        raise ParamError(f"--gait {spec}: {key} must be a number, got {options[key]!r}") from None
+    if not (lo <= value <= hi):
+        raise ParamError(f"--gait {spec}: {key} must be in [{lo:g}, {hi:g}], got {value:g}")
+    return value
+
+
+def crawl(params: Params, stride: float, backward: bool = False) -> list[Phase]:
+    """Inchworm: one claw holds while the spring contracts, the other while it extends."""
+    first, second = ("tail", "head") if backward else ("head", "tail")
+    return [Phase(first, stride), Phase(second, 0.0, cycle_end=True)]
+
+
+def turn_phases(angle: float, step: float, contraction: float) -> list[Phase]:
+    """Turn by ``angle`` (rad, + left) in steps: the head swings with the tail holding, then the
+    tail follows with the head holding."""
+    n = max(1, math.ceil(abs(angle) / step - 1e-9))
+    theta = abs(angle) / n
+    phi = YAW_LEFT if angle > 0 else YAW_RIGHT
+    phases = []
+    for _ in range(n):
+        phases += [Phase("tail", contraction, theta, phi),
+                   Phase("head", contraction, 0.0, 0.0, cycle_end=True)]
+    return phases
+
+
+GaitFactory = Callable[[Params, str, dict[str, str]], GaitController]
+TURN_STEP = math.radians(20.0)  # at most this much heading per turning cycle
+TURN_CONTRACTION = 0.017  # m: turn with the spring half-contracted, so all cables stay taut
+
+
+def _forward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
+    stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
+    return GaitController(params, crawl(params, stride), name="forward")
+
+
+def _backward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
+    stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
+    return GaitController(params, crawl(params, stride, backward=True), name="backward",
+                          direction="backward")
+
+
+def _turn(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
+    angle = math.radians(_number(spec, opts, "angle_deg", 90.0, -720.0, 720.0))
+    return GaitController(params, [], repeat=False, name="turn", turn_to=angle)
+
+
+def _spin(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
+    del opts
+    return GaitController(params, [], repeat=False, name="spin", turn_to=2 * math.pi)
+
+
+def _hold(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
+    del opts
+    return GaitController(params, [Phase("both", 0.0)], repeat=False, name="hold")
+
+
+GAITS: dict[str, tuple[GaitFactory, tuple[str, ...]]] = {
+    "forward": (_forward, ("stride",)),
+    "backward": (_backward, ("stride",)),
+    "turn": (_turn, ("angle_deg",)),
+    "spin": (_spin, ()),
+    "hold": (_hold, ()),
+}
+"""Every gait by name, with the options it takes."""
+
+
+def build_gait(spec: str, params: Params) -> GaitController:
+    """A gait controller from ``NAME[:key=value,...]``."""
+    name, options = parse_spec(spec, "gait")
+    if name not in GAITS:
+        raise ParamError(f"--gait {spec}: unknown gait {name!r}; allowed: {', '.join(GAITS)}")
+    factory, keys = GAITS[name]
+    unknown = sorted(set(options) - set(keys))
+    if unknown:
+        allowed = ", ".join(keys) or "none"
+        raise ParamError(f"--gait {spec}: unknown option {unknown[0]!r}; allowed: {allowed}")
+    return factory(params, spec, options)

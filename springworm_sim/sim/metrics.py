@@ -1,0 +1,98 @@
+"""Metrics: pure functions of a recorded trajectory and the surface it was recorded on."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from springworm_sim.scenes import Surface
+from springworm_sim.sim.rollout import Trajectory
+
+FALL_HEIGHT = 0.03  # m: both claws this far off the surface means the worm lost its hold
+FALL_SLIP = 0.03  # m: a holding claw that slides this far has lost its hold
+
+
+def body_centre(traj: Trajectory) -> np.ndarray:
+    """Midpoint of the tail and head plates (n, 3)."""
+    return (traj.tail + traj.head) / 2.0
+
+
+def heading(traj: Trajectory, surface: Surface) -> np.ndarray:
+    """Unwrapped heading (rad) of the tail-to-head axis in the surface's tangent plane,
+    measured from ``surface.forward`` about its normal (+ = to the left)."""
+    axis = traj.head - traj.tail
+    angle = np.arctan2(axis @ surface.left, axis @ surface.forward)
+    return np.unwrap(angle)
+
+
+def advance(traj: Trajectory, surface: Surface, direction: str = "forward") -> float:
+    """Net advance (m) of the body centre along the intended direction on the surface."""
+    vectors = {"forward": surface.forward, "backward": -surface.forward,
+               "left": surface.left, "right": -surface.left}
+    moved = body_centre(traj)[-1] - body_centre(traj)[_gait_start(traj)]
+    return float(moved @ vectors[direction])
+
+
+def _gait_start(traj: Trajectory) -> int:
+    return int(np.searchsorted(traj.time, traj.start_time))
+
+
+def fell(traj: Trajectory, surface: Surface) -> bool:
+    """True when the worm lost its hold: both claws off the surface at once, or a holding claw
+    sliding away (``FALL_SLIP``), as a worm with its magnets off does down a wall."""
+    heights = np.stack([surface.height(traj.claws[c]) for c in traj.claws])
+    off = bool(np.any(np.all(heights > FALL_HEIGHT, axis=0)))
+    return off or max_slip(traj, surface) > FALL_SLIP
+
+
+def max_slip(traj: Trajectory, surface: Surface) -> float:
+    """Largest drift (m) of a holding claw, along the surface, over one phase it held alone."""
+    worst = 0.0
+    log = [*traj.phase_log, (traj.time[-1] + 1.0, -1, "")]
+    for (t0, _, anchor), (t1, _, _) in itertools.pairwise(log):
+        mask = (traj.time >= t0) & (traj.time < t1)
+        if mask.sum() < 2:
+            continue
+        for claw in (traj.claws if anchor == "both" else [anchor]):
+            pos = traj.claws[claw][mask]
+            drift = pos - pos[0]
+            drift -= np.outer(drift @ surface.normal, surface.normal)
+            worst = max(worst, float(np.max(np.linalg.norm(drift, axis=1))))
+    return worst
+
+
+def stride(traj: Trajectory, surface: Surface, direction: str = "forward") -> float | None:
+    """Mean advance (m) per complete gait cycle (between starts of the first phase)."""
+    starts = [t for t, index, _ in traj.phase_log if index == 0]
+    if len(starts) < 2:
+        return None
+    vector = {"forward": surface.forward, "backward": -surface.forward,
+              "left": surface.left, "right": -surface.left}[direction]
+    centre = body_centre(traj)
+    idx = np.searchsorted(traj.time, starts)
+    idx = idx[idx < len(traj.time)]
+    steps = np.diff(centre[idx], axis=0) @ vector
+    return float(np.mean(steps))
+
+
+def summarise(traj: Trajectory, surface: Surface, direction: str = "forward") -> dict:
+    """The rollout metrics (lengths in mm, angles in degrees)."""
+    start = _gait_start(traj)
+    moving = traj.time[-1] - traj.time[start]
+    dist = advance(traj, surface, direction)
+    head = heading(traj, surface)
+    sim_time = float(traj.time[-1])
+    return {
+        "sim_time_s": sim_time,
+        "wall_time_s": traj.wall_time_s,
+        "real_time_factor": sim_time / traj.wall_time_s if traj.wall_time_s > 0 else None,
+        "distance_mm": dist * 1e3,
+        "mean_speed_mm_s": dist / moving * 1e3 if moving > 0 else 0.0,
+        "stride_mm": None if (s := stride(traj, surface, direction)) is None else s * 1e3,
+        "cycles": traj.cycles,
+        "heading_change_deg": float(np.degrees(head[-1] - head[start])),
+        "fell": fell(traj, surface),
+        "crossed": None,
+        "max_slip_mm": max_slip(traj, surface) * 1e3,
+    }

@@ -1,0 +1,115 @@
+"""Headless rollouts: step the physics under a controller and record a trajectory.
+
+Rendering never happens here: ``render.render_video`` replays a recorded trajectory afterwards.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+from tqdm import tqdm
+
+from springworm_sim import names
+from springworm_sim.control.gaits import GaitController, Observation
+from springworm_sim.scenes import Scene
+
+RECORD_S = 0.01  # s between recorded samples (100 Hz)
+SETTLE_S = 0.5  # s with both claws on before the gait starts
+
+
+@dataclass
+class Trajectory:
+    """What a rollout recorded, in world coordinates (m, s)."""
+
+    time: np.ndarray  # (n,)
+    qpos: np.ndarray  # (n, nq), for replay
+    tail: np.ndarray  # (n, 3) O0, centre of the tail plate's inner face
+    head: np.ndarray  # (n, 3) O1
+    claws: dict[str, np.ndarray]  # claw -> (n, 3) mean position of its magnets
+    magnets_on: dict[str, np.ndarray]  # claw -> (n,) bool command
+    phase_log: list[tuple[float, int, str]]  # (time, phase index, anchoring claw)
+    cycles: int
+    start_time: float  # when the gait started (after the settle)
+    wall_time_s: float
+    info: dict = field(default_factory=dict)
+
+
+class Plant:
+    """The robot's hardware interface in a compiled scene: reels, magnets and what to record."""
+
+    def __init__(self, model: mujoco.MjModel) -> None:
+        self.reels = np.array([model.actuator(names.scoped(names.reel(i))).id
+                               for i in range(1, names.N_CABLES + 1)])
+        self.magnets = {c: np.array([model.actuator(names.scoped(names.magnet_actuator(c, j))).id
+                                     for j in range(names.MAGNETS_PER_CLAW)])
+                        for c in names.CLAWS}
+        self.magnet_bodies = {c: np.array([model.body(names.scoped(names.magnet(c, j))).id
+                                           for j in range(names.MAGNETS_PER_CLAW)])
+                              for c in names.CLAWS}
+        self.tail = model.body(names.scoped(names.TAIL)).id
+        self.sites = [model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN,
+                                                               names.HEAD_ORIGIN)]
+
+    def observe(self, data: mujoco.MjData) -> Observation:
+        """The tail IMU's orientation."""
+        return Observation(data.xmat[self.tail].reshape(3, 3).copy())
+
+    def apply(self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool,
+              tail_on: bool) -> None:
+        data.ctrl[self.reels] = reel_angles
+        data.ctrl[self.magnets["head"]] = float(head_on)
+        data.ctrl[self.magnets["tail"]] = float(tail_on)
+
+
+def rollout(scene: Scene, controller: GaitController, duration: float,
+            progress: bool = True, seed: int = 0) -> Trajectory:
+    """Simulate ``duration`` seconds of gait (after a settle with both claws on)."""
+    model = scene.spec.compile()
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(seed)
+    # The seed perturbs the start by what a person placing the robot would: +-0.5 mm, +-0.5 deg.
+    root = model.joint(names.scoped(names.ROOT_JOINT))
+    adr = root.qposadr[0]
+    data.qpos[adr:adr + 2] += rng.uniform(-5e-4, 5e-4, 2) * (seed != 0)
+    yaw = rng.uniform(-1, 1) * np.radians(0.5) * (seed != 0)
+    turn = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
+    quat = data.qpos[adr + 3:adr + 7].copy()
+    mujoco.mju_mulQuat(data.qpos[adr + 3:adr + 7], turn, quat)
+    mujoco.mj_forward(model, data)
+    plant = Plant(model)
+    dt = model.opt.timestep
+    every = max(1, round(RECORD_S / dt))
+    n_steps = round((SETTLE_S + duration) / dt)
+    rows: list[tuple] = []
+    start = time.perf_counter()
+    bar = tqdm(total=round(SETTLE_S + duration), unit="sim s", disable=not progress,
+               desc=f"{scene.name} {controller.name}", leave=False)
+    shown = 0
+    for step in range(n_steps):
+        if data.time < SETTLE_S:
+            plant.apply(data, np.zeros(4), True, True)
+        else:
+            cmd = controller(data.time, dt, plant.observe(data))
+            plant.apply(data, cmd.reel_angles, cmd.head_on, cmd.tail_on)
+        mujoco.mj_step(model, data)
+        if step % every == 0:
+            rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
+                         data.site_xpos[plant.sites[1]].copy(),
+                         {c: data.xpos[b].mean(axis=0) for c, b in plant.magnet_bodies.items()},
+                         {c: data.ctrl[a[0]] > 0.5 for c, a in plant.magnets.items()}))
+        if int(data.time) > shown:
+            bar.update(int(data.time) - shown)
+            shown = int(data.time)
+    bar.close()
+    wall = time.perf_counter() - start
+    warnings = {int(i): int(w.number) for i, w in enumerate(data.warning) if w.number}
+    return Trajectory(
+        time=np.array([r[0] for r in rows]), qpos=np.array([r[1] for r in rows]),
+        tail=np.array([r[2] for r in rows]), head=np.array([r[3] for r in rows]),
+        claws={c: np.array([r[4][c] for r in rows]) for c in names.CLAWS},
+        magnets_on={c: np.array([r[5][c] for r in rows]) for c in names.CLAWS},
+        phase_log=list(controller.phase_log), cycles=controller.cycles, start_time=SETTLE_S,
+        wall_time_s=wall, info={"warnings": warnings, "timestep": dt})

@@ -1,0 +1,99 @@
+"""Gaits on flat ground and on the wall: headway, turning, holding, and the negative controls."""
+
+import math
+
+import numpy as np
+import pytest
+
+from springworm_sim.control.gaits import ANGLE_RESOLUTION, Observation, build_gait
+from springworm_sim.params import ParamError, with_overrides
+from springworm_sim.scenes import build_scene
+from springworm_sim.sim import metrics
+from springworm_sim.sim.rollout import rollout
+
+
+def run(params, scene: str, gait: str, seconds: float, seed: int = 0, payload: float = 0.0):
+    sc = build_scene(scene, params, payload)
+    controller = build_gait(gait, params)
+    traj = rollout(sc, controller, seconds, progress=False, seed=seed)
+    return traj, metrics.summarise(traj, sc.surface, controller.direction)
+
+
+def test_forward_crawls_at_the_articles_pace(params):
+    _, m = run(params, "flat", "forward", 10.0)
+    assert m["cycles"] >= 2 and not m["fell"]
+    assert m["stride_mm"] == pytest.approx(34, abs=4)
+    assert m["mean_speed_mm_s"] == pytest.approx(8.9, rel=0.15)
+    assert abs(m["heading_change_deg"]) < 3
+
+
+def test_backward_crawls_backwards(params):
+    _, m = run(params, "flat", "backward", 8.0)
+    assert m["distance_mm"] > 50 and not m["fell"]
+
+
+def test_turn_closes_the_loop_on_heading(params):
+    _, m = run(params, "flat", "turn:angle_deg=-30", 12.0)
+    assert m["heading_change_deg"] == pytest.approx(-30, abs=5)
+    assert not m["fell"]
+
+
+def test_wall_hold_keeps_the_worm(params):
+    _, m = run(params, "wall", "hold", 2.0)
+    assert not m["fell"] and m["max_slip_mm"] < 1.0
+
+
+def test_wall_with_magnets_off_falls(params):
+    """Negative control: without its magnets the worm cannot stay on a vertical wall."""
+    off = with_overrides(params, ["claws.magnet_force=0"])
+    traj, m = run(off, "wall", "hold", 2.0)
+    assert m["fell"]
+    assert traj.tail[-1, 2] < traj.tail[0, 2] - 0.05  # it dropped
+
+
+def test_same_seed_is_bit_identical_and_seeds_differ(params):
+    a, _ = run(params, "flat", "forward", 1.0, seed=3)
+    b, _ = run(params, "flat", "forward", 1.0, seed=3)
+    c, _ = run(params, "flat", "forward", 1.0, seed=4)
+    assert np.array_equal(a.qpos, b.qpos)
+    assert not np.array_equal(a.qpos, c.qpos)
+
+
+def test_reels_respect_the_motor_speed_and_angle_resolution(params):
+    controller = build_gait("turn:angle_deg=31", params)
+    obs = Observation(np.eye(3))
+    dt, previous, peak = 0.001, np.zeros(4), 0.0
+    for k in range(4000):
+        reels = controller(k * dt, dt, obs).reel_angles
+        peak = max(peak, float(np.max(np.abs(reels - previous))) / dt)
+        previous = reels
+    limit = params.cables.motor_speed_rpm * 2 * math.pi / 60
+    assert peak <= limit * (1 + 1e-9)
+    phase = controller.phases[0]
+    targets = controller.reel_targets(phase)
+    quantised = round(phase.theta / ANGLE_RESOLUTION) * ANGLE_RESOLUTION
+    # The reels' differential is the quantised bending angle: theta = (dl1+dl2-dl3-dl4)/(4a).
+    dl = targets * params.cables.reel_radius
+    theta = abs(dl[0] + dl[1] - dl[2] - dl[3]) / (4 * params.cables.hole_x)
+    assert theta == pytest.approx(quantised, abs=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("gait", "message"),
+    [("fly", "unknown gait 'fly'"), ("turn:angle=3", "unknown option 'angle'"),
+     ("forward:stride=1", r"stride must be in \[0.002, 0.05\]"),
+     ("turn:angle_deg=x", "angle_deg must be a number"), ("turn:90", "expected key=value")],
+)
+def test_bad_gaits_are_refused(params, gait, message):
+    with pytest.raises(ParamError, match=message):
+        build_gait(gait, params)
+
+
+@pytest.mark.parametrize(
+    ("scene", "message"),
+    [("moon", "unknown scene 'moon'"), ("wall:height=1", "unknown option 'height'"),
+     ("wall:start_height=-1", "must be > 0"), ("flat:x=1", "allowed: none")],
+)
+def test_bad_scenes_are_refused(params, scene, message):
+    with pytest.raises(ParamError, match=message):
+        build_scene(scene, params)

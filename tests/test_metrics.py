@@ -1,0 +1,56 @@
+"""Metrics on scripted trajectories whose answers are known."""
+
+import numpy as np
+import pytest
+
+from springworm_sim.scenes import Surface
+from springworm_sim.sim import metrics
+from springworm_sim.sim.rollout import Trajectory
+
+FLOOR = Surface(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
+
+
+def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0) -> Trajectory:
+    """A worm 0.1 m long moving at ``speed`` along x and turning at ``turn_rate`` (rad/s)."""
+    t = np.arange(0, seconds + 1e-9, 0.01)
+    moving = np.clip(t - 1.0, 0, None)  # the gait starts at t = 1 s
+    centre = np.column_stack([speed * moving, np.zeros_like(t), 0.04 + lift * (t > 5)])
+    yaw = turn_rate * moving
+    axis = 0.05 * np.column_stack([np.cos(yaw), np.sin(yaw), np.zeros_like(t)])
+    tail, head = centre - axis, centre + axis
+    # The claws stay where they are (they hold), unless lifted or slipping.
+    claws = {"head": np.tile(head[0], (len(t), 1)), "tail": np.tile(tail[0], (len(t), 1))}
+    claws["head"][:, 2] = claws["tail"][:, 2] = lift * (t > 5)
+    claws["head"][:, 1] += slip * np.clip(t - 2.0, 0, 1)  # slides sideways while holding
+    log = [(1.0 + 2.0 * k, k % 2, ("head", "tail")[k % 2]) for k in range(5)]
+    return Trajectory(time=t, qpos=np.zeros((len(t), 1)), tail=tail, head=head, claws=claws,
+                      magnets_on={"head": np.ones(len(t), bool), "tail": np.ones(len(t), bool)},
+                      phase_log=log, cycles=2, start_time=1.0, wall_time_s=2.0)
+
+
+def test_straight_line():
+    m = metrics.summarise(scripted(speed=0.01), FLOOR)
+    assert m["distance_mm"] == pytest.approx(90.0)
+    assert m["mean_speed_mm_s"] == pytest.approx(10.0)
+    assert m["stride_mm"] == pytest.approx(40.0)  # 4 s between starts of phase 0
+    assert m["heading_change_deg"] == pytest.approx(0.0)
+    assert m["real_time_factor"] == pytest.approx(5.0)
+    assert not m["fell"] and m["max_slip_mm"] == pytest.approx(0.0)
+
+
+def test_direction_and_sign():
+    m = metrics.summarise(scripted(speed=-0.005), FLOOR, "backward")
+    assert m["distance_mm"] == pytest.approx(45.0)
+    assert metrics.summarise(scripted(speed=-0.005), FLOOR)["distance_mm"] == pytest.approx(-45)
+
+
+def test_heading_unwraps_past_a_full_turn():
+    m = metrics.summarise(scripted(speed=0.0, turn_rate=np.radians(45)), FLOOR)
+    assert m["heading_change_deg"] == pytest.approx(405.0)
+
+
+def test_slip_and_fall():
+    m = metrics.summarise(scripted(slip=0.004), FLOOR)
+    assert m["max_slip_mm"] == pytest.approx(4.0, abs=0.05) and not m["fell"]
+    assert metrics.summarise(scripted(slip=0.05), FLOOR)["fell"]
+    assert metrics.summarise(scripted(lift=0.05), FLOOR)["fell"]
