@@ -43,6 +43,19 @@ def test_wall_hold_keeps_the_worm(params):
     assert not m["fell"] and m["max_slip_mm"] < 1.0
 
 
+def test_wall_forward_climbs_by_pressing_the_free_claw_on(params):
+    """On the wall the free claw swings off; the gait pitches it back until its magnets sense
+    the steel before gripping (closed loop on the claw's contact)."""
+    _, m = run(params, "wall", "forward", 9.0)
+    assert m["distance_mm"] > 50 and not m["fell"]
+
+
+def test_wall_with_three_kilograms_makes_no_headway(params):
+    """Negative control: 3 kg is far more than 16 N of magnets can carry up a wall."""
+    _, m = run(params, "wall", "forward", 6.0, payload=3.0)
+    assert m["fell"] or m["distance_mm"] < 0
+
+
 def test_wall_with_magnets_off_falls(params):
     """Negative control: without its magnets the worm cannot stay on a vertical wall."""
     off = with_overrides(params, ["claws.magnet_force=0"])

@@ -21,6 +21,8 @@ from springworm_sim.params import ParamError, Params, parse_spec
 
 ANGLE_RESOLUTION = math.radians(2.0)  # article: angle control with a resolution of 2 degrees
 SETTLE_S = 0.05  # s of dwell after the reels arrive, before the next phase switches magnets
+SEEK_MIN_MAGNETS = 3  # a free claw grips only when this many of its magnets sense the surface
+SEEK_MAX = math.radians(20.0)  # the most the backbone pitches towards the surface to find it
 YAW_LEFT = 0.0  # phi that bends the spring towards +x0, the robot's left: a left turn
 YAW_RIGHT = math.pi  # towards -x0 (cables 1 and 2 pulled): a right turn
 PITCH_UP = math.pi / 2
@@ -39,9 +41,11 @@ class Phase:
 
 @dataclass(frozen=True)
 class Observation:
-    """What the robot senses: its tail IMU's orientation (the tail plate's axes in the world)."""
+    """What the robot senses: its tail IMU's orientation (the tail plate's axes in the world)
+    and, for each claw, how many of its magnets sense steel within their range."""
 
     tail_axes: np.ndarray  # (3, 3) columns x0, y0, z0 of the tail plate
+    magnets_touching: dict[str, int] = field(default_factory=lambda: {"head": 5, "tail": 5})
 
 
 def yaw_about(axes: np.ndarray, start_axes: np.ndarray) -> float:
@@ -84,6 +88,7 @@ class GaitController:
         self._start_axes: np.ndarray | None = None
         self._heading = 0.0
         self._done_turning = False
+        self._press = 0.0  # rad of pitch towards the surface, to bring the free claw onto it
 
     @property
     def finished(self) -> bool:
@@ -100,13 +105,16 @@ class GaitController:
         self.phases = turn_phases(left, TURN_STEP, TURN_CONTRACTION)[:2]
         self._index = -1
 
-    def reel_targets(self, phase: Phase) -> np.ndarray:
-        """Reel angles (rad) for a phase's arc: inverse kinematics from arc to cables to reels."""
+    def reel_targets(self, phase: Phase, press: float = 0.0) -> np.ndarray:
+        """Reel angles (rad) for a phase's arc, plus ``press`` rad of pitch towards the surface
+        (-y0): inverse kinematics from arc to cables to reels."""
         bb, cb = self.params.backbone, self.params.cables
         theta = round(phase.theta / ANGLE_RESOLUTION) * ANGLE_RESOLUTION
-        dl = kinematics.arc_to_cable_deltas(bb.rest_length - phase.contraction, theta,
-                                            phase.phi, a=cb.hole_x, b=cb.hole_y,
-                                            l0=bb.rest_length)
+        bend = theta * np.array([math.cos(phase.phi), math.sin(phase.phi)]) - [0.0, press]
+        dl = kinematics.arc_to_cable_deltas(bb.rest_length - phase.contraction,
+                                            float(np.hypot(*bend)),
+                                            math.atan2(bend[1], bend[0]), a=cb.hole_x,
+                                            b=cb.hole_y, l0=bb.rest_length)
         return kinematics.cable_deltas_to_reel_angles(dl, reel_radius=cb.reel_radius)
 
     def _start(self, t: float) -> None:
@@ -114,6 +122,7 @@ class GaitController:
         if self._index >= len(self.phases):
             self._index = 0
         phase = self.phases[self._index]
+        self._press = 0.0
         self._target = self.reel_targets(phase)
         self._stage = "grip"
         self._timer = t
@@ -151,8 +160,16 @@ class GaitController:
             if biggest <= limit:
                 self._stage, self._timer = "settle", t
         elif phase is not None and self._stage == "settle" and t - self._timer >= SETTLE_S:
-            self._stage = "done"
-            self.cycles += int(phase.cycle_end)
+            free = {"head": "tail", "tail": "head"}.get(phase.anchor)
+            if (free is not None and obs.magnets_touching[free] < SEEK_MIN_MAGNETS
+                    and self._press < SEEK_MAX):
+                # The free claw is off the surface: pitch towards it, 2 degrees at a time.
+                self._press += ANGLE_RESOLUTION
+                self._target = self.reel_targets(phase, self._press)
+                self._stage = "move"
+            else:
+                self._stage = "done"
+                self.cycles += int(phase.cycle_end)
         if self.finished:
             self._head_on = self._tail_on = True
         return Command(self._reels.copy(), self._head_on, self._tail_on)

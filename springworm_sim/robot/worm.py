@@ -162,11 +162,12 @@ def _add_tail_box(tail: mujoco.MjsBody, params: Params) -> None:
 
 
 def _add_payload(tail: mujoco.MjsBody, params: Params, mass: float) -> None:
-    """A steel block strapped on top of the tail plate, as the article's test weights."""
+    """A steel block hung behind the tail plate on the backbone's axis, as a test weight is
+    tied to the robot: close to the surface, so it loads the claws more than it levers them."""
     bb = params.backbone
     side = (mass / 7850.0) ** (1 / 3)
     body = tail.add_body(name=names.PAYLOAD,
-                         pos=[0.0, bb.plate_y / 2 + side / 2, -(bb.plate_thickness + side / 2)])
+                         pos=[0.0, 0.0, -(bb.plate_thickness + 0.025 + side / 2)])
     backbone.set_inertial(body, mass, box_inertia(mass, (side, side, side)))
     body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[side / 2] * 3, rgba=PAYLOAD_RGBA,
                   contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_BODY, mass=0)

@@ -17,6 +17,7 @@ from springworm_sim.control.gaits import GaitController, Observation
 from springworm_sim.scenes import Scene
 
 RECORD_S = 0.01  # s between recorded samples (100 Hz)
+CONTROL_S = 0.005  # s between controller updates (200 Hz, a microcontroller's loop)
 SETTLE_S = 0.5  # s with both claws on before the gait starts
 
 
@@ -50,12 +51,27 @@ class Plant:
                                            for j in range(names.MAGNETS_PER_CLAW)])
                               for c in names.CLAWS}
         self.tail = model.body(names.scoped(names.TAIL)).id
+        # Which claw and magnet each pad geom belongs to (-1: not a magnet pad).
+        self.pad_claw = np.full(model.ngeom, -1)
+        self.pad_magnet = np.full(model.ngeom, -1)
+        for k, claw in enumerate(names.CLAWS):
+            for j, body in enumerate(self.magnet_bodies[claw]):
+                pads = model.geom_bodyid == body
+                self.pad_claw[pads], self.pad_magnet[pads] = k, j
         self.sites = [model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN,
                                                                names.HEAD_ORIGIN)]
 
     def observe(self, data: mujoco.MjData) -> Observation:
-        """The tail IMU's orientation."""
-        return Observation(data.xmat[self.tail].reshape(3, 3).copy())
+        """The tail IMU's orientation, and how many magnets of each claw sense steel (a pad
+        contact within the magnet's range, as a Hall sensor or coil current would tell)."""
+        touching = np.zeros((len(names.CLAWS), names.MAGNETS_PER_CLAW), bool)
+        if data.ncon:
+            geoms = np.concatenate([data.contact.geom1, data.contact.geom2])
+            claw, magnet = self.pad_claw[geoms], self.pad_magnet[geoms]
+            hit = claw >= 0
+            touching[claw[hit], magnet[hit]] = True
+        return Observation(data.xmat[self.tail].reshape(3, 3).copy(),
+                           {c: int(touching[k].sum()) for k, c in enumerate(names.CLAWS)})
 
     def apply(self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool,
               tail_on: bool) -> None:
@@ -82,6 +98,7 @@ def rollout(scene: Scene, controller: GaitController, duration: float,
     plant = Plant(model)
     dt = model.opt.timestep
     every = max(1, round(RECORD_S / dt))
+    control_every = max(1, round(CONTROL_S / dt))
     n_steps = round((SETTLE_S + duration) / dt)
     rows: list[tuple] = []
     start = time.perf_counter()
@@ -91,8 +108,8 @@ def rollout(scene: Scene, controller: GaitController, duration: float,
     for step in range(n_steps):
         if data.time < SETTLE_S:
             plant.apply(data, np.zeros(4), True, True)
-        else:
-            cmd = controller(data.time, dt, plant.observe(data))
+        elif step % control_every == 0:
+            cmd = controller(data.time, control_every * dt, plant.observe(data))
             plant.apply(data, cmd.reel_angles, cmd.head_on, cmd.tail_on)
         mujoco.mj_step(model, data)
         if step % every == 0:
