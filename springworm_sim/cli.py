@@ -97,7 +97,14 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     if args.video and Path(args.video).suffix.lower() not in (".mp4", ".gif"):
         raise ParamError(f"--video {args.video}: expected an .mp4 or .gif file")
     scene = build_scene(args.scene, params, args.payload)
-    controller = build_gait(args.gait, params)
+    if args.commands:
+        from springworm_sim.control.remote import parse_commands
+
+        stream = sys.stdin if args.commands == "-" else _read_lines(args.commands)
+        controller = parse_commands(stream, params)
+        args.gait = f"remote:{args.commands}"
+    else:
+        controller = build_gait(args.gait, params)
     if args.camera not in ("track", "head"):
         raise ParamError(f"--camera {args.camera}: expected track or head")
     traj = rollout(scene, controller, args.duration, progress=not args.quiet, seed=args.seed)
@@ -117,6 +124,13 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     print(f"{args.scene} {args.gait}: {result['distance_mm']:.1f} mm, "
           f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
           f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}")
+
+
+def _read_lines(path: str) -> list[str]:
+    try:
+        return Path(path).read_text().splitlines()
+    except FileNotFoundError:
+        raise ParamError(f"--commands {path}: file not found") from None
 
 
 def cmd_render(args: argparse.Namespace) -> None:
@@ -186,6 +200,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("rollout", help="run a gait headless, write metrics (and a video)")
     p.add_argument("--scene", default="flat", help="NAME[:key=value,...], e.g. wall")
     p.add_argument("--gait", default="forward", help="NAME[:key=value,...], e.g. turn:angle_deg=90")
+    p.add_argument("--commands", metavar="FILE", help="remote control: a command stream "
+                   "(one command a line, '-' for stdin) instead of --gait")
     p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--metrics", required=True, metavar="FILE.json")

@@ -30,13 +30,15 @@ PITCH_UP = math.pi / 2
 
 @dataclass(frozen=True)
 class Phase:
-    """Hold with ``anchor`` ('head', 'tail' or 'both') and move the backbone to an arc."""
+    """Hold with ``anchor`` ('head', 'tail', 'both' or 'none') and move the backbone to an arc."""
 
     anchor: str
     contraction: float  # m the centreline is shorter than at rest
     theta: float = 0.0  # rad
     phi: float = 0.0  # rad
     cycle_end: bool = False  # the gait's cycle is complete when this phase is
+    keep_arc: bool = False  # leave the backbone as it is (a magnet switch or a wait)
+    dwell: float = 0.0  # s to stay once there
 
 
 @dataclass(frozen=True)
@@ -76,6 +78,11 @@ class GaitController:
     direction: str = "forward"  # the direction of travel the metrics measure
     cycles: int = 0
     phase_log: list[tuple[float, int, str]] = field(default_factory=list)
+
+    def continue_from(self, other: GaitController) -> None:
+        """Start where another controller left the reels and magnets (a program's next step)."""
+        self._reels = other._reels.copy()
+        self._head_on, self._tail_on = other._head_on, other._tail_on
 
     def __post_init__(self) -> None:
         self._index = -1
@@ -123,7 +130,7 @@ class GaitController:
             self._index = 0
         phase = self.phases[self._index]
         self._press = 0.0
-        self._target = self.reel_targets(phase)
+        self._target = self._reels.copy() if phase.keep_arc else self.reel_targets(phase)
         self._stage = "grip"
         self._timer = t
         self.phase_log.append((t, self._index, phase.anchor))
@@ -159,7 +166,8 @@ class GaitController:
                 self._reels + step * (limit / biggest))
             if biggest <= limit:
                 self._stage, self._timer = "settle", t
-        elif phase is not None and self._stage == "settle" and t - self._timer >= SETTLE_S:
+        elif phase is not None and self._stage == "settle" and (
+                t - self._timer >= max(SETTLE_S, phase.dwell)):
             free = {"head": "tail", "tail": "head"}.get(phase.anchor)
             if (free is not None and obs.magnets_touching[free] < SEEK_MIN_MAGNETS
                     and self._press < SEEK_MAX):
@@ -170,9 +178,41 @@ class GaitController:
             else:
                 self._stage = "done"
                 self.cycles += int(phase.cycle_end)
-        if self.finished:
+        if self.finished and self.phases and self.phases[-1].anchor != "none":
             self._head_on = self._tail_on = True
         return Command(self._reels.copy(), self._head_on, self._tail_on)
+
+
+@dataclass
+class Program:
+    """Controllers run one after the other: the remote-control stream, and composite gaits."""
+
+    steps: list[GaitController]
+    name: str = "program"
+    direction: str = "forward"
+
+    def __post_init__(self) -> None:
+        self._current = 0
+        self.phase_log: list[tuple[float, int, str]] = []
+
+    @property
+    def cycles(self) -> int:
+        return sum(step.cycles for step in self.steps)
+
+    @property
+    def finished(self) -> bool:
+        return self._current >= len(self.steps) - 1 and self.steps[-1].finished
+
+    def __call__(self, t: float, dt: float, obs: Observation) -> Command:
+        step = self.steps[self._current]
+        if step.finished and self._current < len(self.steps) - 1:
+            self._current += 1
+            self.steps[self._current].continue_from(step)
+            step = self.steps[self._current]
+        logged = len(step.phase_log)
+        command = step(t, dt, obs)
+        self.phase_log += step.phase_log[logged:]
+        return command
 
 
 def _unwrap(previous: float, angle: float) -> float:
@@ -199,6 +239,12 @@ def crawl(params: Params, stride: float, backward: bool = False) -> list[Phase]:
     return [Phase(first, stride), Phase(second, 0.0, cycle_end=True)]
 
 
+def pitch_phases(angle: float) -> list[Phase]:
+    """Lift the head by ``angle`` (rad) with the tail holding, then lower it."""
+    return [Phase("tail", 0.0, abs(angle), PITCH_UP if angle > 0 else -PITCH_UP),
+            Phase("tail", 0.0, 0.0, 0.0, cycle_end=True)]
+
+
 def turn_phases(angle: float, step: float, contraction: float) -> list[Phase]:
     """Turn by ``angle`` (rad, + left) in steps: the head swings with the tail holding, then the
     tail follows with the head holding."""
@@ -212,7 +258,7 @@ def turn_phases(angle: float, step: float, contraction: float) -> list[Phase]:
     return phases
 
 
-GaitFactory = Callable[[Params, str, dict[str, str]], GaitController]
+GaitFactory = Callable[[Params, str, dict[str, str]], "GaitController | Program"]
 TURN_STEP = math.radians(20.0)  # at most this much heading per turning cycle
 TURN_CONTRACTION = 0.017  # m: turn with the spring half-contracted, so all cables stay taut
 
@@ -238,6 +284,22 @@ def _spin(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     return GaitController(params, [], repeat=False, name="spin", turn_to=2 * math.pi)
 
 
+def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController | Program:
+    side = opts.get("direction", "left")
+    if side not in ("left", "right"):
+        raise ParamError(f"--gait {spec}: direction must be left or right, got {side!r}")
+    stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
+    quarter = math.pi / 2 if side == "left" else -math.pi / 2
+    turn = GaitController(params, [], repeat=False, name="turn", turn_to=quarter)
+    return Program([turn, GaitController(params, crawl(params, stride), name="forward")],
+                   name="lateral", direction=side)
+
+
+def _pitch(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
+    angle = math.radians(_number(spec, opts, "angle_deg", 10.0, -40.0, 40.0))
+    return GaitController(params, pitch_phases(angle), name="pitch")
+
+
 def _hold(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     del opts
     return GaitController(params, [Phase("both", 0.0)], repeat=False, name="hold")
@@ -248,12 +310,14 @@ GAITS: dict[str, tuple[GaitFactory, tuple[str, ...]]] = {
     "backward": (_backward, ("stride",)),
     "turn": (_turn, ("angle_deg",)),
     "spin": (_spin, ()),
+    "lateral": (_lateral, ("direction", "stride")),
+    "pitch": (_pitch, ("angle_deg",)),
     "hold": (_hold, ()),
 }
 """Every gait by name, with the options it takes."""
 
 
-def build_gait(spec: str, params: Params) -> GaitController:
+def build_gait(spec: str, params: Params) -> GaitController | Program:
     """A gait controller from ``NAME[:key=value,...]``."""
     name, options = parse_spec(spec, "gait")
     if name not in GAITS:
