@@ -135,18 +135,24 @@ def _read_lines(path: str) -> list[str]:
 
 def cmd_render(args: argparse.Namespace) -> None:
     import mujoco
+    import numpy as np
 
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim.render import render_frame, save_png, tracking_camera
+    from springworm_sim.sim.rollout import Plant
 
     params = _params(args)
     out = Path(args.out)
     if out.suffix.lower() != ".png":
         raise ParamError(f"--out {args.out}: expected a .png file")
-    model = build_scene(args.scene, params, args.payload).spec.compile()
+    scene = build_scene(args.scene, params, args.payload)
+    model = scene.spec.compile()
     data = mujoco.MjData(model)
+    plant = Plant(model, params)
     mujoco.mj_forward(model, data)
-    while data.time < args.settle:
+    while data.time < args.settle:  # both claws holding, as the robot is placed
+        plant.sense(data)
+        plant.apply(data, np.zeros(4), True, True)
         mujoco.mj_step(model, data)
     camera = tracking_camera(model, data, args.distance, args.azimuth, args.elevation)
     image = render_frame(model, data, args.width, args.height, camera)

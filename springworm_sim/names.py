@@ -29,6 +29,8 @@ INERT_BIT = 4  # magnet housings; only non-magnetic surfaces have it in conaffin
 STEEL_CONAFFINITY = BODY_BIT | FERRO_BIT
 INERT_CONAFFINITY = BODY_BIT | INERT_BIT
 
+CURVATURE_USER = 0  # index in a surface geom's user data: the curvature its magnets see (1/m)
+
 # Geom groups, for rendering: 0 robot body, 1 spring visual, 2 scene, 3 collision-only.
 GROUP_BODY, GROUP_SPRING, GROUP_SCENE, GROUP_COLLISION = 0, 1, 2, 3
 

@@ -23,7 +23,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import tomli_w
+from numpy.typing import ArrayLike
 
 GRAVITY = 9.81  # m/s^2, standard gravity used for every weight below
 
@@ -208,10 +210,17 @@ class Claws:
                                       "the claws span the robot's 65 mm width", 0.005, 0.05)
     magnet_diameter: float = _p(0.020, "m", "article", "2 cm micro-electromagnets", 0.005, 0.05)
     magnet_height: float = _p(0.010, "m", "assumed", "electromagnet body height", 0.002, 0.03)
-    magnet_force: float = _p(3.2, "N", "derived",
-                             "16 N per claw (article, 500 mm sphere) over 5 magnets", 0.0, 50.0)
+    magnet_force: float = _p(12.8, "N", "derived",
+                             "pull of one magnet touching flat steel: the force-gap law below "
+                             "then gives the article's 16 N per claw on a 500 mm sphere",
+                             0.0, 100.0)
+    air_gap_scale: float = _p(0.0001, "m", "assumed",
+                              "air gap g0 at which a magnet's pull falls to a quarter: "
+                              "F = magnet_force / (1 + g / g0)^2, typical of small DC holding "
+                              "magnets", 1e-6, 0.01)
     contact_gap: float = _p(0.002, "m", "assumed",
-                            "range across which a magnet pulls before it touches", 0.0, 0.02)
+                            "range across which a magnet is simulated to pull (beyond it the "
+                            "force-gap law is under 0.3 % of contact)", 0.0, 0.02)
     relay_delay: float = _p(0.012, "s", "article",
                             "relay response < 12 ms; the magnet force follows a first-order lag "
                             "that completes 95 % of a switch in this time", 0.0, 0.2)
@@ -221,6 +230,14 @@ class Claws:
 
     def __post_init__(self) -> None:
         _check_fields(self, "claws")
+
+    def pull_fraction(self, gap: ArrayLike, curvature: ArrayLike) -> np.ndarray:
+        """Fraction of ``magnet_force`` a magnet pulls ``gap`` m off a surface of mean-gap
+        curvature ``curvature`` (1/m; 0 flat, 1/R a sphere, 1/(2R) a cylinder): a flat face of
+        radius r stands off r^2 curvature / 4 on average, which adds to the air gap."""
+        face = (self.magnet_diameter / 2) ** 2 * np.asarray(curvature) / 4
+        air = np.maximum(np.asarray(gap, float), 0.0) + face
+        return 1.0 / (1.0 + air / self.air_gap_scale) ** 2
 
 
 @dataclass(frozen=True)

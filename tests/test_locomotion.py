@@ -56,6 +56,12 @@ def test_wall_with_three_kilograms_makes_no_headway(params):
     assert m["fell"] or m["distance_mm"] < 0
 
 
+@pytest.mark.parametrize("scene", ["pipe", "sphere"])
+def test_curved_surfaces_are_climbed(params, scene):
+    _, m = run(params, scene, "forward", 6.0)
+    assert m["distance_mm"] > 25 and not m["fell"]
+
+
 def test_wall_with_magnets_off_falls(params):
     """Negative control: without its magnets the worm cannot stay on a vertical wall."""
     off = with_overrides(params, ["claws.magnet_force=0"])

@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from springworm_sim.scenes import Surface
+from springworm_sim.scenes.base import Plane
 from springworm_sim.sim import metrics
 from springworm_sim.sim.rollout import Trajectory
 
-FLOOR = Surface(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
+FLOOR = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
 
 
 def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0) -> Trajectory:

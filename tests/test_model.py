@@ -208,8 +208,8 @@ def test_magnets_do_not_pull_on_non_magnetic_surfaces(params):
 
 
 def test_weak_magnets_cannot_hold(params):
-    """Ten magnets must carry 6.6 N: at a tenth of the article's force they let go."""
-    weak = with_overrides(params, [f"claws.magnet_force={params.claws.magnet_force / 10}"])
+    """Ten magnets must carry 6.6 N: at 0.3 N each they let go."""
+    weak = with_overrides(params, ["claws.magnet_force=0.3"])
     assert _hang(weak, ferromagnetic=True, on=1.0) > 0.05
 
 

@@ -23,7 +23,8 @@ def test_defaults_reproduce_the_article():
     assert p.masses.head == pytest.approx(0.283)
     assert p.tail_mass + p.masses.head + p.backbone.mass == pytest.approx(0.670)
     assert p.tail_mass > claw_mass
-    assert 5 * p.claws.magnet_force == pytest.approx(16.0)  # N per claw
+    # 16 N per claw on the article's 500 mm sphere, through the force-gap law.
+    assert 5 * p.claws.magnet_force * p.claws.pull_fraction(0.0, 1 / 0.25) == pytest.approx(16.0)
     # 85 rpm on a 2 mm reel: two 34 mm strokes a cycle give about 8.9 mm/s.
     cable_speed = p.cables.max_cable_speed
     assert cable_speed == pytest.approx(85 * 2 * math.pi / 60 * 0.002)
@@ -33,6 +34,16 @@ def test_defaults_reproduce_the_article():
     assert p.claws.relay_delay == pytest.approx(0.012)
     assert p.backbone.precompression == pytest.approx(0.0173)
     assert p.claws.sheet_thickness == pytest.approx(0.0007)
+
+
+def test_magnet_pull_falls_with_the_air_gap_and_the_curvature():
+    c = Params().claws
+    flat = c.pull_fraction(0.0, 0.0)
+    assert flat == pytest.approx(1.0)
+    assert c.pull_fraction(c.air_gap_scale, 0.0) == pytest.approx(0.25)
+    assert c.pull_fraction(0.0, 1 / 2.178) < flat  # a gentle sphere: a little less
+    assert c.pull_fraction(0.0, 1 / 0.25) == pytest.approx(0.25)  # the 500 mm sphere
+    assert c.pull_fraction(c.contact_gap, 0.0) < 0.003  # nothing worth simulating beyond
 
 
 def test_every_parameter_has_a_unit_a_source_and_a_reason():
@@ -56,7 +67,7 @@ def test_parameters_are_frozen():
         ("backbone.segments=0", r"backbone\.segments: must be in \[2, 60\]"),
         ("backbone.segments=ten", r"backbone\.segments: expected an integer"),
         ("backbone.segments=2.5", r"backbone\.segments: expected an integer"),
-        ("claws.magnet_force=-1", r"claws\.magnet_force: must be in \[0, 50\] N"),
+        ("claws.magnet_force=-1", r"claws\.magnet_force: must be in \[0, 100\] N"),
         ("claws.magnet_force=nan", r"claws\.magnet_force: expected a finite number"),
         ("sim.integrator=verlet", r"sim\.integrator: must be one of discrete"),
         ("backbone.coils=3", r"unknown parameter backbone\.coils; allowed:"),

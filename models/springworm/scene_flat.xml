@@ -3,6 +3,8 @@
 
   <option timestep="0.001" impratio="10" integrator="discrete" cone="elliptic" iterations="50"/>
 
+  <size nuser_geom="1"/>
+
   <statistic extent="0.4" center="0.1 0 0.05"/>
 
   <visual>
@@ -430,16 +432,16 @@
     <general name="worm/reel2" tendon="worm/cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
     <general name="worm/reel3" tendon="worm/cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
     <general name="worm/reel4" tendon="worm/cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219458"/>
-    <general name="worm/head_magnet0" body="worm/head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/head_magnet1" body="worm/head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/head_magnet2" body="worm/head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/head_magnet3" body="worm/head_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/head_magnet4" body="worm/head_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/tail_magnet0" body="worm/tail_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/tail_magnet1" body="worm/tail_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/tail_magnet2" body="worm/tail_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/tail_magnet3" body="worm/tail_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="worm/tail_magnet4" body="worm/tail_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="worm/head_magnet0" body="worm/head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/head_magnet1" body="worm/head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/head_magnet2" body="worm/head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/head_magnet3" body="worm/head_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/head_magnet4" body="worm/head_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/tail_magnet0" body="worm/tail_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/tail_magnet1" body="worm/tail_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/tail_magnet2" body="worm/tail_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/tail_magnet3" body="worm/tail_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="worm/tail_magnet4" body="worm/tail_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
   </actuator>
 
   <sensor>

@@ -409,16 +409,16 @@
     <general name="reel2" tendon="cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
     <general name="reel3" tendon="cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
     <general name="reel4" tendon="cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219458"/>
-    <general name="head_magnet0" body="head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="head_magnet1" body="head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="head_magnet2" body="head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="head_magnet3" body="head_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="head_magnet4" body="head_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="tail_magnet0" body="tail_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="tail_magnet1" body="tail_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="tail_magnet2" body="tail_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="tail_magnet3" body="tail_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
-    <general name="tail_magnet4" body="tail_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="3.2"/>
+    <general name="head_magnet0" body="head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="head_magnet1" body="head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="head_magnet2" body="head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="head_magnet3" body="head_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="head_magnet4" body="head_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="tail_magnet0" body="tail_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="tail_magnet1" body="tail_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="tail_magnet2" body="tail_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="tail_magnet3" body="tail_magnet3" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
+    <general name="tail_magnet4" body="tail_magnet4" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
   </actuator>
 
   <sensor>

@@ -6,9 +6,9 @@ import inspect
 
 from springworm_sim.params import ParamError, Params, parse_spec
 from springworm_sim.scenes.base import Scene, SceneBuilder, Surface, flat
-from springworm_sim.scenes.terrains import wall
+from springworm_sim.scenes.terrains import pipe, sphere, wall
 
-SCENES: dict[str, SceneBuilder] = {"flat": flat, "wall": wall}
+SCENES: dict[str, SceneBuilder] = {"flat": flat, "wall": wall, "pipe": pipe, "sphere": sphere}
 """Every scene by name; its keyword arguments (in metres) are its parameters."""
 
 
@@ -34,7 +34,7 @@ def build_scene(spec: str, params: Params, payload: float = 0.0) -> Scene:
         except ValueError:
             raise ParamError(f"--scene {spec}: {key} must be a number, got {text!r}") from None
         if not values[key] > 0:
-            raise ParamError(f"--scene {spec}: {key} must be > 0 m, got {text}")
+            raise ParamError(f"--scene {spec}: {key} must be > 0, got {text}")
     return SCENES[name](params, payload=payload, **values)
 
 

@@ -22,26 +22,120 @@ from springworm_sim.robot.worm import LYING_QUAT, apply_options, set_contact
 STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
 
 
-@dataclass(frozen=True)
 class Surface:
-    """The surface the worm moves on, for metrics: a plane through ``origin``.
+    """The surface the worm moves on, for metrics: local frames and distance along it.
 
-    ``forward`` is the gait's forward direction at the start (unit, in the plane) and
-    ``normal`` points away from the surface, towards the worm.
+    ``up(p)`` is the gait's forward direction at a point (unit, tangent), ``normal(p)`` points
+    away from the surface towards the worm; ``left = normal x up``. ``advance`` measures how
+    far the worm went along the surface between two points.
     """
 
-    origin: np.ndarray
-    normal: np.ndarray
-    forward: np.ndarray
+    def normal(self, p: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
 
-    @property
-    def left(self) -> np.ndarray:
-        """Unit vector in the plane, to the worm's left when it faces ``forward``."""
-        return np.cross(self.normal, self.forward)
+    def up(self, p: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
 
     def height(self, points: np.ndarray) -> np.ndarray:
         """Distance (m) of points (..., 3) above the surface."""
-        return (np.asarray(points) - self.origin) @ self.normal
+        raise NotImplementedError
+
+    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
+        """Distance (m) along the surface from p0 to p1 in ``direction`` (forward, backward,
+        left, right, as seen from the start's frame)."""
+        raise NotImplementedError
+
+    def left(self, p: np.ndarray) -> np.ndarray:
+        return np.cross(self.normal(p), self.up(p))
+
+
+@dataclass(frozen=True)
+class Plane(Surface):
+    """A plane through ``origin``; forward is the fixed direction ``forward``."""
+
+    origin: np.ndarray
+    plane_normal: np.ndarray
+    forward: np.ndarray
+
+    def normal(self, p: np.ndarray) -> np.ndarray:
+        return self.plane_normal
+
+    def up(self, p: np.ndarray) -> np.ndarray:
+        return self.forward
+
+    def height(self, points: np.ndarray) -> np.ndarray:
+        return (np.asarray(points) - self.origin) @ self.plane_normal
+
+    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
+        axis = {"forward": self.forward, "backward": -self.forward,
+                "left": self.left(p0), "right": -self.left(p0)}[direction]
+        return float((p1 - p0) @ axis)
+
+
+@dataclass(frozen=True)
+class VerticalCylinder(Surface):
+    """The outside of a vertical cylinder (axis along z through ``centre``); forward is up."""
+
+    centre: np.ndarray
+    radius: float
+
+    def _radial(self, p: np.ndarray) -> np.ndarray:
+        r = np.asarray(p, float) - self.centre
+        r = r * np.array([1.0, 1.0, 0.0])
+        return r / np.linalg.norm(r, axis=-1, keepdims=True)
+
+    def normal(self, p: np.ndarray) -> np.ndarray:
+        return self._radial(p)
+
+    def up(self, p: np.ndarray) -> np.ndarray:
+        return np.array([0.0, 0.0, 1.0])
+
+    def height(self, points: np.ndarray) -> np.ndarray:
+        r = (np.asarray(points) - self.centre)[..., :2]
+        return np.linalg.norm(r, axis=-1) - self.radius
+
+    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
+        if direction in ("forward", "backward"):
+            return float((p1[2] - p0[2]) * (1 if direction == "forward" else -1))
+        a0 = np.arctan2(*(p0 - self.centre)[1::-1])
+        a1 = np.arctan2(*(p1 - self.centre)[1::-1])
+        # Around the axis: the worm's left, seen from outside with its head up, is +angle.
+        arc = float(np.angle(np.exp(1j * (a1 - a0)))) * self.radius
+        return arc if direction == "left" else -arc
+
+
+@dataclass(frozen=True)
+class Sphere(Surface):
+    """The outside of a sphere; forward is up its surface, towards the top (the pole)."""
+
+    centre: np.ndarray
+    radius: float
+
+    def normal(self, p: np.ndarray) -> np.ndarray:
+        r = np.asarray(p, float) - self.centre
+        return r / np.linalg.norm(r, axis=-1, keepdims=True)
+
+    def up(self, p: np.ndarray) -> np.ndarray:
+        n = self.normal(p)
+        z = np.array([0.0, 0.0, 1.0])
+        t = z - (n @ z) * n
+        return t / np.linalg.norm(t)
+
+    def height(self, points: np.ndarray) -> np.ndarray:
+        return np.linalg.norm(np.asarray(points) - self.centre, axis=-1) - self.radius
+
+    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
+        n0, n1 = self.normal(p0), self.normal(p1)
+        if direction in ("forward", "backward"):
+            polar0, polar1 = np.arccos(np.clip(n0[2], -1, 1)), np.arccos(np.clip(n1[2], -1, 1))
+            up = (polar0 - polar1) * self.radius
+            return float(up if direction == "forward" else -up)
+        # Sideways: the geodesic step projected on the start's left direction.
+        step = np.arccos(np.clip(n0 @ n1, -1, 1)) * self.radius
+        chord = n1 - n0
+        norm = np.linalg.norm(chord)
+        side = 0.0 if norm == 0 else float(step * (chord / norm) @ self.left(p0))
+        return side if direction == "left" else -side
 
 
 @dataclass(frozen=True)
@@ -51,6 +145,7 @@ class Scene:
     name: str
     spec: mujoco.MjSpec
     surface: Surface
+    params: Params
 
 
 def new_world(name: str, params: Params) -> mujoco.MjSpec:
@@ -58,6 +153,7 @@ def new_world(name: str, params: Params) -> mujoco.MjSpec:
     spec = mujoco.MjSpec()
     spec.modelname = f"springworm_{name}"
     spec.compiler.degree = False
+    spec.nuser_geom = 1  # names.CURVATURE_USER: the surface curvature magnets see
     apply_options(spec, params)
     spec.visual.global_.offwidth = 1280
     spec.visual.global_.offheight = 960
@@ -81,10 +177,16 @@ def new_world(name: str, params: Params) -> mujoco.MjSpec:
 
 
 def add_surface(body: mujoco.MjsBody, params: Params, ferromagnetic: bool,
-                **geom: object) -> mujoco.MjsGeom:
-    """A static terrain geom; magnets pull only on ferromagnetic ones."""
+                curvature: float = 0.0, **geom: object) -> mujoco.MjsGeom:
+    """A static terrain geom; magnets pull only on ferromagnetic ones.
+
+    ``curvature`` (1/m: 0 flat, 1/R a sphere, 1/(2R) a cylinder) is what a magnet's flat face
+    sees; it is stored as the geom's user value (``names.CURVATURE_USER``) for the magnets'
+    force-gap law.
+    """
     affinity = names.STEEL_CONAFFINITY if ferromagnetic else names.INERT_CONAFFINITY
     surface = body.add_geom(contype=0, conaffinity=affinity, group=names.GROUP_SCENE, **geom)
+    surface.userdata = [curvature]
     set_contact(surface, params)
     return surface
 
@@ -105,7 +207,8 @@ def flat(params: Params, payload: float = 0.0) -> Scene:
     add_surface(spec.worldbody, params, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
                 size=[2.0, 2.0, 0.05], material="steel")
     attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
-    return Scene("flat", spec, Surface(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0])))
+    floor = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
+    return Scene("flat", spec, floor, params)
 
 
 SceneBuilder = Callable[..., Scene]

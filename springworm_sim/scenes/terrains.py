@@ -9,7 +9,15 @@ import numpy as np
 
 from springworm_sim.params import Params
 from springworm_sim.robot.claws import standing_height
-from springworm_sim.scenes.base import Scene, Surface, add_surface, attach_worm, new_world
+from springworm_sim.scenes.base import (
+    Plane,
+    Scene,
+    Sphere,
+    VerticalCylinder,
+    add_surface,
+    attach_worm,
+    new_world,
+)
 
 # Worm frame on a wall whose face looks along +x: z0 up, y0 away from the wall, x0 along -y.
 HEAD_UP_ON_WALL = (math.sqrt(0.5), 0.0, 0.0, -math.sqrt(0.5))
@@ -27,5 +35,55 @@ def wall(params: Params, payload: float = 0.0, thickness: float = 0.002,
                 size=[2.0, 2.0, 0.05], material="steel")
     attach_worm(spec, params, payload, np.array([standing_height(params), 0.0, start_height]),
                 quat=HEAD_UP_ON_WALL)
-    surface = Surface(np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
-    return Scene("wall", spec, surface)
+    surface = Plane(np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    return Scene("wall", spec, surface, params)
+
+
+def _frame_quat(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Quaternion of the frame whose axes are the columns x, y, z."""
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, np.column_stack([x, y, z]).ravel())
+    return quat
+
+
+def pipe(params: Params, payload: float = 0.0, radius: float = 0.31,
+         start_height: float = 0.2) -> Scene:
+    """A vertical steel pipe of radius ``radius``; the worm on its outside, head up."""
+    spec = new_world("pipe", params)
+    spec.stat.center = [radius, 0.0, start_height + 0.1]
+    add_surface(spec.worldbody, params, True, 1 / (2 * radius), name="pipe",
+                type=mujoco.mjtGeom.mjGEOM_CYLINDER, pos=[0.0, 0.0, 0.6], size=[radius, 0.6, 0],
+                material="steel")
+    add_surface(spec.worldbody, params, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
+                size=[3.0, 3.0, 0.05], material="steel")
+    # y0 (the worm's up) radially out along +x, z0 up the pipe.
+    y0, z0 = np.array([1.0, 0, 0]), np.array([0.0, 0, 1])
+    pos = np.array([radius + standing_height(params), 0.0, start_height])
+    attach_worm(spec, params, payload, pos, quat=_frame_quat(np.cross(y0, z0), y0, z0))
+    return Scene("pipe", spec, VerticalCylinder(np.zeros(3), radius), params)
+
+
+def sphere(params: Params, payload: float = 0.0, radius: float = 2.178,
+           start_deg: float = 30.0) -> Scene:
+    """A steel sphere of radius ``radius``; the worm starts ``start_deg`` from its top,
+    heading up towards it, so gravity pulls it along the surface too."""
+    spec = new_world("sphere", params)
+    polar = math.radians(start_deg)
+    spec.stat.center = [radius * math.sin(polar), 0.0, radius * math.cos(polar)]
+    add_surface(spec.worldbody, params, True, 1 / radius, name="sphere",
+                type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[radius, 0, 0], material="steel")
+    # Both claws on the surface: the body lies along the chord between the points under the
+    # claws, which straddle the start point, with y0 along the mean normal there.
+    bb, c = params.backbone, params.claws
+    claw_span = bb.rest_length + 2 * (bb.plate_thickness + c.offset)
+    half = claw_span / 2 / radius
+    below, above = (radius * np.array([math.sin(a), 0.0, math.cos(a)])
+                    for a in (polar + half, polar - half))
+    z0 = (above - below) / np.linalg.norm(above - below)
+    y0 = np.array([math.sin(polar), 0.0, math.cos(polar)])
+    y0 -= (y0 @ z0) * z0
+    y0 /= np.linalg.norm(y0)
+    tail_claw = below + y0 * standing_height(params)
+    pos = tail_claw + z0 * (bb.plate_thickness + c.offset)
+    attach_worm(spec, params, payload, pos, quat=_frame_quat(np.cross(y0, z0), y0, z0))
+    return Scene("sphere", spec, Sphere(np.zeros(3), radius), params)

@@ -19,19 +19,19 @@ def body_centre(traj: Trajectory) -> np.ndarray:
 
 
 def heading(traj: Trajectory, surface: Surface) -> np.ndarray:
-    """Unwrapped heading (rad) of the tail-to-head axis in the surface's tangent plane,
-    measured from ``surface.forward`` about its normal (+ = to the left)."""
+    """Unwrapped heading (rad) of the tail-to-head axis in the local tangent plane, measured
+    from the surface's local forward direction about its normal (+ = to the left)."""
     axis = traj.head - traj.tail
-    angle = np.arctan2(axis @ surface.left, axis @ surface.forward)
+    centre = body_centre(traj)
+    angle = np.array([np.arctan2(a @ surface.left(c), a @ surface.up(c))
+                      for a, c in zip(axis, centre, strict=True)])
     return np.unwrap(angle)
 
 
 def advance(traj: Trajectory, surface: Surface, direction: str = "forward") -> float:
     """Net advance (m) of the body centre along the intended direction on the surface."""
-    vectors = {"forward": surface.forward, "backward": -surface.forward,
-               "left": surface.left, "right": -surface.left}
-    moved = body_centre(traj)[-1] - body_centre(traj)[_gait_start(traj)]
-    return float(moved @ vectors[direction])
+    centre = body_centre(traj)
+    return surface.advance(centre[_gait_start(traj)], centre[-1], direction)
 
 
 def _gait_start(traj: Trajectory) -> int:
@@ -57,7 +57,8 @@ def max_slip(traj: Trajectory, surface: Surface) -> float:
         for claw in (traj.claws if anchor == "both" else [anchor]):
             pos = traj.claws[claw][mask]
             drift = pos - pos[0]
-            drift -= np.outer(drift @ surface.normal, surface.normal)
+            normal = surface.normal(pos[0])
+            drift -= np.outer(drift @ normal, normal)
             worst = max(worst, float(np.max(np.linalg.norm(drift, axis=1))))
     return worst
 
@@ -67,12 +68,11 @@ def stride(traj: Trajectory, surface: Surface, direction: str = "forward") -> fl
     starts = [t for t, index, _ in traj.phase_log if index == 0]
     if len(starts) < 2:
         return None
-    vector = {"forward": surface.forward, "backward": -surface.forward,
-              "left": surface.left, "right": -surface.left}[direction]
     centre = body_centre(traj)
     idx = np.searchsorted(traj.time, starts)
     idx = idx[idx < len(traj.time)]
-    steps = np.diff(centre[idx], axis=0) @ vector
+    steps = [surface.advance(centre[a], centre[b], direction)
+             for a, b in itertools.pairwise(idx)]
     return float(np.mean(steps))
 
 

@@ -13,7 +13,8 @@ import numpy as np
 from tqdm import tqdm
 
 from springworm_sim import names
-from springworm_sim.control.gaits import GaitController, Observation
+from springworm_sim.control.gaits import GaitController, Observation, Program
+from springworm_sim.params import Params
 from springworm_sim.scenes import Scene
 
 RECORD_S = 0.01  # s between recorded samples (100 Hz)
@@ -41,7 +42,7 @@ class Trajectory:
 class Plant:
     """The robot's hardware interface in a compiled scene: reels, magnets and what to record."""
 
-    def __init__(self, model: mujoco.MjModel) -> None:
+    def __init__(self, model: mujoco.MjModel, params: Params) -> None:
         self.reels = np.array([model.actuator(names.scoped(names.reel(i))).id
                                for i in range(1, names.N_CABLES + 1)])
         self.magnets = {c: np.array([model.actuator(names.scoped(names.magnet_actuator(c, j))).id
@@ -58,29 +59,41 @@ class Plant:
             for j, body in enumerate(self.magnet_bodies[claw]):
                 pads = model.geom_bodyid == body
                 self.pad_claw[pads], self.pad_magnet[pads] = k, j
+        self.curvature = (model.geom_user[:, names.CURVATURE_USER] if model.nuser_geom
+                          else np.zeros(model.ngeom))
+        self.claws = params.claws
+        self.pull = np.zeros((len(names.CLAWS), names.MAGNETS_PER_CLAW))
+        self.on = {claw: True for claw in names.CLAWS}
         self.sites = [model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN,
                                                                names.HEAD_ORIGIN)]
 
-    def observe(self, data: mujoco.MjData) -> Observation:
-        """The tail IMU's orientation, and how many magnets of each claw sense steel (a pad
-        contact within the magnet's range, as a Hall sensor or coil current would tell)."""
-        touching = np.zeros((len(names.CLAWS), names.MAGNETS_PER_CLAW), bool)
+    def sense(self, data: mujoco.MjData) -> Observation:
+        """Update each magnet's pull from its air gap (the force-gap law), and return what the
+        robot senses: the tail IMU's orientation and how many magnets of each claw sense steel
+        (a pad within range, as a Hall sensor or the coil current would tell)."""
+        self.pull[:] = 0.0
         if data.ncon:
-            geoms = np.concatenate([data.contact.geom1, data.contact.geom2])
-            claw, magnet = self.pad_claw[geoms], self.pad_magnet[geoms]
-            hit = claw >= 0
-            touching[claw[hit], magnet[hit]] = True
+            g1, g2 = data.contact.geom1, data.contact.geom2
+            pad_first = self.pad_claw[g1] >= 0
+            pad = np.where(pad_first, g1, g2)
+            other = np.where(pad_first, g2, g1)
+            hit = self.pad_claw[pad] >= 0
+            fraction = self.claws.pull_fraction(data.contact.dist[hit], self.curvature[other[hit]])
+            np.maximum.at(self.pull, (self.pad_claw[pad[hit]], self.pad_magnet[pad[hit]]),
+                          fraction)
+        touching = (self.pull > 0).sum(axis=1)
         return Observation(data.xmat[self.tail].reshape(3, 3).copy(),
-                           {c: int(touching[k].sum()) for k, c in enumerate(names.CLAWS)})
+                           {c: int(touching[k]) for k, c in enumerate(names.CLAWS)})
 
     def apply(self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool,
               tail_on: bool) -> None:
+        self.on = {"head": head_on, "tail": tail_on}
         data.ctrl[self.reels] = reel_angles
-        data.ctrl[self.magnets["head"]] = float(head_on)
-        data.ctrl[self.magnets["tail"]] = float(tail_on)
+        data.ctrl[self.magnets["head"]] = float(head_on) * self.pull[0]
+        data.ctrl[self.magnets["tail"]] = float(tail_on) * self.pull[1]
 
 
-def rollout(scene: Scene, controller: GaitController, duration: float,
+def rollout(scene: Scene, controller: GaitController | Program, duration: float,
             progress: bool = True, seed: int = 0) -> Trajectory:
     """Simulate ``duration`` seconds of gait (after a settle with both claws on)."""
     model = scene.spec.compile()
@@ -95,7 +108,7 @@ def rollout(scene: Scene, controller: GaitController, duration: float,
     quat = data.qpos[adr + 3:adr + 7].copy()
     mujoco.mju_mulQuat(data.qpos[adr + 3:adr + 7], turn, quat)
     mujoco.mj_forward(model, data)
-    plant = Plant(model)
+    plant = Plant(model, scene.params)
     dt = model.opt.timestep
     every = max(1, round(RECORD_S / dt))
     control_every = max(1, round(CONTROL_S / dt))
@@ -106,17 +119,19 @@ def rollout(scene: Scene, controller: GaitController, duration: float,
                desc=f"{scene.name} {controller.name}", leave=False)
     shown = 0
     for step in range(n_steps):
-        if data.time < SETTLE_S:
-            plant.apply(data, np.zeros(4), True, True)
-        elif step % control_every == 0:
-            cmd = controller(data.time, control_every * dt, plant.observe(data))
-            plant.apply(data, cmd.reel_angles, cmd.head_on, cmd.tail_on)
+        if step % control_every == 0:
+            obs = plant.sense(data)
+            if data.time < SETTLE_S:
+                plant.apply(data, np.zeros(4), True, True)
+            else:
+                cmd = controller(data.time, control_every * dt, obs)
+                plant.apply(data, cmd.reel_angles, cmd.head_on, cmd.tail_on)
         mujoco.mj_step(model, data)
         if step % every == 0:
             rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
                          data.site_xpos[plant.sites[1]].copy(),
                          {c: data.xpos[b].mean(axis=0) for c, b in plant.magnet_bodies.items()},
-                         {c: data.ctrl[a[0]] > 0.5 for c, a in plant.magnets.items()}))
+                         dict(plant.on)))
         if int(data.time) > shown:
             bar.update(int(data.time) - shown)
             shown = int(data.time)
