@@ -102,7 +102,7 @@ def build_worm(params: Params, payload: float = 0.0, bench: bool = False,
         _add_camera_and_lamp(head, params)
         _add_tail_box(tail, params)
         if payload > 0:
-            _add_payload(tail, params, payload)
+            _add_payload(spec.body(names.segment((bb.segments + 1) // 2)), params, payload)
     for geom in spec.geoms:
         if geom.contype or geom.conaffinity:
             set_contact(geom, params)
@@ -161,13 +161,13 @@ def _add_tail_box(tail: mujoco.MjsBody, params: Params) -> None:
                   contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)
 
 
-def _add_payload(tail: mujoco.MjsBody, params: Params, mass: float) -> None:
-    """A steel block hung behind the tail plate on the backbone's axis, as a test weight is
-    tied to the robot: close to the surface, so it loads the claws more than it levers them."""
+def _add_payload(segment: mujoco.MjsBody, params: Params, mass: float) -> None:
+    """A steel block strapped on top of the middle of the spring, as the article's test
+    weights ride on the robot's body: both claws share it."""
     bb = params.backbone
     side = (mass / 7850.0) ** (1 / 3)
-    body = tail.add_body(name=names.PAYLOAD,
-                         pos=[0.0, 0.0, -(bb.plate_thickness + 0.025 + side / 2)])
+    body = segment.add_body(name=names.PAYLOAD,
+                            pos=[0.0, bb.section_y / 2 + bb.wire_diameter + side / 2, 0.0])
     backbone.set_inertial(body, mass, box_inertia(mass, (side, side, side)))
     body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[side / 2] * 3, rgba=PAYLOAD_RGBA,
                   contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_BODY, mass=0)
