@@ -23,16 +23,18 @@ def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0) -> Tra
     claws["head"][:, 2] = claws["tail"][:, 2] = lift * (t > 5)
     claws["head"][:, 1] += slip * np.clip(t - 2.0, 0, 1)  # slides sideways while holding
     log = [(1.0 + 2.0 * k, k % 2, ("head", "tail")[k % 2]) for k in range(5)]
+    cycle_log = [5.0, 9.0]  # each cycle is two 2 s phases
     return Trajectory(time=t, qpos=np.zeros((len(t), 1)), tail=tail, head=head, claws=claws,
                       magnets_on={"head": np.ones(len(t), bool), "tail": np.ones(len(t), bool)},
-                      phase_log=log, cycles=2, start_time=1.0, wall_time_s=2.0)
+                      phase_log=log, cycle_log=cycle_log, cycles=2, start_time=1.0,
+                      wall_time_s=2.0)
 
 
 def test_straight_line():
     m = metrics.summarise(scripted(speed=0.01), FLOOR)
     assert m["distance_mm"] == pytest.approx(90.0)
     assert m["mean_speed_mm_s"] == pytest.approx(10.0)
-    assert m["stride_mm"] == pytest.approx(40.0)  # 4 s between starts of phase 0
+    assert m["stride_mm"] == pytest.approx(40.0)  # 4 s between cycle completions
     assert m["heading_change_deg"] == pytest.approx(0.0)
     assert m["real_time_factor"] == pytest.approx(5.0)
     assert not m["fell"] and m["max_slip_mm"] == pytest.approx(0.0)

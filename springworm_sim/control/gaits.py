@@ -78,6 +78,7 @@ class GaitController:
     direction: str = "forward"  # the direction of travel the metrics measure
     cycles: int = 0
     phase_log: list[tuple[float, int, str]] = field(default_factory=list)
+    cycle_log: list[float] = field(default_factory=list)  # when each cycle completed
 
     def continue_from(self, other: GaitController) -> None:
         """Start where another controller left the reels and magnets (a program's next step)."""
@@ -177,7 +178,9 @@ class GaitController:
                 self._stage = "move"
             else:
                 self._stage = "done"
-                self.cycles += int(phase.cycle_end)
+                if phase.cycle_end:
+                    self.cycles += 1
+                    self.cycle_log.append(t)
         if self.finished and self.phases and self.phases[-1].anchor != "none":
             self._head_on = self._tail_on = True
         return Command(self._reels.copy(), self._head_on, self._tail_on)
@@ -198,6 +201,10 @@ class Program:
     @property
     def cycles(self) -> int:
         return sum(step.cycles for step in self.steps)
+
+    @property
+    def cycle_log(self) -> list[float]:
+        return sorted(t for step in self.steps for t in step.cycle_log)
 
     @property
     def finished(self) -> bool:

@@ -64,16 +64,15 @@ def max_slip(traj: Trajectory, surface: Surface) -> float:
 
 
 def stride(traj: Trajectory, surface: Surface, direction: str = "forward") -> float | None:
-    """Mean advance (m) per complete gait cycle (between starts of the first phase)."""
-    starts = [t for t, index, _ in traj.phase_log if index == 0]
-    if len(starts) < 2:
+    """Mean advance (m) per complete gait cycle, between consecutive cycle completions."""
+    if len(traj.cycle_log) < 2:
         return None
     centre = body_centre(traj)
-    idx = np.searchsorted(traj.time, starts)
+    idx = np.searchsorted(traj.time, traj.cycle_log)
     idx = idx[idx < len(traj.time)]
     steps = [surface.advance(centre[a], centre[b], direction)
              for a, b in itertools.pairwise(idx)]
-    return float(np.mean(steps))
+    return float(np.mean(steps)) if steps else None
 
 
 def summarise(traj: Trajectory, surface: Surface, direction: str = "forward") -> dict:

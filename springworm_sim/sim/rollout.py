@@ -33,6 +33,7 @@ class Trajectory:
     claws: dict[str, np.ndarray]  # claw -> (n, 3) mean position of its magnets
     magnets_on: dict[str, np.ndarray]  # claw -> (n,) bool command
     phase_log: list[tuple[float, int, str]]  # (time, phase index, anchoring claw)
+    cycle_log: list[float]  # when each gait cycle completed
     cycles: int
     start_time: float  # when the gait started (after the settle)
     wall_time_s: float
@@ -143,5 +144,6 @@ def rollout(scene: Scene, controller: GaitController | Program, duration: float,
         tail=np.array([r[2] for r in rows]), head=np.array([r[3] for r in rows]),
         claws={c: np.array([r[4][c] for r in rows]) for c in names.CLAWS},
         magnets_on={c: np.array([r[5][c] for r in rows]) for c in names.CLAWS},
-        phase_log=list(controller.phase_log), cycles=controller.cycles, start_time=SETTLE_S,
+        phase_log=list(controller.phase_log), cycle_log=list(controller.cycle_log),
+        cycles=controller.cycles, start_time=SETTLE_S,
         wall_time_s=wall, info={"warnings": warnings, "timestep": dt})
