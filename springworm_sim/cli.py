@@ -109,7 +109,7 @@ def cmd_rollout(args: argparse.Namespace) -> None:
         raise ParamError(f"--camera {args.camera}: expected track or head")
     traj = rollout(scene, controller, args.duration, progress=not args.quiet, seed=args.seed)
     result = {"scene": args.scene, "gait": args.gait, "seed": args.seed,
-              **metrics.summarise(traj, scene.surface, controller.direction),
+              **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
               "payload_kg": args.payload, "mujoco_version": mujoco.__version__,
               "params": to_dict(params)}
     metrics_path = Path(args.metrics)

@@ -56,3 +56,10 @@ def test_slip_and_fall():
     assert m["max_slip_mm"] == pytest.approx(4.0, abs=0.05) and not m["fell"]
     assert metrics.summarise(scripted(slip=0.05), FLOOR)["fell"]
     assert metrics.summarise(scripted(lift=0.05), FLOOR)["fell"]
+
+
+def test_crossed_needs_both_claws_past_the_edge():
+    traj = scripted(speed=0.01)  # claws stay put at x = -0.05 and +0.05
+    assert metrics.crossed(traj, FLOOR, None) is None
+    assert metrics.crossed(traj, FLOOR, -0.1) is True
+    assert metrics.crossed(traj, FLOOR, 0.0) is False  # the tail claw is still behind

@@ -39,6 +39,7 @@ class Phase:
     cycle_end: bool = False  # the gait's cycle is complete when this phase is
     keep_arc: bool = False  # leave the backbone as it is (a magnet switch or a wait)
     dwell: float = 0.0  # s to stay once there
+    seek: float = SEEK_MAX  # rad the backbone may pitch towards the surface to find it
 
 
 @dataclass(frozen=True)
@@ -171,7 +172,7 @@ class GaitController:
                 t - self._timer >= max(SETTLE_S, phase.dwell)):
             free = {"head": "tail", "tail": "head"}.get(phase.anchor)
             if (free is not None and obs.magnets_touching[free] < SEEK_MIN_MAGNETS
-                    and self._press < SEEK_MAX):
+                    and self._press < phase.seek):
                 # The free claw is off the surface: pitch towards it, 2 degrees at a time.
                 self._press += ANGLE_RESOLUTION
                 self._target = self.reel_targets(phase, self._press)
@@ -240,10 +241,23 @@ def _number(spec: str, options: dict[str, str], key: str, default: float, lo: fl
     return value
 
 
-def crawl(params: Params, stride: float, backward: bool = False) -> list[Phase]:
-    """Inchworm: one claw holds while the spring contracts, the other while it extends."""
+def crawl(params: Params, stride: float, backward: bool = False,
+          lift: float = 0.0) -> list[Phase]:
+    """Inchworm: one claw holds while the spring contracts, the other while it extends.
+
+    With ``lift`` (rad) the spring also pitches up, so the moving claw rises over an obstacle;
+    it then comes down, 2 degrees at a time, until its magnets sense steel (wherever that is:
+    the gait does not know where the step or ditch is).
+    """
     first, second = ("tail", "head") if backward else ("head", "tail")
-    return [Phase(first, stride), Phase(second, 0.0, cycle_end=True)]
+    if not lift:
+        return [Phase(first, stride), Phase(second, 0.0, cycle_end=True)]
+    # Lift first, then move: the rising claw clears an edge before it travels towards it.
+    seek = lift + SEEK_MAX
+    return [Phase(first, 0.0, lift, PITCH_UP, seek=0.0),
+            Phase(first, stride, lift, PITCH_UP, seek=seek),
+            Phase(second, stride, lift, PITCH_UP, seek=0.0),
+            Phase(second, 0.0, lift, PITCH_UP, cycle_end=True, seek=seek)]
 
 
 def pitch_phases(angle: float) -> list[Phase]:
@@ -302,6 +316,12 @@ def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController 
                    name="lateral", direction=side)
 
 
+def _climb(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
+    lift = math.radians(_number(spec, opts, "lift_deg", 30.0, 0.0, 60.0))
+    stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
+    return GaitController(params, crawl(params, stride, lift=lift), name="climb")
+
+
 def _pitch(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     angle = math.radians(_number(spec, opts, "angle_deg", 10.0, -40.0, 40.0))
     return GaitController(params, pitch_phases(angle), name="pitch")
@@ -319,6 +339,8 @@ GAITS: dict[str, tuple[GaitFactory, tuple[str, ...]]] = {
     "spin": (_spin, ()),
     "lateral": (_lateral, ("direction", "stride")),
     "pitch": (_pitch, ("angle_deg",)),
+    "climb-step": (_climb, ("lift_deg", "stride")),
+    "cross-ditch": (_climb, ("lift_deg", "stride")),
     "hold": (_hold, ()),
 }
 """Every gait by name, with the options it takes."""

@@ -6,9 +6,10 @@ import inspect
 
 from springworm_sim.params import ParamError, Params, parse_spec
 from springworm_sim.scenes.base import Scene, SceneBuilder, Surface, flat
-from springworm_sim.scenes.terrains import pipe, sphere, wall
+from springworm_sim.scenes.terrains import ditch, pipe, sphere, step, wall
 
-SCENES: dict[str, SceneBuilder] = {"flat": flat, "wall": wall, "pipe": pipe, "sphere": sphere}
+SCENES: dict[str, SceneBuilder] = {"flat": flat, "step": step, "ditch": ditch, "wall": wall,
+                                   "pipe": pipe, "sphere": sphere}
 """Every scene by name; its keyword arguments (in metres) are its parameters."""
 
 

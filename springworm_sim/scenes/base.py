@@ -146,6 +146,7 @@ class Scene:
     spec: mujoco.MjSpec
     surface: Surface
     params: Params
+    crossing: float | None = None  # x both claws must pass to have crossed an obstacle
 
 
 def new_world(name: str, params: Params) -> mujoco.MjSpec:

@@ -87,3 +87,43 @@ def sphere(params: Params, payload: float = 0.0, radius: float = 2.178,
     pos = tail_claw + z0 * (bb.plate_thickness + c.offset)
     attach_worm(spec, params, payload, pos, quat=_frame_quat(np.cross(y0, z0), y0, z0))
     return Scene("sphere", spec, Sphere(np.zeros(3), radius), params)
+
+
+def step(params: Params, payload: float = 0.0, height: float = 0.02,
+         distance: float = 0.03) -> Scene:
+    """A steel step ``height`` tall, its edge ``distance`` ahead of the head claw's front."""
+    spec = new_world("step", params)
+    edge = _head_claw_front(params) + distance
+    add_surface(spec.worldbody, params, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
+                size=[2.0, 2.0, 0.05], material="steel")
+    add_surface(spec.worldbody, params, True, name="step", type=mujoco.mjtGeom.mjGEOM_BOX,
+                pos=[edge + 0.5, 0.0, height / 2], size=[0.5, 0.5, height / 2],
+                material="steel")
+    attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
+    floor = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
+    return Scene("step", spec, floor, params, crossing=edge)
+
+
+def ditch(params: Params, payload: float = 0.0, depth: float = 0.04, width: float = 0.05,
+          distance: float = 0.03) -> Scene:
+    """A ditch ``depth`` deep and ``width`` wide in a steel floor, ``distance`` ahead."""
+    spec = new_world("ditch", params)
+    edge = _head_claw_front(params) + distance
+    slab = 0.01
+    add_surface(spec.worldbody, params, True, name="ditch_floor",
+                type=mujoco.mjtGeom.mjGEOM_PLANE, pos=[0, 0, -depth], size=[2.0, 2.0, 0.05],
+                material="steel")
+    for name, x0, x1 in (("near", -1.0, edge), ("far", edge + width, edge + width + 1.0)):
+        add_surface(spec.worldbody, params, True, name=name, type=mujoco.mjtGeom.mjGEOM_BOX,
+                    pos=[(x0 + x1) / 2, 0.0, -slab / 2], size=[(x1 - x0) / 2, 0.5, slab / 2],
+                    material="steel")
+    attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
+    floor = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
+    return Scene("ditch", spec, floor, params, crossing=edge + width)
+
+
+def _head_claw_front(params: Params) -> float:
+    """x of the head claw's front edge, the worm lying at the origin along +x."""
+    bb, c = params.backbone, params.claws
+    return bb.rest_length + bb.plate_thickness + c.offset + c.magnet_radius_on_claw + (
+        c.magnet_diameter / 2)

@@ -75,7 +75,18 @@ def stride(traj: Trajectory, surface: Surface, direction: str = "forward") -> fl
     return float(np.mean(steps)) if steps else None
 
 
-def summarise(traj: Trajectory, surface: Surface, direction: str = "forward") -> dict:
+def crossed(traj: Trajectory, surface: Surface, crossing: float | None) -> bool | None:
+    """Both claws beyond the obstacle's far edge (along the start's forward direction) at the
+    end; None where the scene has no obstacle."""
+    if crossing is None:
+        return None
+    ahead = [(traj.claws[c][-1] - surface.origin) @ surface.up(traj.claws[c][-1]) - crossing
+             for c in traj.claws]
+    return bool(min(ahead) > 0 and not fell(traj, surface))
+
+
+def summarise(traj: Trajectory, surface: Surface, direction: str = "forward",
+              crossing: float | None = None) -> dict:
     """The rollout metrics (lengths in mm, angles in degrees)."""
     start = _gait_start(traj)
     moving = traj.time[-1] - traj.time[start]
@@ -92,6 +103,6 @@ def summarise(traj: Trajectory, surface: Surface, direction: str = "forward") ->
         "cycles": traj.cycles,
         "heading_change_deg": float(np.degrees(head[-1] - head[start])),
         "fell": fell(traj, surface),
-        "crossed": None,
+        "crossed": crossed(traj, surface, crossing),
         "max_slip_mm": max_slip(traj, surface) * 1e3,
     }
