@@ -32,6 +32,20 @@ def test_backward_crawls_backwards(params):
     assert m["distance_mm"] > 50 and not m["fell"]
 
 
+def test_lateral_moves_sideways(params):
+    _, m = run(params, "flat", "lateral:direction=right", 22.0)
+    assert m["distance_mm"] > 20 and not m["fell"]
+    assert m["heading_change_deg"] == pytest.approx(-90, abs=10)
+
+
+def test_pitch_lifts_the_head(params):
+    traj, m = run(params, "flat", "pitch:angle_deg=20", 3.0)
+    rise = traj.claws["head"][:, 2].max() - traj.claws["head"][0, 2]
+    # 20 degrees would lift a weightless head claw 26 mm; the 283 g head sags it to about 9.
+    assert rise > 0.005 and not m["fell"]
+    assert abs(m["distance_mm"]) < 5
+
+
 def test_turn_closes_the_loop_on_heading(params):
     _, m = run(params, "flat", "turn:angle_deg=-30", 12.0)
     assert m["heading_change_deg"] == pytest.approx(-30, abs=5)

@@ -262,7 +262,8 @@ def crawl(params: Params, stride: float, backward: bool = False,
 
 def pitch_phases(angle: float) -> list[Phase]:
     """Lift the head by ``angle`` (rad) with the tail holding, then lower it."""
-    return [Phase("tail", 0.0, abs(angle), PITCH_UP if angle > 0 else -PITCH_UP),
+    # No seeking: lifting the head off the surface is the point.
+    return [Phase("tail", 0.0, abs(angle), PITCH_UP if angle > 0 else -PITCH_UP, seek=0.0),
             Phase("tail", 0.0, 0.0, 0.0, cycle_end=True)]
 
 
@@ -317,7 +318,7 @@ def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController 
 
 
 def _climb(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
-    lift = math.radians(_number(spec, opts, "lift_deg", 30.0, 0.0, 60.0))
+    lift = math.radians(_number(spec, opts, "lift_deg", 45.0, 0.0, 60.0))
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
     return GaitController(params, crawl(params, stride, lift=lift), name="climb")
 
