@@ -5,7 +5,8 @@ then the other claw's switch off, each after the relay delay) and the backbone a
 The inverse kinematics turns the arc into the four cable length changes and the reel angles;
 the reels move together, the fastest at the motor's 85 rpm limit; the bending angle is
 quantised at the article's 2 degree resolution. The controller uses only what the robot
-knows: its own reel commands (motor encoders) and time.
+could sense: its own reel commands (motor encoders), its tail IMU's orientation, and which of
+its magnets sense steel; never the simulator's hidden state (where a step edge is).
 """
 
 from __future__ import annotations
@@ -241,8 +242,7 @@ def _number(spec: str, options: dict[str, str], key: str, default: float, lo: fl
     return value
 
 
-def crawl(params: Params, stride: float, backward: bool = False,
-          lift: float = 0.0) -> list[Phase]:
+def crawl(stride: float, backward: bool = False, lift: float = 0.0) -> list[Phase]:
     """Inchworm: one claw holds while the spring contracts, the other while it extends.
 
     With ``lift`` (rad) the spring also pitches up, so the moving claw rises over an obstacle;
@@ -287,12 +287,12 @@ TURN_CONTRACTION = 0.017  # m: turn with the spring half-contracted, so all cabl
 
 def _forward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, crawl(params, stride), name="forward")
+    return GaitController(params, crawl(stride), name="forward")
 
 
 def _backward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, crawl(params, stride, backward=True), name="backward",
+    return GaitController(params, crawl(stride, backward=True), name="backward",
                           direction="backward")
 
 
@@ -313,14 +313,14 @@ def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController 
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
     quarter = math.pi / 2 if side == "left" else -math.pi / 2
     turn = GaitController(params, [], repeat=False, name="turn", turn_to=quarter)
-    return Program([turn, GaitController(params, crawl(params, stride), name="forward")],
+    return Program([turn, GaitController(params, crawl(stride), name="forward")],
                    name="lateral", direction=side)
 
 
 def _climb(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     lift = math.radians(_number(spec, opts, "lift_deg", 45.0, 0.0, 60.0))
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, crawl(params, stride, lift=lift), name="climb")
+    return GaitController(params, crawl(stride, lift=lift), name="climb")
 
 
 def _pitch(params: Params, spec: str, opts: dict[str, str]) -> GaitController:

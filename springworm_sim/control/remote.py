@@ -76,7 +76,7 @@ def parse_commands(lines: Iterable[str], params: Params) -> Program:
             raise ParamError(f"line {lineno}: {word}: switch both claws' magnets on first")
         if word in ("forward", "backward"):
             n = _count(lineno, word, args[0])
-            add(crawl(params, STRIDE, backward=word == "backward") * n, word)
+            add(crawl(STRIDE, backward=word == "backward") * n, word)
         elif word in ("turn", "spin"):
             angle = 2 * math.pi if word == "spin" else _angle(lineno, word, args[0], 720.0)
             add([], word, turn_to=angle)
@@ -87,7 +87,7 @@ def parse_commands(lines: Iterable[str], params: Params) -> Program:
             n = _count(lineno, word, args[1])
             quarter = math.pi / 2 if side == "left" else -math.pi / 2
             add([], "turn", turn_to=quarter)
-            add(crawl(params, STRIDE) * n, "forward")
+            add(crawl(STRIDE) * n, "forward")
             add([], "turn", turn_to=-quarter)
         elif word == "pitch":
             angle = _angle(lineno, word, args[0], 40.0)
