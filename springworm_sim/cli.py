@@ -8,7 +8,14 @@ import time
 from pathlib import Path
 from typing import NoReturn
 
-from springworm_sim.params import ParamError, Params, describe, load_params, with_overrides
+from springworm_sim.params import (
+    ParamError,
+    Params,
+    SimulationError,
+    describe,
+    load_params,
+    with_overrides,
+)
 
 EXIT_BAD_INPUT = 2
 
@@ -242,12 +249,17 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    import mujoco
+
+    # Divergence is reported as one line (SimulationError); keep MuJoCo from also printing it
+    # and writing MUJOCO_LOG.TXT into the working folder.
+    mujoco.set_mju_user_warning(lambda message: None)
     try:
         args.func(args)
     except ParamError as exc:
         print(f"springworm: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    except OSError as exc:
+    except (OSError, SimulationError) as exc:
         print(f"springworm: error: {exc}", file=sys.stderr)
         return 1
     return 0

@@ -34,6 +34,10 @@ class ParamError(ValueError):
     """A parameter, override or parameter file is invalid; the message is one line."""
 
 
+class SimulationError(RuntimeError):
+    """The physics diverged (MuJoCo reset the state); the message is one line."""
+
+
 def _p(
     default: Any,
     unit: str,

@@ -17,7 +17,7 @@ import numpy as np
 from tqdm import tqdm
 
 from springworm_sim import kinematics, plots
-from springworm_sim.outputs import write_json
+from springworm_sim.outputs import check_stable, write_json
 from springworm_sim.params import GRAVITY, Params
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.backbone import spring_stiffness
@@ -115,6 +115,7 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
             rows.append((data.time, data.ten_length.copy(), -data.actuator_force / r,
                          data.sensor("head_pos").data.copy(),
                          data.sensor("head_quat").data.copy()))
+            check_stable(model, data, f"bench test {test.name}, {bb.segments} segments")
     time = np.array([row[0] for row in rows])
     lengths = np.array([row[1] for row in rows])
     quats = np.array([row[4] for row in rows])

@@ -44,6 +44,16 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, args, fragment):
     assert not any(tmp_path.iterdir())  # no half-finished output, no scratch folder
 
 
+def test_diverging_physics_is_one_line_and_no_output(tmp_path):
+    out = tmp_path / "m.json"
+    result = run("rollout", "--duration", "1", "--metrics", str(out), "--quiet",
+                 "--set", "sim.integrator=Euler", "--set", "sim.timestep=0.004")
+    assert result.returncode == 1
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "the simulation diverged" in lines[0], result.stderr
+    assert not out.exists() and not any(tmp_path.iterdir())
+
+
 def test_bad_toml_file_is_named(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text("[backbone]\nsegments = 'many'\n")

@@ -14,6 +14,7 @@ from tqdm import tqdm
 
 from springworm_sim import names
 from springworm_sim.control.gaits import GaitController, Observation, Program
+from springworm_sim.outputs import check_stable
 from springworm_sim.params import Params
 from springworm_sim.scenes import Scene
 
@@ -129,6 +130,7 @@ def rollout(scene: Scene, controller: GaitController | Program, duration: float,
                 plant.apply(data, cmd.reel_angles, cmd.head_on, cmd.tail_on)
         mujoco.mj_step(model, data)
         if step % every == 0:
+            check_stable(model, data, f"rollout {scene.name} {controller.name}")
             rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
                          data.site_xpos[plant.sites[1]].copy(),
                          {c: data.xpos[b].mean(axis=0) for c, b in plant.magnet_bodies.items()},
