@@ -63,3 +63,19 @@ def test_crossed_needs_both_claws_past_the_edge():
     assert metrics.crossed(traj, FLOOR, None) is None
     assert metrics.crossed(traj, FLOOR, -0.1) is True
     assert metrics.crossed(traj, FLOOR, 0.0) is False  # the tail claw is still behind
+
+
+def test_curved_surfaces_measure_along_the_surface():
+    from springworm_sim.scenes.base import Sphere, VerticalCylinder
+
+    pipe = VerticalCylinder(np.zeros(3), 0.31)
+    p0 = np.array([0.35, 0.0, 0.2])
+    assert pipe.advance(p0, p0 + np.array([0, 0, 0.1]), "forward") == pytest.approx(0.1)
+    left = pipe.left(p0)  # the worm's left at the start, seen from outside with its head up
+    p1 = np.array([0.35 * np.cos(0.2), 0.35 * np.sin(0.2) * np.sign(left[1]), 0.2])
+    assert pipe.advance(p0, p1, "left") == pytest.approx(0.2 * 0.31)
+    ball = Sphere(np.zeros(3), 2.0)
+    a, b = np.radians(30), np.radians(25)
+    q0, q1 = (2.0 * np.array([np.sin(x), 0.0, np.cos(x)]) for x in (a, b))
+    assert ball.advance(q0, q1, "forward") == pytest.approx(2.0 * (a - b))  # up, to the pole
+    assert ball.height(q0 * 1.01) == pytest.approx(0.02)

@@ -79,13 +79,9 @@ class VerticalCylinder(Surface):
     centre: np.ndarray
     radius: float
 
-    def _radial(self, p: np.ndarray) -> np.ndarray:
-        r = np.asarray(p, float) - self.centre
-        r = r * np.array([1.0, 1.0, 0.0])
-        return r / np.linalg.norm(r, axis=-1, keepdims=True)
-
     def normal(self, p: np.ndarray) -> np.ndarray:
-        return self._radial(p)
+        r = (np.asarray(p, float) - self.centre) * np.array([1.0, 1.0, 0.0])
+        return r / np.linalg.norm(r, axis=-1, keepdims=True)
 
     def up(self, p: np.ndarray) -> np.ndarray:
         return np.array([0.0, 0.0, 1.0])
@@ -99,8 +95,8 @@ class VerticalCylinder(Surface):
             return float((p1[2] - p0[2]) * (1 if direction == "forward" else -1))
         a0 = np.arctan2(*(p0 - self.centre)[1::-1])
         a1 = np.arctan2(*(p1 - self.centre)[1::-1])
-        # Around the axis: the worm's left, seen from outside with its head up, is +angle.
-        arc = float(np.angle(np.exp(1j * (a1 - a0)))) * self.radius
+        # Seen from outside with its head up, the worm's left (normal x up) is -angle.
+        arc = -float(np.angle(np.exp(1j * (a1 - a0)))) * self.radius
         return arc if direction == "left" else -arc
 
 
