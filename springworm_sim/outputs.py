@@ -10,10 +10,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-import mujoco
-import numpy as np
-
-from springworm_sim.params import Params, SimulationError, save_params
+from springworm_sim.params import Params, save_params
 
 PARAMS_FILE = "params.toml"
 
@@ -39,16 +36,6 @@ def output_dir(out: str | Path, params: Params) -> Iterator[Path]:
             item.replace(target)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
-
-
-def check_stable(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
-    """Raise ``SimulationError`` if MuJoCo flagged a diverging state in this run."""
-    bad = data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number
-    if bad or not np.all(np.isfinite(data.qpos)):
-        raise SimulationError(
-            f"{what}: the simulation diverged (integrator "
-            f"{mujoco.mjtIntegrator(model.opt.integrator).name}, timestep "
-            f"{model.opt.timestep:g} s); use sim.integrator=discrete or a smaller sim.timestep")
 
 
 def write_json(path: Path, data: Any) -> None:

@@ -67,8 +67,7 @@ def driving_forces(records: dict[str, BenchRecord], path: Path) -> None:
     fig, ax = plt.subplots(figsize=(6.5, 4.4))
     for name, rec in records.items():
         cables = ",".join(str(i) for i in rec.test.driving)
-        force = rec.tension[:, [i - 1 for i in rec.test.driving]].sum(axis=1)
-        ax.plot(rec.displacement * 1e3, force, lw=1.8,
+        ax.plot(rec.displacement * 1e3, rec.driving_force, lw=1.8,
                 label=f"{name} (cables {cables})")
     ax.set(xlabel="driving displacement (mm)", ylabel="sum of driving forces (N)",
            title="driving force")

@@ -17,10 +17,11 @@ import numpy as np
 from tqdm import tqdm
 
 from springworm_sim import kinematics, plots
-from springworm_sim.outputs import check_stable, write_json
+from springworm_sim.outputs import write_json
 from springworm_sim.params import GRAVITY, Params
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.backbone import spring_stiffness
+from springworm_sim.sim.stability import check_stable
 
 MIN_ANGLE_DEG = 5.0  # errors are taken over bending angles of 5 degrees and more (article)
 SPEED = 0.005  # m/s of cable: slow enough that the spring is quasi-static
@@ -62,6 +63,11 @@ class BenchRecord:
     angle: np.ndarray  # (n,) signed bending angle in the test's plane (simulation)
     theory_angle: np.ndarray  # (n,)
     theory_pos: np.ndarray  # (n, 3)
+
+    @property
+    def driving_force(self) -> np.ndarray:
+        """Sum of the driving cables' tensions (N)."""
+        return self.tension[:, [i - 1 for i in self.test.driving]].sum(axis=1)
 
 
 def signed_angle(z_axis: np.ndarray, plane: str | None) -> np.ndarray:
@@ -161,14 +167,9 @@ def bending_figures(rec: BenchRecord) -> dict[str, float]:
     }
 
 
-def driving_force(rec: BenchRecord) -> np.ndarray:
-    """Sum of the driving cables' tensions (N)."""
-    return rec.tension[:, [i - 1 for i in rec.test.driving]].sum(axis=1)
-
-
 def axial_figures(rec: BenchRecord) -> dict[str, float]:
     """Hooke's law: slope of the total driving force against displacement, and its r^2."""
-    force = driving_force(rec)
+    force = rec.driving_force
     slope = np.polyfit(rec.displacement, force, 1)[0]
     return {"stiffness_n_per_m": float(slope),
             "force_vs_displacement_r2": r_squared(rec.displacement, force)}

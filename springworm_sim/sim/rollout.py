@@ -14,9 +14,9 @@ from tqdm import tqdm
 
 from springworm_sim import names
 from springworm_sim.control.gaits import GaitController, Observation, Program
-from springworm_sim.outputs import check_stable
 from springworm_sim.params import Params
 from springworm_sim.scenes import Scene
+from springworm_sim.sim.stability import check_stable
 
 RECORD_S = 0.01  # s between recorded samples (100 Hz)
 CONTROL_S = 0.005  # s between controller updates (200 Hz, a microcontroller's loop)

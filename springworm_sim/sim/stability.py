@@ -1,0 +1,18 @@
+"""Detecting a diverged simulation, so that it is reported instead of measured."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from springworm_sim.params import SimulationError
+
+
+def check_stable(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
+    """Raise ``SimulationError`` if MuJoCo flagged a diverging state in this run."""
+    bad = data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number
+    if bad or not np.all(np.isfinite(data.qpos)):
+        raise SimulationError(
+            f"{what}: the simulation diverged (integrator "
+            f"{mujoco.mjtIntegrator(model.opt.integrator).name}, timestep "
+            f"{model.opt.timestep:g} s); use sim.integrator=discrete or a smaller sim.timestep")
