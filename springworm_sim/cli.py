@@ -80,7 +80,7 @@ def cmd_validate(args: argparse.Namespace) -> None:
     results = checks(summary)
     width = max(len(c.figure) for c in results)
     for c in results:
-        verdict = "pass" if c.passed else "FAIL"
+        verdict = "pass" if c.passed else ("FAIL (physical limit)" if c.known_limit else "FAIL")
         print(f"{c.figure:<{width}}  {c.value:10.4g}  {c.threshold:<10}  {verdict}")
     failed = sum(not c.passed for c in results)
     print(f"checks: {len(results) - failed} pass, {failed} fail "
@@ -168,6 +168,61 @@ def cmd_render(args: argparse.Namespace) -> None:
     print(out)
 
 
+def cmd_bench(args: argparse.Namespace) -> None:
+    from springworm_sim import benchmarks
+
+    params = _params(args)
+    json_path = Path(args.json)
+    if args.report and Path(args.report).suffix.lower() != ".md":
+        raise ParamError(f"--report {args.report}: expected a .md file")
+    if args.workers is not None and args.workers < 1:
+        raise ParamError(f"--workers {args.workers}: must be >= 1")
+    if args.perf:
+        from springworm_sim import perf
+
+        if args.only or args.report:
+            raise ParamError("--perf: measures the flat crawl; --only and --report do not apply")
+        result = {"perf": perf.measure(params, 25.0 if args.quick else 45.0)}
+        _write_atomic(json_path, result)
+        print(perf.table(result["perf"]))
+        return
+    scenarios = benchmarks.select(args.only)
+    suite = benchmarks.run_suite(scenarios, args.quick, params, args.workers,
+                                 progress=not args.quiet)
+    _write_atomic(json_path, suite)
+    if args.report:
+        from springworm_sim.plots import benchmark_figures
+
+        report = Path(args.report)
+        plot = report.with_suffix(".png")
+        benchmark_figures(suite, plot)
+        report.write_text(benchmarks.report(suite, plot.name))
+    print(benchmarks.table(suite))
+    failed = [r["name"] for r in suite["scenarios"] if not r["passed"]]
+    known = [r["name"] for r in suite["scenarios"] if "known_failure" in r and not r["passed"]]
+    print(f"{len(scenarios) - len(failed)}/{len(scenarios)} scenarios pass "
+          f"({suite['wall_time_s']:.0f} s)"
+          + (f"; known failures: {', '.join(known)}" if known else "")
+          + (f"; REGRESSIONS: {', '.join(suite['regressions'])}" if suite["regressions"] else ""))
+    if suite["regressions"]:
+        raise BenchmarkFailed
+
+
+class BenchmarkFailed(Exception):
+    """A scenario failed that the registry does not name as a known failure, or a known failure
+    passed: exit status 1, after the table is printed."""
+
+
+def _write_atomic(path: Path, data: object) -> None:
+    """Write JSON through a temporary file, so a failed run leaves no half-written output."""
+    from springworm_sim.outputs import write_json
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    write_json(tmp, data)
+    tmp.replace(path)
+
+
 def cmd_params(args: argparse.Namespace) -> None:
     from springworm_sim.params import save_params
 
@@ -238,6 +293,17 @@ def build_parser() -> argparse.ArgumentParser:
     _add_param_options(p)
     p.set_defaults(func=cmd_render)
 
+    p = sub.add_parser("bench", help="the locomotion benchmark suite (or --perf: speed)")
+    p.add_argument("--json", required=True, metavar="FILE.json")
+    p.add_argument("--report", metavar="FILE.md", help="Markdown report, with a plot beside it")
+    p.add_argument("--quick", action="store_true", help="shorter runs where they still mean it")
+    p.add_argument("--only", metavar="NAME,...", help="run only these scenarios")
+    p.add_argument("--perf", action="store_true", help="measure speed instead (flat crawl)")
+    p.add_argument("--workers", type=int, help="parallel processes (default: every core)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_param_options(p)
+    p.set_defaults(func=cmd_bench)
+
     p = sub.add_parser("params", help="print or save the parameters (TOML), or their table")
     p.add_argument("--out", metavar="FILE.toml")
     p.add_argument("--markdown", action="store_true", help="the README's parameter table")
@@ -261,6 +327,8 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     except (OSError, SimulationError) as exc:
         print(f"springworm: error: {exc}", file=sys.stderr)
+        return 1
+    except BenchmarkFailed:
         return 1
     return 0
 

@@ -253,6 +253,11 @@ class Check:
     threshold: str
     passed: bool
     source: str
+    known_limit: str = ""  # why physics keeps this figure from its threshold (not a regression)
+
+
+LOADED_PITCH_LIMIT = ("constant curvature cannot follow a cantilever under a 283 g tip load: "
+                      "P L^2/(12 K) plus the spring's weight (validation_report.md)")
 
 
 def checks(summary: dict) -> list[Check]:
@@ -270,7 +275,8 @@ def checks(summary: dict) -> list[Check]:
                   f"Fig. 6: theory vs exp {article}"),
             Check(f"{plane} max head position error (mm)", fig["max_top_position_error_mm"],
                   "<= 2", fig["max_top_position_error_mm"] <= 2.0,
-                  "Fig. 7: theory vs exp 1.597 / 1.899 mm"),
+                  "Fig. 7: theory vs exp 1.597 / 1.899 mm",
+                  LOADED_PITCH_LIMIT if plane == "pitch" else ""),
         ]
     ax = summary["axial"]
     out.append(Check("axial r2 (force vs displacement)", ax["force_vs_displacement_r2"],
@@ -279,6 +285,17 @@ def checks(summary: dict) -> list[Check]:
     out.append(Check("precompression (mm)", pre, "17.3 +- 2", abs(pre - 17.3) <= 2.0,
                      "Fig. 6c: 17.3 mm"))
     return out
+
+
+def suite_checks(params: Params, progress: bool = False) -> list[Check]:
+    """The validation figures for the benchmark suite: every check of ``checks`` (the loaded
+    pitch head position marked as the physical limit it is) and the bare-head pitch position,
+    which constant curvature must get within the article's 2 mm."""
+    records = run_all(params, progress)
+    unloaded = bending_figures(records["pitch_unloaded"])["max_top_position_error_mm"]
+    return [*checks(summarise(records)),
+            Check("pitch (bare head) max head position error (mm)", unloaded, "<= 2",
+                  unloaded <= 2.0, "Fig. 7: theory vs exp 1.899 mm")]
 
 
 def load_shape_error(params: Params) -> float:

@@ -27,7 +27,8 @@ def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0) -> Tra
     return Trajectory(time=t, qpos=np.zeros((len(t), 1)), tail=tail, head=head, claws=claws,
                       magnets_on={"head": np.ones(len(t), bool), "tail": np.ones(len(t), bool)},
                       phase_log=log, cycle_log=cycle_log, cycles=2, start_time=1.0,
-                      wall_time_s=2.0)
+                      wall_time_s=2.0, qpos0=np.zeros(1), qpos_final=np.zeros(1),
+                      controls=np.zeros((0, 1)), control_every=5)
 
 
 def test_straight_line():

@@ -7,6 +7,7 @@ so these functions work on a machine without a display.
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
 from pathlib import Path
 
 import imageio.v3 as iio
@@ -66,23 +67,20 @@ def save_png(image: np.ndarray, path: str | Path) -> None:
     iio.imwrite(path, image)
 
 
-def render_video(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
-                 path: str | Path, camera: str = "track", width: int = 640, height: int = 480,
-                 fps: int = 25, progress: bool = True) -> int:
-    """Replay recorded states to mp4 (or gif, by the extension) at the rollout's real pace.
+def render_frames(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
+                  camera: str = "track", width: int = 640, height: int = 480,
+                  fps: int = 25) -> Iterator[np.ndarray]:
+    """Replay recorded states as RGB frames at ``fps`` of simulated time (the real pace).
 
     ``camera`` is ``track`` (a free camera that follows the worm) or a model camera's name,
-    e.g. the inspection camera ``worm/head_camera``. Returns the number of frames.
+    e.g. the inspection camera ``worm/head_camera``.
     """
-    from tqdm import tqdm
-
     use_offscreen_gl()
     data = mujoco.MjData(model)
     frame_times = np.arange(times[0], times[-1] + 1e-9, 1.0 / fps)
     index = np.clip(np.searchsorted(times, frame_times), 0, len(times) - 1)
-    frames = []
     with mujoco.Renderer(model, height=height, width=width) as renderer:
-        for k in tqdm(index, desc="video", unit="frame", disable=not progress, leave=False):
+        for k in index:
             data.qpos[:] = qpos[k]
             mujoco.mj_forward(model, data)
             cam = tracking_camera(model, data) if camera == "track" else camera
@@ -90,7 +88,18 @@ def render_video(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
             # Software GL: shadows and reflections cost ~4x the frame time, so videos skip them.
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
-            frames.append(renderer.render().copy())
+            yield renderer.render().copy()
+
+
+def render_video(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
+                 path: str | Path, camera: str = "track", width: int = 640, height: int = 480,
+                 fps: int = 25, progress: bool = True) -> int:
+    """Write ``render_frames`` to mp4 (or gif, by the extension); returns the frame count."""
+    from tqdm import tqdm
+
+    n = len(np.arange(times[0], times[-1] + 1e-9, 1.0 / fps))
+    frames = list(tqdm(render_frames(model, times, qpos, camera, width, height, fps), total=n,
+                       desc="video", unit="frame", disable=not progress, leave=False))
     path = Path(path)
     if path.suffix.lower() == ".gif":
         iio.imwrite(path, np.stack(frames), duration=1000 / fps, loop=0)

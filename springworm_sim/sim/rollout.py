@@ -38,6 +38,10 @@ class Trajectory:
     cycles: int
     start_time: float  # when the gait started (after the settle)
     wall_time_s: float
+    qpos0: np.ndarray  # (nq,) the start, after the seed's perturbation
+    qpos_final: np.ndarray  # (nq,) the state after the last step
+    controls: np.ndarray  # (n_updates, nu) data.ctrl after each controller update, for replay
+    control_every: int  # physics steps per controller update
     info: dict = field(default_factory=dict)
 
 
@@ -110,12 +114,14 @@ def rollout(scene: Scene, controller: GaitController | Program, duration: float,
     quat = data.qpos[adr + 3:adr + 7].copy()
     mujoco.mju_mulQuat(data.qpos[adr + 3:adr + 7], turn, quat)
     mujoco.mj_forward(model, data)
+    qpos0 = data.qpos.copy()
     plant = Plant(model, scene.params)
     dt = model.opt.timestep
     every = max(1, round(RECORD_S / dt))
     control_every = max(1, round(CONTROL_S / dt))
     n_steps = round((SETTLE_S + duration) / dt)
     rows: list[tuple] = []
+    controls: list[np.ndarray] = []
     start = time.perf_counter()
     bar = tqdm(total=round(SETTLE_S + duration), unit="sim s", disable=not progress,
                desc=f"{scene.name} {controller.name}", leave=False)
@@ -128,6 +134,7 @@ def rollout(scene: Scene, controller: GaitController | Program, duration: float,
             else:
                 cmd = controller(data.time, control_every * dt, obs)
                 plant.apply(data, cmd.reel_angles, cmd.head_on, cmd.tail_on)
+            controls.append(data.ctrl.copy())
         mujoco.mj_step(model, data)
         if step % every == 0:
             check_stable(model, data, f"rollout {scene.name} {controller.name}")
@@ -148,4 +155,5 @@ def rollout(scene: Scene, controller: GaitController | Program, duration: float,
         magnets_on={c: np.array([r[5][c] for r in rows]) for c in names.CLAWS},
         phase_log=list(controller.phase_log), cycle_log=list(controller.cycle_log),
         cycles=controller.cycles, start_time=SETTLE_S,
-        wall_time_s=wall, info={"warnings": warnings, "timestep": dt})
+        wall_time_s=wall, qpos0=qpos0, qpos_final=data.qpos.copy(), controls=np.array(controls),
+        control_every=control_every, info={"warnings": warnings, "timestep": dt})

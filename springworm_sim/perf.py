@@ -1,0 +1,125 @@
+"""Speed, measured side by side in one process: the full pipeline, the bare step loop it drives,
+batched physics on 1 and 2 threads, model compilation and offscreen rendering.
+
+The bare loop replays the pipeline's own controls on the same compiled model from the same
+start, so it is the limit for this model and gait (it must end in the same state, bit for bit).
+"""
+
+from __future__ import annotations
+
+import time
+
+import mujoco
+import numpy as np
+from mujoco import rollout as mj_rollout
+
+from springworm_sim.control.gaits import build_gait
+from springworm_sim.params import Params
+from springworm_sim.scenes import build_scene
+from springworm_sim.sim import metrics
+from springworm_sim.sim.render import render_frames
+from springworm_sim.sim.rollout import RECORD_S, Trajectory, rollout
+
+BATCH_ROLLOUTS = 8  # rollouts per batch measurement: 4 per thread with 2 threads
+BATCH_STEPS = 2000  # physics steps per batched rollout
+RENDER_FRAMES = 50
+COMPILES = 5
+
+
+def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndarray]:
+    """Wall time (s) of ``mj_step`` alone over the trajectory's steps with its recorded
+    controls, and the final qpos."""
+    data = mujoco.MjData(model)
+    data.qpos[:] = traj.qpos0
+    mujoco.mj_forward(model, data)
+    every, controls = traj.control_every, traj.controls
+    n = len(controls) * every
+    start = time.perf_counter()
+    for k in range(n):
+        if k % every == 0:
+            data.ctrl[:] = controls[k // every]
+        mujoco.mj_step(model, data)
+    return time.perf_counter() - start, data.qpos.copy()
+
+
+def batch_steps_per_s(model: mujoco.MjModel, traj: Trajectory, threads: int) -> float:
+    """Physics steps per second of ``BATCH_ROLLOUTS`` open-loop rollouts of the recorded
+    controls, batched by ``mujoco.rollout`` on ``threads`` threads."""
+    data = mujoco.MjData(model)
+    data.qpos[:] = traj.qpos0
+    mujoco.mj_forward(model, data)
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    state = np.zeros(mujoco.mj_stateSize(model, spec))
+    mujoco.mj_getState(model, data, state, spec)
+    control = np.repeat(traj.controls, traj.control_every, axis=0)[:BATCH_STEPS][None]
+    datas = [mujoco.MjData(model) for _ in range(threads)]
+    with mj_rollout.Rollout(nthread=threads) as runner:
+        start = time.perf_counter()
+        runner.rollout(model, datas, np.tile(state, (BATCH_ROLLOUTS, 1)), control)
+        wall = time.perf_counter() - start
+    return BATCH_ROLLOUTS * control.shape[1] / wall
+
+
+def measure(params: Params | None = None, duration: float = 45.0) -> dict:
+    """Every figure of ``springworm bench --perf``."""
+    params = params or Params()
+    scene = build_scene("flat", params)
+    traj = rollout(scene, build_gait("forward", params), duration, progress=False)
+    start = time.perf_counter()
+    summary = metrics.summarise(traj, scene.surface)
+    metrics_s = time.perf_counter() - start
+    sim_s = float(len(traj.controls) * traj.control_every * scene.params.sim.timestep)
+    pipeline_s = traj.wall_time_s + metrics_s
+    model = scene.spec.compile()
+    bare_s, bare_qpos = bare_replay(model, traj)
+    compile_s = []
+    for _ in range(COMPILES):
+        spec = build_scene("flat", params).spec
+        start = time.perf_counter()
+        spec.compile()
+        compile_s.append(time.perf_counter() - start)
+    sps = {n: batch_steps_per_s(model, traj, n) for n in (1, 2)}
+    start = time.perf_counter()
+    frames = sum(1 for _ in render_frames(model, traj.time[:RENDER_FRAMES], traj.qpos,
+                                          fps=round(1 / RECORD_S)))
+    render_s = time.perf_counter() - start
+    return {
+        "flat_forward": {
+            "sim_time_s": sim_s,
+            "real_time_factor": sim_s / pipeline_s,
+            "bare_step_real_time_factor": sim_s / bare_s,
+            "overhead_ratio": pipeline_s / bare_s,
+            "bare_replay_identical": bool(np.array_equal(bare_qpos, traj.qpos_final)),
+            "us_per_step": bare_s / (sim_s / scene.params.sim.timestep) * 1e6,
+            "mean_speed_mm_s": summary["mean_speed_mm_s"],
+        },
+        "batch": {"rollouts": BATCH_ROLLOUTS, "steps_each": BATCH_STEPS,
+                  "steps_per_s": {str(n): v for n, v in sps.items()},
+                  "scaling": sps[2] / sps[1]},
+        "compile_ms": float(np.median(compile_s) * 1e3),
+        "render_fps": frames / render_s,
+        "render_size": [640, 480],
+        "model": {"nv": model.nv, "ngeom": model.ngeom, "timestep": model.opt.timestep,
+                  "integrator": params.sim.integrator, "solver": params.contact.solver,
+                  "cone": params.contact.cone, "segments": params.backbone.segments},
+    }
+
+
+def table(perf: dict) -> str:
+    """The speed figures as lines of text, with the targets of the [bench] issue."""
+    ff, batch = perf["flat_forward"], perf["batch"]
+    rows = [
+        ("flat_forward.real_time_factor", f"{ff['real_time_factor']:.2f}", ">= 20"),
+        ("flat_forward.bare_step_real_time_factor", f"{ff['bare_step_real_time_factor']:.2f}",
+         "the limit"),
+        ("flat_forward.overhead_ratio", f"{ff['overhead_ratio']:.3f}", "<= 1.25"),
+        ("flat_forward.us_per_step", f"{ff['us_per_step']:.0f}", ""),
+        ("batch.steps_per_s[1]", f"{batch['steps_per_s']['1']:.0f}", ""),
+        ("batch.steps_per_s[2]", f"{batch['steps_per_s']['2']:.0f}", ""),
+        ("batch.scaling", f"{batch['scaling']:.2f}", ">= 1.5"),
+        ("compile_ms", f"{perf['compile_ms']:.1f}", ""),
+        ("render_fps (640x480)", f"{perf['render_fps']:.1f}", ""),
+    ]
+    width = max(len(r[0]) for r in rows)
+    return "\n".join(f"{name:<{width}}  {value:>10}  {target}".rstrip()
+                     for name, value, target in rows)

@@ -1,0 +1,77 @@
+"""Many rollouts at once: a job list in, one metrics dict per job out, in the same order.
+
+Each job builds its own scene, controller and ``MjData``, so jobs share nothing and the result
+of a job does not depend on what runs beside it: a batch gives the same metrics as running the
+jobs one by one (a test checks it). Threads overlap where MuJoCo releases the GIL (inside
+``mj_step``); processes sidestep the GIL for the Python controller as well.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
+from dataclasses import dataclass, field
+from typing import Any, TypeVar
+
+import mujoco
+from tqdm import tqdm
+
+from springworm_sim.params import Params, to_dict, with_overrides
+
+
+@dataclass(frozen=True)
+class RolloutJob:
+    """One headless rollout: a scene, a gait (or a command stream), a payload, a seed."""
+
+    scene: str = "flat"
+    gait: str = "forward"
+    duration: float = 45.0
+    payload: float = 0.0
+    seed: int = 0
+    overrides: tuple[str, ...] = ()  # GROUP.FIELD=VALUE, applied over ``params``
+    params: Params = field(default_factory=Params)
+    commands: tuple[str, ...] = ()  # remote-control lines; replaces ``gait`` when given
+
+
+def run_job(job: RolloutJob) -> dict:
+    """Simulate one job and return its metrics (the ``springworm rollout`` JSON)."""
+    from springworm_sim.control.gaits import build_gait
+    from springworm_sim.control.remote import parse_commands
+    from springworm_sim.scenes import build_scene
+    from springworm_sim.sim import metrics
+    from springworm_sim.sim.rollout import rollout
+
+    params = with_overrides(job.params, list(job.overrides))
+    scene = build_scene(job.scene, params, job.payload)
+    controller = (parse_commands(list(job.commands), params) if job.commands
+                  else build_gait(job.gait, params))
+    traj = rollout(scene, controller, job.duration, progress=False, seed=job.seed)
+    return {"scene": job.scene, "gait": "remote" if job.commands else job.gait,
+            "seed": job.seed,
+            **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
+            "payload_kg": job.payload, "mujoco_version": mujoco.__version__,
+            "params": to_dict(params)}
+
+
+def default_workers() -> int:
+    """The cores this process may use."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (
+        os.cpu_count() or 1)
+
+
+Job = TypeVar("Job")
+
+
+def run_batch(jobs: Sequence[Job], workers: int | None = None, processes: bool = False,
+              progress: bool = True, fn: Callable[[Job], Any] = run_job) -> list[Any]:
+    """Run ``fn`` on every job on a pool of ``workers`` threads (or processes), with a
+    progress bar; results come back in the order of ``jobs``."""
+    workers = min(len(jobs), workers or default_workers()) or 1
+    pool: type[Executor] = ProcessPoolExecutor if processes else ThreadPoolExecutor
+    with pool(max_workers=workers) as executor, tqdm(
+            total=len(jobs), unit="rollout", disable=not progress, leave=False) as bar:
+        futures = [executor.submit(fn, job) for job in jobs]
+        for future in futures:
+            future.add_done_callback(lambda _: bar.update())
+        return [future.result() for future in futures]

@@ -1,0 +1,126 @@
+"""The benchmark suite, the batch API and the speed measurements (short runs only)."""
+
+import dataclasses
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from springworm_sim import benchmarks
+from springworm_sim.benchmarks import REGISTRY, Scenario, at_least, equals, within
+from springworm_sim.perf import bare_replay
+from springworm_sim.scenes import build_scene
+from springworm_sim.sim.batch import RolloutJob, run_batch, run_job
+from springworm_sim.sim.rollout import rollout
+
+# Every row of the [locomotion] issue's table: (scene, gait, payload, overrides).
+ISSUE_ROWS = [
+    ("flat", "forward", 0.0, ()), ("flat", "backward", 0.0, ()),
+    ("flat", "turn:angle_deg=90", 0.0, ()), ("flat", "spin", 0.0, ()),
+    ("step", "climb-step", 0.0, ()), ("ditch", "cross-ditch", 0.0, ()),
+    ("wall", "forward", 0.5, ()), ("wall", "hold", 0.0, ("claws.magnet_force=0",)),
+    ("wall", "forward", 3.0, ()), ("wall", "turn:angle_deg=90", 0.0, ()),
+    ("wall", "lateral:direction=left", 0.0, ()), ("pipe", "forward", 0.0, ()),
+    ("pipe", "turn:angle_deg=45", 0.0, ()), ("sphere", "forward", 1.0, ()),
+    ("sphere", "spin", 0.0, ()), ("sphere", "lateral:direction=left", 0.0, ()),
+]
+
+
+def test_registry_holds_every_row_of_the_locomotion_table_and_the_validation():
+    rows = {(s.scene, s.gait, s.payload, s.overrides) for s in REGISTRY.values()
+            if not s.validation}
+    assert rows == set(ISSUE_ROWS)
+    assert REGISTRY["validation"].validation
+    for s in REGISTRY.values():
+        assert s.validation or s.checks, s.name
+        assert all(t.source for t in s.checks), s.name
+        assert s.validation or s.figure in {t.metric for t in s.checks}, s.name
+
+
+def test_thresholds_grade_values():
+    assert within("x", 90, 10, "a").check({"x": 99.0}).passed
+    assert not within("x", 90, 10, "a").check({"x": 101.0}).passed
+    assert at_least("x", 6.5, "a").check({"x": 6.5}).passed
+    assert not at_least("x", 6.5, "a").check({"x": None}).passed  # no value is no pass
+    assert equals("fell", False, "a").check({"fell": False}).passed
+    assert not equals("fell", False, "a").check({"fell": True}).passed
+    assert within("x", 90, 10, "a").text == "90 +- 10"
+
+
+def test_suite_fails_on_a_missed_threshold_and_reports_it():
+    hold = Scenario("hold_goes_nowhere", "distance_mm",
+                    (at_least("distance_mm", 50.0, "a scenario that must fail"),),
+                    gait="hold", duration=0.5)
+    known_bug = dataclasses.replace(hold, name="known_bug", known_failure="issue #0: a test")
+    fixed_bug = dataclasses.replace(REGISTRY["wall_magnets_off"], name="fixed_bug",
+                                    known_failure="issue #0: fixed since")
+    suite = benchmarks.run_suite([REGISTRY["wall_magnets_off"], hold, known_bug, fixed_bug],
+                                 workers=2, progress=False)
+    json.dumps(suite)  # the JSON file's content
+    assert not suite["passed"]
+    # A failure the registry names is not a regression; a named failure that passes is.
+    assert suite["regressions"] == ["hold_goes_nowhere", "fixed_bug"]
+    assert suite["scenarios"][2]["known_failure"] == "issue #0: a test"
+    first, second = suite["scenarios"][:2]
+    assert first["name"] == "wall_magnets_off" and first["passed"]
+    assert first["checks"][0] == {**first["checks"][0], "metric": "fell", "value": True,
+                                  "passed": True}
+    assert not second["passed"] and not second["checks"][0]["passed"]
+    assert second["real_time_factor"] > 0
+    assert "FAIL" in benchmarks.table(suite)
+    assert "**no**" in benchmarks.report(suite)
+
+
+def test_known_limits_are_shown_but_do_not_fail_the_suite():
+    from springworm_sim.validate import LOADED_PITCH_LIMIT, checks
+
+    summary = {"yaw": {"angle_vs_displacement_r2": 1.0, "max_displacement_mm": 30.0,
+                       "max_angle_error_pct": 0.0, "max_top_position_error_mm": 0.1},
+               "axial": {"force_vs_displacement_r2": 1.0, "stiffness_n_per_m": 887.0},
+               "precompression_mm": 17.3}
+    summary["pitch"] = {**summary["yaw"], "max_top_position_error_mm": 7.9}
+    graded = {c.figure: c for c in checks(summary)}
+    pitch = graded["pitch max head position error (mm)"]
+    assert not pitch.passed and pitch.known_limit == LOADED_PITCH_LIMIT
+    assert not any(c.known_limit for name, c in graded.items() if name != pitch.figure)
+
+
+def test_batch_gives_the_same_metrics_as_one_by_one(params):
+    jobs = [RolloutJob("flat", "forward", 1.5, seed=s, params=params) for s in (0, 3)]
+    batched = run_batch(jobs, workers=2, progress=False)
+    for job, result in zip(jobs, batched, strict=True):
+        alone = run_job(job)
+        timing = {"wall_time_s", "real_time_factor"}
+        assert {k: v for k, v in result.items() if k not in timing} == {
+            k: v for k, v in alone.items() if k not in timing}
+    assert batched[0]["distance_mm"] != batched[1]["distance_mm"]  # the seeds differ
+
+
+def test_bare_replay_of_the_recorded_controls_ends_in_the_same_state(params):
+    scene = build_scene("flat", params)
+    from springworm_sim.control.gaits import build_gait
+
+    traj = rollout(scene, build_gait("forward", params), 1.0, progress=False)
+    wall, qpos = bare_replay(scene.spec.compile(), traj)
+    assert wall > 0 and np.array_equal(qpos, traj.qpos_final)
+    changed = dataclasses.replace(traj, controls=traj.controls * 0.5)
+    assert not np.array_equal(bare_replay(scene.spec.compile(), changed)[1], traj.qpos_final)
+
+
+@pytest.mark.parametrize(("args", "fragment"), [
+    (["--only", "moonwalk"], "unknown scenario 'moonwalk'"),
+    (["--report", "r.txt"], "expected a .md file"),
+    (["--perf", "--only", "flat_forward"], "--only and --report do not apply"),
+    (["--workers", "0"], "--workers 0: must be >= 1"),
+])
+def test_bad_bench_input_is_one_line_and_exit_2(tmp_path, args, fragment):
+    out = tmp_path / "b.json"
+    result = subprocess.run([sys.executable, "-m", "springworm_sim.cli", "bench", "--json",
+                             str(out), *args], capture_output=True, text=True, timeout=120,
+                            cwd=tmp_path)
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], result.stderr
+    assert not any(tmp_path.iterdir())
