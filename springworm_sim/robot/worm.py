@@ -20,6 +20,8 @@ from springworm_sim.robot import backbone, claws
 MOTOR_RGBA = (0.15, 0.15, 0.17, 1.0)
 PAYLOAD_RGBA = (0.35, 0.35, 0.38, 1.0)
 CAMERA_TILT = math.radians(20.0)  # inspection camera looks 20 degrees below the body axis
+CAMERA_FOVY_DEG = 70.0  # the inspection camera's vertical field of view
+LAMP_CUTOFF_DEG = 50.0  # the head lamp's cone half-angle, wider than the camera's view
 
 _INTEGRATORS = {"discrete": mujoco.mjtIntegrator.mjINT_DISCRETE,
                 "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
@@ -147,9 +149,9 @@ def _add_camera_and_lamp(head: mujoco.MjsBody, params: Params) -> None:
     head.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=pos, size=[0.008, 0.006, 0.008],
                   rgba=MOTOR_RGBA, contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)
     head.add_camera(name=names.HEAD_CAMERA, pos=[pos[0], pos[1], pos[2] + 0.009],
-                    xyaxes=[-1, 0, 0, 0, c, s], fovy=70.0)
+                    xyaxes=[-1, 0, 0, 0, c, s], fovy=CAMERA_FOVY_DEG)
     head.add_light(name=names.HEAD_LAMP, pos=[pos[0], pos[1] + 0.004, pos[2] + 0.009],
-                   dir=[0.0, -s, c], cutoff=50.0, exponent=4.0, castshadow=False,
+                   dir=[0.0, -s, c], cutoff=LAMP_CUTOFF_DEG, exponent=4.0, castshadow=False,
                    diffuse=[0.9, 0.9, 0.85], attenuation=[1.0, 0.0, 0.0])
 
 

@@ -6,10 +6,11 @@ import inspect
 
 from springworm_sim.params import ParamError, Params, parse_spec
 from springworm_sim.scenes.base import Scene, SceneBuilder, Surface, flat
+from springworm_sim.scenes.rpv import rpv
 from springworm_sim.scenes.terrains import ditch, pipe, sphere, step, wall
 
 SCENES: dict[str, SceneBuilder] = {"flat": flat, "step": step, "ditch": ditch, "wall": wall,
-                                   "pipe": pipe, "sphere": sphere}
+                                   "pipe": pipe, "sphere": sphere, "rpv": rpv}
 """Every scene by name; its keyword arguments (in metres) are its parameters."""
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
@@ -18,6 +19,9 @@ from springworm_sim.params import Params
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.robot.worm import LYING_QUAT, apply_options, set_contact
+
+if TYPE_CHECKING:
+    from springworm_sim.scenes.rpv import VesselLayout
 
 STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
 
@@ -143,10 +147,12 @@ class Scene:
     surface: Surface
     params: Params
     crossing: float | None = None  # x both claws must pass to have crossed an obstacle
+    vessel: VesselLayout | None = None  # the rpv scene's nozzles, welds, start and hole
 
 
-def new_world(name: str, params: Params) -> mujoco.MjSpec:
-    """An empty world with the simulation options, a sky, a light and a free camera look."""
+def new_world(name: str, params: Params, lit: bool = True) -> mujoco.MjSpec:
+    """An empty world with the simulation options and a free camera look; ``lit`` adds a sky
+    and lights, without it the world is dark but for the robot's own lamp (the headlight off)."""
     spec = mujoco.MjSpec()
     spec.modelname = f"springworm_{name}"
     spec.compiler.degree = False
@@ -157,13 +163,18 @@ def new_world(name: str, params: Params) -> mujoco.MjSpec:
     spec.visual.quality.shadowsize = 4096
     spec.stat.center = [0.1, 0.0, 0.05]
     spec.stat.extent = 0.4
-    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
-                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.75, 0.82, 0.9],
-                     rgb2=[0.25, 0.3, 0.38], width=256, height=256)
+    if lit:
+        spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                         builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.75, 0.82, 0.9],
+                         rgb2=[0.25, 0.3, 0.38], width=256, height=256)
     spec.add_texture(name="steel", type=mujoco.mjtTexture.mjTEXTURE_2D,
                      builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, rgb1=[0.46, 0.49, 0.53],
                      rgb2=[0.40, 0.43, 0.47], width=256, height=256)
     spec.add_material(name="steel", textures=["", "steel"], texrepeat=[20, 20], reflectance=0.0)
+    if not lit:
+        headlight = spec.visual.headlight
+        headlight.ambient = headlight.diffuse = headlight.specular = [0.0, 0.0, 0.0]
+        return spec
     spec.worldbody.add_light(name="sun", pos=[0, 0, 3.0], dir=[0.1, 0.05, -1.0],
                              type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False,
                              diffuse=[0.55, 0.55, 0.55], ambient=[0.3, 0.3, 0.3])

@@ -72,6 +72,14 @@ def sphere(params: Params, payload: float = 0.0, radius: float = 2.178,
     spec.stat.center = [radius * math.sin(polar), 0.0, radius * math.cos(polar)]
     add_surface(spec.worldbody, params, True, 1 / radius, name="sphere",
                 type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[radius, 0, 0], material="steel")
+    attach_worm(spec, params, payload, *sphere_pose(params, radius, polar))
+    return Scene("sphere", spec, Sphere(np.zeros(3), radius), params)
+
+
+def sphere_pose(params: Params, radius: float, polar: float,
+                azimuth: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Tail frame pose (position, quaternion) of the worm on a sphere centred at the origin,
+    midway between its claws at ``polar``/``azimuth`` (rad), heading up towards the top."""
     # Both claws on the surface: the body lies along the chord between the points under the
     # claws, which straddle the start point, with y0 along the mean normal there.
     bb, c = params.backbone, params.claws
@@ -85,8 +93,10 @@ def sphere(params: Params, payload: float = 0.0, radius: float = 2.178,
     y0 /= np.linalg.norm(y0)
     tail_claw = below + y0 * standing_height(params)
     pos = tail_claw + z0 * (bb.plate_thickness + c.offset)
-    attach_worm(spec, params, payload, pos, quat=_frame_quat(np.cross(y0, z0), y0, z0))
-    return Scene("sphere", spec, Sphere(np.zeros(3), radius), params)
+    ca, sa = math.cos(azimuth), math.sin(azimuth)
+    turn = np.array([[ca, -sa, 0.0], [sa, ca, 0.0], [0.0, 0.0, 1.0]])
+    y0, z0 = turn @ y0, turn @ z0
+    return turn @ pos, _frame_quat(np.cross(y0, z0), y0, z0)
 
 
 def step(params: Params, payload: float = 0.0, height: float = 0.02,
