@@ -9,13 +9,14 @@ head seen from above (x, y) every nozzle with its weld is exactly a disc. The pl
    measured from the whole column above each point, not only its foot;
 2. takes as the top the node nearest the pole where the worm can turn round whichever way (a
    disc of its half-diagonal plus the margin is clear: next to the pole's nozzle, a lattice
-   crossing); it must be reachable from the start;
+   crossing); it must be within ``top_radius`` of the pole and reachable from the start;
 3. finds the shortest path there by A* on 8-connected nodes, each step's cost its length on the
    head, raised near the clearance limit so the path keeps to the middle of the gaps;
 4. simplifies the path into a few straight legs (geodesics), greedily the longest first: a leg
    is a turn in whole multiples of the gait's 2 degree resolution, then a whole number of
-   34 mm strides (so the planned legs are exactly what the commands say), that stays within
-   ``corridor_tolerance`` of the A* path, whose turn sweep and whose sliding footprint (the
+   34 mm strides (so the planned legs are exactly what the commands say), whose centre line
+   passes no more than ``corridor_tolerance`` closer to a nozzle than the A* path it replaces
+   did, whose turn sweep and whose sliding footprint (the
    worm's rectangle, ``worm_length`` by ``worm_width``, from the leg's start to its end) keep the
    margin, and, except the last, that ends where the worm can turn round.
 
@@ -46,6 +47,8 @@ from springworm_sim.scenes.rpv import VesselLayout
 SAMPLE_STEP = 0.005  # m between the points checked along a footprint's outline
 SWEEP_STEP = math.radians(5.0)  # heading between the footprints checked through a turn
 TURN_STEP_DEG = math.degrees(ANGLE_RESOLUTION)  # turns are whole multiples of the gait's 2 deg
+MAX_LEGS = 12  # legs in a route, at most
+MAX_LEGS_TRIED = 5000  # candidate legs the planner checks before it gives up
 
 
 @dataclass(frozen=True)
@@ -59,13 +62,16 @@ class RouteParams:
     grid_step: float = 0.01  # A* grid; a third of the margin-to-gap spare of the corridors
     centre_weight: float = 2.0  # extra cost factor at the clearance limit, fading out ...
     prefer_spare: float = 0.04  # ... at this much spare clearance: keeps mid-gap
-    corridor_tolerance: float = 0.03  # how far a straight leg may stray from the A* path
+    corridor_tolerance: float = 0.01  # how much closer to a nozzle a leg may pass than the A*
+    # path it replaces, which keeps mid-gap
+    top_radius: float = 0.25  # how far from the pole the top may be: on the article's lattice
+    # the crossing next to the pole's nozzle is 214 mm away
 
     def __post_init__(self) -> None:
         limits = {"margin": (0.0, 0.2), "worm_length": (0.05, 0.5), "worm_width": (0.02, 0.2),
                   "worm_height": (0.0, 0.2), "grid_step": (0.002, 0.05),
                   "centre_weight": (0.0, 100.0), "prefer_spare": (0.001, 0.5),
-                  "corridor_tolerance": (0.005, 0.2)}
+                  "corridor_tolerance": (0.0, 0.2), "top_radius": (0.0, 2.0)}
         for f in fields(self):
             value, (lo, hi) = getattr(self, f.name), limits[f.name]
             if not lo <= value <= hi:
@@ -171,16 +177,16 @@ def plan_route(layout: VesselLayout, params: RouteParams | None = None) -> Route
     free = room >= params.lane
     start = layout.start
     s0 = np.unravel_index(np.argmin(np.sum((nodes - start) ** 2, axis=-1)), x.shape)
-    gap, nearest = clearance(layout, start, params.worm_height)
-    if gap[0] < params.lane:
-        raise ParamError(f"route: the start is {gap[0] * 1e3:.0f} mm from "
-                         f"{_obstacle(layout, nearest[0])}; the worm needs "
-                         f"{params.lane * 1e3:.0f} mm")
-    turnable = room >= params.turning
+    half = params.worm_length / 2
+    problem = _outline_problem(layout, params, "is", _footprint(
+        start, layout.surface.up(start), -half, half, params.worm_width / 2))
+    if problem is not None:
+        raise ParamError(f"route: the worm at the start {problem}")
+    turnable = (room >= params.turning) & (np.hypot(x, y) <= params.top_radius)
     if not turnable.any():
-        raise ParamError(f"route: nowhere inside the wall has room for the worm to turn round "
-                         f"({params.turning * 1e3:.0f} mm clear of every nozzle, weld and the "
-                         f"wall)")
+        raise ParamError(f"route: nowhere within {params.top_radius * 1e3:.0f} mm of the pole "
+                         f"has room for the worm to turn round ({params.turning * 1e3:.0f} mm "
+                         f"clear of every nozzle, weld and the wall)")
     rank = np.hypot(x, y) + 1e-3 * np.linalg.norm(nodes - start, axis=-1)
     goal = np.unravel_index(np.argmin(np.where(turnable, rank, np.inf)), x.shape)
     if goal == s0:
@@ -241,25 +247,40 @@ def _astar(nodes: np.ndarray, free: np.ndarray, factor: np.ndarray, start: tuple
 
 
 def _simplify(layout: VesselLayout, params: RouteParams, path: np.ndarray) -> Route:
-    """Greedy: from each waypoint the longest valid leg along the A* path (module docstring);
-    the top is reached within a stride of the path's end."""
-    at, heading, i = path[0], layout.surface.up(path[0]), 0
-    legs: list[Leg] = []
+    """Depth first, the longest leg first: from each waypoint a valid leg along the A* path
+    (module docstring), backing up when no leg goes on from where one ends; the top is reached
+    within a stride of the path's end."""
+    room = clearance(layout, path, params.worm_height)[0]
     last = len(path) - 1
-    while i < last:
+    budget = [MAX_LEGS_TRIED]
+
+    def search(at: np.ndarray, heading: np.ndarray, i: int, depth: int) -> list[Leg] | None:
+        if depth == MAX_LEGS:
+            return None
         for j in range(last, i, -1):
-            leg = _leg_to(at, heading, path[j], tries=(0,) if j == last else (0, -1, 1))
-            if leg is None or _stray(leg, path[i:j + 1]) > params.corridor_tolerance:
-                continue
-            arrived = np.linalg.norm(leg.end - path[last]) <= STRIDE
-            if _problem(layout, params, leg, heading) is None and (arrived or clearance(
-                    layout, leg.end, params.worm_height)[0][0] >= params.turning):
-                break
-        else:
-            raise ParamError(f"route: no clear straight leg on from waypoint {len(legs)} at "
-                             f"{_where(at)}; try a smaller grid_step or margin")
-        legs.append(leg)
-        at, heading, i = leg.end, leg.end_heading, last if arrived else j
+            for extra in (0,) if j == last else (0, -1, 1):
+                leg = _leg_to(at, heading, path[j], extra)
+                if leg is None:
+                    continue
+                budget[0] -= 1
+                if budget[0] < 0:
+                    raise ParamError(f"route: no chain of clear straight legs found after "
+                                     f"{MAX_LEGS_TRIED} tries; try a smaller margin")
+                least = room[i:j + 1].min() - params.corridor_tolerance
+                if (_room(layout, params, leg) < least
+                        or _problem(layout, params, leg, heading) is not None):
+                    continue
+                if np.linalg.norm(leg.end - path[last]) <= STRIDE:
+                    return [leg]
+                rest = search(leg.end, leg.end_heading, j, depth + 1)
+                if rest is not None:
+                    return [leg, *rest]
+        return None
+
+    legs = search(path[0], layout.surface.up(path[0]), 0, 0)
+    if legs is None:
+        raise ParamError(f"route: no chain of at most {MAX_LEGS} clear straight legs from the "
+                         f"start to the top; try a smaller margin")
     return Route(tuple(legs))
 
 
@@ -288,7 +309,7 @@ def read_route(lines: Iterable[str], layout: VesselLayout,
         target = layout.head_radius * np.array([math.sin(polar) * math.cos(azimuth),
                                                 math.sin(polar) * math.sin(azimuth),
                                                 math.cos(polar)])
-        leg = _leg_to(at, heading, target, tries=(0,))
+        leg = _leg_to(at, heading, target)
         if leg is None:
             raise ParamError(f"route line {lineno}: waypoint is less than half a stride "
                              f"({STRIDE / 2 * 1e3:.0f} mm) from the previous one")
@@ -303,18 +324,17 @@ def read_route(lines: Iterable[str], layout: VesselLayout,
 
 
 def _leg_to(at: np.ndarray, heading: np.ndarray, target: np.ndarray,
-            tries: tuple[int, ...]) -> Leg | None:
-    """The quantised leg towards ``target``: the turn in 2 degree steps, then whole strides
-    (rounded, or one fewer or more, the first of ``tries`` that is at least one)."""
+            extra: int = 0) -> Leg | None:
+    """The quantised leg towards ``target``: the turn in 2 degree steps, then the rounded
+    number of strides plus ``extra``; None if that is not at least one."""
     normal = at / np.linalg.norm(at)
     direction, distance = _towards(at, target)
     turn = math.degrees(math.atan2(normal @ np.cross(heading, direction), heading @ direction))
     turn = TURN_STEP_DEG * round(turn / TURN_STEP_DEG) + 0.0
-    strides = [round(distance / STRIDE) + k for k in tries]
-    strides = [n for n in strides if n >= 1]
-    if not strides:
+    strides = round(distance / STRIDE) + extra
+    if strides < 1:
         return None
-    return Leg(at, _rotate(heading, normal, math.radians(turn)), turn, strides[0])
+    return Leg(at, _rotate(heading, normal, math.radians(turn)), turn, strides)
 
 
 def _problem(layout: VesselLayout, params: RouteParams, leg: Leg,
@@ -328,21 +348,26 @@ def _problem(layout: VesselLayout, params: RouteParams, leg: Leg,
                                    params.worm_width / 2)) for a in sweep]
     checks.append(("passes", _footprint(leg.start, leg.heading, -half, leg.length + half,
                                         params.worm_width / 2)))
-    for verb, points in checks:
-        gap, which = clearance(layout, points, params.worm_height)
-        k = np.argmin(gap)
-        if gap[k] < params.margin:
-            return (f"{verb} {max(gap[k], 0) * 1e3:.0f} mm from {_obstacle(layout, which[k])} "
-                    f"at {_where(points[k])}; the worm's outline needs "
-                    f"{params.margin * 1e3:.0f} mm")
-    return None
+    return next((p for verb, points in checks
+                 if (p := _outline_problem(layout, params, verb, points)) is not None), None)
 
 
-def _stray(leg: Leg, path: np.ndarray) -> float:
-    """Largest distance (m) of A* path points from the leg's great circle."""
-    pole = np.cross(leg.start, leg.heading)
-    pole /= np.linalg.norm(pole)
-    return float(np.max(np.abs(path @ pole)))
+def _outline_problem(layout: VesselLayout, params: RouteParams, verb: str,
+                     points: np.ndarray) -> str | None:
+    """Why points of the worm's outline are too close to a nozzle, weld or the wall, or None."""
+    gap, which = clearance(layout, points, params.worm_height)
+    k = np.argmin(gap)
+    if gap[k] >= params.margin:
+        return None
+    return (f"{verb} {max(gap[k], 0) * 1e3:.0f} mm from {_obstacle(layout, which[k])} at "
+            f"{_where(points[k])}; the worm's outline needs {params.margin * 1e3:.0f} mm")
+
+
+def _room(layout: VesselLayout, params: RouteParams, leg: Leg) -> float:
+    """Least clearance (m) of the leg's centre line."""
+    s = np.linspace(0, leg.length, max(2, math.ceil(leg.length / SAMPLE_STEP) + 1))
+    return float(clearance(layout, _walk(leg.start, leg.heading, s)[0], params.worm_height)[0]
+                 .min())
 
 
 def _footprint(at: np.ndarray, heading: np.ndarray, s0: float, s1: float,
