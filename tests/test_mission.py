@@ -142,7 +142,7 @@ def test_hand_made_route(params):
 
 
 def test_route_parameters_are_checked():
-    with pytest.raises(ParamError, match=r"route.margin: must be in \[0, 0.2\] m, got -0.1"):
+    with pytest.raises(ParamError, match=r"route.margin: must be in \[0, 0.2\], got -0.1"):
         RouteParams(margin=-0.1)
 
 

@@ -59,7 +59,7 @@ class RouteParams:
     worm_length: float = 0.206  # article: overall size 206 x 65 x 75 mm
     worm_width: float = 0.065
     worm_height: float = 0.075
-    grid_step: float = 0.01  # A* grid; a third of the margin-to-gap spare of the corridors
+    grid_step: float = 0.01  # A* grid: fine against the 47 mm a lattice corridor has to spare
     centre_weight: float = 2.0  # extra cost factor at the clearance limit, fading out ...
     prefer_spare: float = 0.04  # ... at this much spare clearance: keeps mid-gap
     corridor_tolerance: float = 0.01  # how much closer to a nozzle a leg may pass than the A*
@@ -75,7 +75,7 @@ class RouteParams:
         for f in fields(self):
             value, (lo, hi) = getattr(self, f.name), limits[f.name]
             if not lo <= value <= hi:
-                raise ParamError(f"route.{f.name}: must be in [{lo:g}, {hi:g}] m, got {value!r}")
+                raise ParamError(f"route.{f.name}: must be in [{lo:g}, {hi:g}], got {value!r}")
 
     @property
     def lane(self) -> float:
