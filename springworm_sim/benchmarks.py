@@ -82,7 +82,8 @@ class Scenario:
     quick_duration: float | None = None  # shorter for --quick, still long enough to mean it
     payload: float = 0.0
     overrides: tuple[str, ...] = ()
-    validation: bool = False  # the [model] bench test instead of a rollout
+    kind: str = "rollout"  # or "validation" (the [model] bench test) or "mission" (on rpv)
+    quick_scene: str | None = None  # the scene for --quick (a mission from nearer the top)
     known_failure: str = ""  # an open bug that makes this scenario fail, and where it is tracked
 
     def job(self, quick: bool, params: Params) -> RolloutJob:
@@ -95,7 +96,7 @@ FIG8 = "article Fig. 8 / issue 3 table"
 STEP_BUG = ("issue #3: the lift-and-reach crawl lands the head on the edge with its front "
             "magnets only, and the tail never gets up")
 SCENARIOS: tuple[Scenario, ...] = (
-    Scenario("validation", "pitch max head position error (mm)", validation=True),
+    Scenario("validation", "pitch max head position error (mm)", kind="validation"),
     Scenario("flat_forward", "mean_speed_mm_s", (
         within("mean_speed_mm_s", 8.9, 8.9 * 0.15, "article: maximum speed 8.9 mm/s, +-15 %"),
         within("stride_mm", 34.0, 4.0, "article Fig. 8a: stride 34 mm"), HOLDS),
@@ -147,10 +148,29 @@ SCENARIOS: tuple[Scenario, ...] = (
     Scenario("sphere_lateral", "distance_mm", (
         at_least("distance_mm", 60.0, "article Fig. 9: lateral crawling on the sphere"), HOLDS),
         scene="sphere", gait="lateral:direction=left", duration=45.0),
+    Scenario("rpv_mission", "welds_inspected", (
+        equals("completed", True, "article Fig. 10: the CRDM weld inspection on a 1:1 head"),
+        equals("reached_top", True, "issue 5: climbs to the top of the head"),
+        equals("returned", True, "issue 5: back within 50 mm of the start"), HOLDS,
+        at_least("welds_inspected", 4, "issue 5: at least 4 welds inspected"),
+        at_most("collisions", 0, "the worm passes between the nozzles without touching them")),
+        scene="rpv", kind="mission", duration=600.0, quick_scene="rpv:start_deg=17"),
 )
 """Every benchmark by name: the [locomotion] table, its negative controls and the validation."""
 
 REGISTRY = {s.name: s for s in SCENARIOS}
+
+
+def mission_metrics(scene_spec: str, params: Params) -> dict:
+    """Plan the route on the scene, drive it and grade it (the ``springworm mission`` JSON)."""
+    from springworm_sim.mission.route import plan_route
+    from springworm_sim.mission.run import grade, run_mission
+    from springworm_sim.scenes import build_scene
+
+    scene = build_scene(scene_spec, params)
+    route = plan_route(scene.vessel)
+    traj, views = run_mission(scene, route, progress=False)
+    return {**grade(scene, route, traj, views)[0], "commands": traj.info["commands"]}
 
 
 def select(only: str | None) -> list[Scenario]:
@@ -178,11 +198,13 @@ def _run_task(task: _Task) -> dict:
     """Run one scenario and grade it (in a worker process)."""
     start = time.perf_counter()
     s = task.scenario
-    if s.validation:
+    if s.kind == "validation":
         results = suite_checks(task.params)
         rtf, metrics = None, {}
     else:
-        metrics = run_job(s.job(task.quick, task.params))
+        metrics = (run_job(s.job(task.quick, task.params)) if s.kind == "rollout" else
+                   mission_metrics(s.quick_scene if task.quick and s.quick_scene else s.scene,
+                                   task.params))
         results = [t.check(metrics) for t in s.checks]
         rtf = metrics["real_time_factor"]
     passed = all(c.passed or c.known_limit for c in results)

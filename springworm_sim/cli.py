@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import NoReturn
 
@@ -91,7 +92,6 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     import mujoco
 
     from springworm_sim.control.gaits import build_gait
-    from springworm_sim.outputs import write_json
     from springworm_sim.params import to_dict
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim import metrics
@@ -119,25 +119,68 @@ def cmd_rollout(args: argparse.Namespace) -> None:
               **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
               "payload_kg": args.payload, "mujoco_version": mujoco.__version__,
               "params": to_dict(params)}
-    metrics_path = Path(args.metrics)
-    metrics_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = metrics_path.with_name(f".{metrics_path.name}.tmp")
-    write_json(tmp, result)
-    if args.video:
+    def video() -> None:
         camera = "track" if args.camera == "track" else "worm/head_camera"
         render_video(scene.spec.compile(), traj.time, traj.qpos, args.video, camera,
                      progress=not args.quiet)
-    tmp.replace(metrics_path)
+
+    _write_atomic(Path(args.metrics), result, video if args.video else None)
     print(f"{args.scene} {args.gait}: {result['distance_mm']:.1f} mm, "
           f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
           f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}")
 
 
-def _read_lines(path: str) -> list[str]:
+def cmd_mission(args: argparse.Namespace) -> None:
+    import mujoco
+
+    from springworm_sim.mission.route import plan_route, read_route
+    from springworm_sim.mission.run import HEAD_CAMERA, grade, run_mission, weld_marker
+    from springworm_sim.params import to_dict
+    from springworm_sim.scenes import build_scene
+    from springworm_sim.sim.render import render_video
+
+    params = _params(args)
+    if args.video and Path(args.video).suffix.lower() not in (".mp4", ".gif"):
+        raise ParamError(f"--video {args.video}: expected an .mp4 or .gif file")
+    if args.camera not in ("overview", "head"):
+        raise ParamError(f"--camera {args.camera}: expected overview or head")
+    if not 1 <= args.fps <= 60:
+        raise ParamError(f"--fps {args.fps}: must be in [1, 60]")
+    scene = build_scene(args.scene, params)
+    if scene.vessel is None:
+        raise ParamError(f"--scene {args.scene}: the mission runs on the rpv scene")
+    route = (read_route(_read_lines(args.route, "--route"), scene.vessel) if args.route
+             else plan_route(scene.vessel))
+    traj, views = run_mission(scene, route, progress=not args.quiet, seed=args.seed)
+    result, _ = grade(scene, route, traj, views)
+    result = {"scene": args.scene, "route": args.route or "planned",
+              "waypoints_mm": (route.waypoints * 1e3).round(1).tolist(),
+              "commands": traj.info["commands"], **result,
+              "mujoco_version": mujoco.__version__, "params": to_dict(params)}
+
+    def video() -> None:
+        model = scene.spec.compile()
+        camera = HEAD_CAMERA if args.camera == "head" else "overview"
+        if args.camera == "overview":
+            # The vessel is dark; the overview is a viewer's aid, lit by a render-only headlight.
+            model.vis.headlight.ambient[:] = 0.35
+            model.vis.headlight.diffuse[:] = 0.6
+        render_video(model, traj.time, traj.qpos, args.video, camera, fps=args.fps,
+                     progress=not args.quiet, decorate=weld_marker(scene, views))
+
+    _write_atomic(Path(args.metrics), result, video if args.video else None)
+    print(f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
+          f"{result['returned']} ({result['return_error_mm']:.0f} mm), fell {result['fell']}, "
+          f"welds {result['welds_inspected']}/{result['welds_total']}, collisions "
+          f"{result['collisions']}, {result['sim_time_s']:.0f} s, real-time factor "
+          f"{result['real_time_factor']:.2f}")
+
+
+def _read_lines(path: str, option: str = "--commands") -> list[str]:
     try:
         return Path(path).read_text().splitlines()
     except FileNotFoundError:
-        raise ParamError(f"--commands {path}: file not found") from None
+        raise ParamError(f"{option} {path}: file not found") from None
 
 
 def cmd_render(args: argparse.Namespace) -> None:
@@ -213,14 +256,20 @@ class BenchmarkFailed(Exception):
     passed: exit status 1, after the table is printed."""
 
 
-def _write_atomic(path: Path, data: object) -> None:
-    """Write JSON through a temporary file, so a failed run leaves no half-written output."""
+def _write_atomic(path: Path, data: object, then: Callable[[], None] | None = None) -> None:
+    """Write JSON through a temporary file, and ``then`` (a video), before the JSON appears:
+    a failed run leaves no half-written output."""
     from springworm_sim.outputs import write_json
 
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp")
     write_json(tmp, data)
-    tmp.replace(path)
+    try:
+        if then is not None:
+            then()
+        tmp.replace(path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def cmd_params(args: argparse.Namespace) -> None:
@@ -279,6 +328,20 @@ def build_parser() -> argparse.ArgumentParser:
     _add_payload_option(p)
     _add_param_options(p)
     p.set_defaults(func=cmd_rollout)
+
+    p = sub.add_parser("mission", help="the CRDM weld inspection mission on the RPV head")
+    p.add_argument("--scene", default="rpv", help="rpv[:key=value,...], e.g. rpv:start_deg=20")
+    p.add_argument("--route", metavar="FILE", help="waypoints by hand (polar_deg azimuth_deg "
+                   "a line) instead of the planned route")
+    p.add_argument("--metrics", required=True, metavar="FILE.json")
+    p.add_argument("--video", metavar="FILE.mp4")
+    p.add_argument("--camera", default="overview", help="overview or head")
+    p.add_argument("--fps", type=int, default=10, help="video frames per simulated second "
+                   "(the video plays at the mission's real pace)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_param_options(p)
+    p.set_defaults(func=cmd_mission)
 
     p = sub.add_parser("render", help="a picture of the worm in a scene (PNG)")
     p.add_argument("--out", required=True, metavar="FILE.png")

@@ -30,13 +30,13 @@ ISSUE_ROWS = [
 
 def test_registry_holds_every_row_of_the_locomotion_table_and_the_validation():
     rows = {(s.scene, s.gait, s.payload, s.overrides) for s in REGISTRY.values()
-            if not s.validation}
+            if s.kind == "rollout"}
     assert rows == set(ISSUE_ROWS)
-    assert REGISTRY["validation"].validation
+    assert REGISTRY["validation"].kind == "validation"
     for s in REGISTRY.values():
-        assert s.validation or s.checks, s.name
+        assert s.kind == "validation" or s.checks, s.name
         assert all(t.source for t in s.checks), s.name
-        assert s.validation or s.figure in {t.metric for t in s.checks}, s.name
+        assert s.kind == "validation" or s.figure in {t.metric for t in s.checks}, s.name
 
 
 def test_thresholds_grade_values():

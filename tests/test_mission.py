@@ -281,3 +281,48 @@ def test_rpv_geometry_is_checked(params):
         RpvGeometry(wall_radius=0.9)
     with pytest.raises(ParamError, match=r"rpv.start_deg: the start must lie inside the wall"):
         RpvGeometry(start_deg=40.0)
+
+
+def test_pilot_steers_to_each_waypoint_and_retraces_the_route_tail_first(params):
+    from springworm_sim.mission.pilot import Pilot
+
+    layout = vessel_layout(SMALL)
+    route = plan_route(layout)
+    pilot = Pilot(params, route, burst=3)
+    start, top = route.waypoints[0], route.top
+    heading = route.legs[0].heading  # already facing the first leg: no turn needed
+    half = 0.06 * heading
+    assert pilot.next_commands(start - half, start + half) == ["forward 3"]
+    # Yawed 10 degrees to the right of the leg: it turns back left first.
+    n = start / np.linalg.norm(start)
+    right = math.radians(-10)
+    yawed = math.cos(right) * heading + math.sin(right) * np.cross(n, heading)
+    assert pilot.next_commands(start - 0.06 * yawed, start + 0.06 * yawed)[0] == "turn 10"
+    # At the top it sets off back down, tail first, towards the previous waypoint.
+    n_top = top / np.linalg.norm(top)
+    down = route.waypoints[-2] - top
+    down -= (down @ n_top) * n_top
+    down /= np.linalg.norm(down)
+    lines = pilot.next_commands(top + 0.06 * down, top - 0.06 * down)
+    assert lines[-1].startswith("backward") and not lines[0].startswith("turn")
+    # Back at the start: nothing left to send.
+    assert pilot.next_commands(start - half, start + half) == []
+
+
+@pytest.mark.parametrize(("args", "fragment"), [
+    (["--scene", "flat"], "the mission runs on the rpv scene"),
+    (["--camera", "side"], "expected overview or head"),
+    (["--route", "missing.txt"], "--route missing.txt: file not found"),
+    (["--video", "m.avi"], "expected an .mp4 or .gif file"),
+])
+def test_bad_mission_input_is_one_line_and_exit_2(tmp_path, args, fragment):
+    import subprocess
+    import sys
+
+    result = subprocess.run([sys.executable, "-m", "springworm_sim.cli", "mission", "--metrics",
+                             str(tmp_path / "m.json"), *args], capture_output=True, text=True,
+                            timeout=120, cwd=tmp_path)
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], result.stderr
+    assert not any(tmp_path.iterdir())

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
 
@@ -50,6 +51,9 @@ class Observation:
 
     tail_axes: np.ndarray  # (3, 3) columns x0, y0, z0 of the tail plate
     magnets_touching: dict[str, int] = field(default_factory=lambda: {"head": 5, "tail": 5})
+    # Where the tail and head plates are (world, m), as a camera watching from outside sees
+    # them: the remote operator's view (mission.pilot); the robot's own gaits never use it.
+    overview: tuple[np.ndarray, np.ndarray] | None = None
 
 
 def yaw_about(axes: np.ndarray, start_axes: np.ndarray) -> float:
@@ -66,6 +70,25 @@ class Command:
     reel_angles: np.ndarray  # rad paid out from rest, cables 1..4
     head_on: bool
     tail_on: bool
+
+
+class Controller(Protocol):
+    """What a rollout drives: a gait, a program of gaits or the mission's pilot."""
+
+    name: str
+    direction: str
+    phase_log: list[tuple[float, int, str]]
+
+    @property
+    def finished(self) -> bool: ...
+
+    @property
+    def cycles(self) -> int: ...
+
+    @property
+    def cycle_log(self) -> list[float]: ...
+
+    def __call__(self, t: float, dt: float, obs: Observation) -> Command: ...
 
 
 @dataclass

@@ -7,7 +7,7 @@ so these functions work on a machine without a display.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import imageio.v3 as iio
@@ -67,13 +67,17 @@ def save_png(image: np.ndarray, path: str | Path) -> None:
     iio.imwrite(path, image)
 
 
+Decorate = Callable[[mujoco.MjModel, mujoco.MjData, mujoco.MjvScene, int], None]
+
+
 def render_frames(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
                   camera: str = "track", width: int = 640, height: int = 480,
-                  fps: int = 25) -> Iterator[np.ndarray]:
+                  fps: int = 25, decorate: Decorate | None = None) -> Iterator[np.ndarray]:
     """Replay recorded states as RGB frames at ``fps`` of simulated time (the real pace).
 
     ``camera`` is ``track`` (a free camera that follows the worm) or a model camera's name,
-    e.g. the inspection camera ``worm/head_camera``.
+    e.g. the inspection camera ``worm/head_camera``. ``decorate(model, data, scene, k)`` may
+    add marker geoms to each frame's scene (``k``: the recorded sample shown).
     """
     use_offscreen_gl()
     data = mujoco.MjData(model)
@@ -88,17 +92,20 @@ def render_frames(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
             # Software GL: shadows and reflections cost ~4x the frame time, so videos skip them.
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
+            if decorate is not None:
+                decorate(model, data, renderer.scene, int(k))
             yield renderer.render().copy()
 
 
 def render_video(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
                  path: str | Path, camera: str = "track", width: int = 640, height: int = 480,
-                 fps: int = 25, progress: bool = True) -> int:
+                 fps: int = 25, progress: bool = True, decorate: Decorate | None = None) -> int:
     """Write ``render_frames`` to mp4 (or gif, by the extension); returns the frame count."""
     from tqdm import tqdm
 
     n = len(np.arange(times[0], times[-1] + 1e-9, 1.0 / fps))
-    frames = list(tqdm(render_frames(model, times, qpos, camera, width, height, fps), total=n,
+    frames = list(tqdm(render_frames(model, times, qpos, camera, width, height, fps, decorate),
+                       total=n,
                        desc="video", unit="frame", disable=not progress, leave=False))
     path = Path(path)
     if path.suffix.lower() == ".gif":

@@ -5,6 +5,7 @@ Rendering never happens here: ``render.render_video`` replays a recorded traject
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -13,7 +14,7 @@ import numpy as np
 from tqdm import tqdm
 
 from springworm_sim import names
-from springworm_sim.control.gaits import GaitController, Observation, Program
+from springworm_sim.control.gaits import Controller, Observation
 from springworm_sim.params import Params
 from springworm_sim.scenes import Scene
 from springworm_sim.sim.stability import check_stable
@@ -89,7 +90,9 @@ class Plant:
                           fraction)
         touching = (self.pull > 0).sum(axis=1)
         return Observation(data.xmat[self.tail].reshape(3, 3).copy(),
-                           {c: int(touching[k]) for k, c in enumerate(names.CLAWS)})
+                           {c: int(touching[k]) for k, c in enumerate(names.CLAWS)},
+                           (data.site_xpos[self.sites[0]].copy(),
+                            data.site_xpos[self.sites[1]].copy()))
 
     def apply(self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool,
               tail_on: bool) -> None:
@@ -99,9 +102,11 @@ class Plant:
         data.ctrl[self.magnets["tail"]] = float(tail_on) * self.pull[1]
 
 
-def rollout(scene: Scene, controller: GaitController | Program, duration: float,
-            progress: bool = True, seed: int = 0) -> Trajectory:
-    """Simulate ``duration`` seconds of gait (after a settle with both claws on)."""
+def rollout(scene: Scene, controller: Controller, duration: float,
+            progress: bool = True, seed: int = 0, until_finished: bool = False) -> Trajectory:
+    """Simulate ``duration`` seconds of gait (after a settle with both claws on); with
+    ``until_finished``, stop ``SETTLE_S`` after a finite controller (a command stream) ends,
+    ``duration`` being then the most it may take."""
     model = scene.spec.compile()
     data = mujoco.MjData(model)
     rng = np.random.default_rng(seed)
@@ -123,10 +128,13 @@ def rollout(scene: Scene, controller: GaitController | Program, duration: float,
     rows: list[tuple] = []
     controls: list[np.ndarray] = []
     start = time.perf_counter()
-    bar = tqdm(total=round(SETTLE_S + duration), unit="sim s", disable=not progress,
-               desc=f"{scene.name} {controller.name}", leave=False)
+    bar = tqdm(total=None if until_finished else round(SETTLE_S + duration), unit="sim s",
+               disable=not progress, desc=f"{scene.name} {controller.name}", leave=False)
     shown = 0
+    stop_at = math.inf
     for step in range(n_steps):
+        if data.time >= stop_at:
+            break
         if step % control_every == 0:
             obs = plant.sense(data)
             if data.time < SETTLE_S:
@@ -134,6 +142,8 @@ def rollout(scene: Scene, controller: GaitController | Program, duration: float,
             else:
                 cmd = controller(data.time, control_every * dt, obs)
                 plant.apply(data, cmd.reel_angles, cmd.head_on, cmd.tail_on)
+                if until_finished and controller.finished and stop_at == math.inf:
+                    stop_at = data.time + SETTLE_S
             controls.append(data.ctrl.copy())
         mujoco.mj_step(model, data)
         if step % every == 0:

@@ -1,0 +1,105 @@
+"""The operator of the remote-control mode: drives the route a few strides at a time.
+
+The article's worm is remote-controlled on the head: an operator watches it and sends
+commands. The pilot does the same with the command language of ``control.remote``: before each
+burst of ``burst`` strides it looks at the worm from outside (where it is on the head and which
+way it points, as an overview camera shows it: ``Observation.overview``), sends ``turn`` to
+face the next waypoint when it is off by the gait's 2 degree resolution or more (unless it is
+within ``STEER_FROM`` strides), then
+``forward`` (``backward`` on the way down, retracing the route tail first). A waypoint is
+reached within half a stride. Open-loop commands drift: the crawl's heading wanders a few
+degrees over a metre, which the 47 mm a lattice corridor has to spare does not absorb.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from springworm_sim.control.gaits import ANGLE_RESOLUTION, Command, Observation, Program
+from springworm_sim.control.remote import STRIDE, parse_commands
+from springworm_sim.mission.route import Route
+from springworm_sim.params import Params
+
+BURST = 4  # strides between looks: about 16 s, an operator's pace
+STEER_FROM = 2.5  # strides: nearer a waypoint than this the pilot no longer turns towards it
+
+
+@dataclass
+class Pilot:
+    """A controller that sends the command stream burst by burst, closing the loop by eye."""
+
+    params: Params
+    route: Route  # on a head whose sphere is centred at the origin
+    burst: int = BURST
+    name: str = "mission"
+    direction: str = "forward"
+    sent: list[str] = field(default_factory=list)  # every command, in order
+    phase_log: list[tuple[float, int, str]] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        points = list(self.route.waypoints)
+        # Up to the top forwards, then back through the same waypoints tail first.
+        self._goals = [(p, False) for p in points[1:]] + [(p, True) for p in points[-2::-1]]
+        self._goal = 0
+        self._current: Program | None = None
+        self._done: list[Program] = []
+
+    @property
+    def finished(self) -> bool:
+        return self._goal >= len(self._goals) and (
+            self._current is None or self._current.finished)
+
+    @property
+    def cycles(self) -> int:
+        return sum(p.cycles for p in self._programs)
+
+    @property
+    def cycle_log(self) -> list[float]:
+        return sorted(t for p in self._programs for t in p.cycle_log)
+
+    @property
+    def _programs(self) -> list[Program]:
+        return self._done + ([self._current] if self._current is not None else [])
+
+    def next_commands(self, tail: np.ndarray, head: np.ndarray) -> list[str]:
+        """The next burst, from where the worm is (its tail and head plates, world m)."""
+        centre = (tail + head) / 2
+        normal = centre / np.linalg.norm(centre)
+        while self._goal < len(self._goals):
+            target, backward = self._goals[self._goal]
+            to_goal = target - centre
+            to_goal -= (to_goal @ normal) * normal
+            distance = float(np.linalg.norm(to_goal))
+            strides = min(self.burst, round(distance / STRIDE))
+            if strides > 0:
+                break
+            self._goal += 1
+        else:
+            return []
+        axis = head - tail
+        axis -= (axis @ normal) * normal
+        want = -to_goal if backward else to_goal
+        error = math.atan2(np.cross(axis, want) @ normal, axis @ want)
+        # Within a couple of strides the bearing swings wildly with every millimetre: go on.
+        aim = distance > STEER_FROM * STRIDE
+        turn = round(error / ANGLE_RESOLUTION) * ANGLE_RESOLUTION if aim else 0.0
+        lines = [f"turn {math.degrees(turn):g}"] if turn else []
+        return [*lines, f"{'backward' if backward else 'forward'} {strides}"]
+
+    def __call__(self, t: float, dt: float, obs: Observation) -> Command:
+        if self._current is None or (self._current.finished and self._goal < len(self._goals)):
+            lines = self.next_commands(*obs.overview)
+            if lines:
+                program = parse_commands(lines, self.params)
+                if self._current is not None:
+                    program.steps[0].continue_from(self._current.steps[-1])
+                    self._done.append(self._current)
+                self._current = program
+                self.sent += lines
+        logged = len(self._current.phase_log)
+        command = self._current(t, dt, obs)
+        self.phase_log += self._current.phase_log[logged:]
+        return command

@@ -1,0 +1,162 @@
+"""The CRDM weld inspection mission: plan (or read) the route, drive it by remote control, and
+grade the recorded trajectory: top reached, back at the start, no fall, welds inspected, no
+collision with a nozzle.
+
+Everything after the rollout is a replay of the recorded states (the head camera's pose, the
+contacts with nozzles), so the physics loop stays what every other rollout runs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from springworm_sim import names
+from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at
+from springworm_sim.mission.pilot import Pilot
+from springworm_sim.mission.route import Route
+from springworm_sim.params import ParamError
+from springworm_sim.scenes import Scene
+from springworm_sim.sim import metrics
+from springworm_sim.sim.render import Decorate
+from springworm_sim.sim.rollout import Trajectory, rollout
+
+HEAD_CAMERA = names.scoped("head_camera")
+PATH_SAMPLE_S = 1.0  # s between the points the path length is summed over (not the gait's sway)
+MARK_RGBA = (1.0, 0.85, 0.0, 0.9)
+
+
+@dataclass(frozen=True)
+class MissionParams:
+    """What counts as reaching the top and coming back (m), and the time allowed (s)."""
+
+    return_tolerance: float = 0.05  # issue: back within 50 mm of the start
+    top_tolerance: float = 0.05  # assumed: within 50 mm of the route's top, as for the return
+    max_duration: float = 1200.0  # s of simulated time before the mission is called off
+
+
+@dataclass(frozen=True)
+class Views:
+    """The replayed head camera and the nozzles the worm touched, per recorded sample."""
+
+    positions: np.ndarray  # (n, 3)
+    frames: np.ndarray  # (n, 3, 3) columns: the camera's x, y, z axes
+    touching: np.ndarray  # (n, k) bool: the worm touches nozzle k (or its weld)
+
+
+def run_mission(scene: Scene, route: Route, params: MissionParams | None = None,
+                progress: bool = True, seed: int = 0) -> tuple[Trajectory, Views]:
+    """Pilot the route on the scene by remote control until the worm is back (or the time is
+    up), then replay what the camera saw; ``traj.info["commands"]`` is the stream sent."""
+    if scene.vessel is None:
+        raise ParamError(f"--scene {scene.name}: the mission needs the rpv scene")
+    params = params or MissionParams()
+    pilot = Pilot(scene.params, route)
+    traj = rollout(scene, pilot, params.max_duration, progress, seed, until_finished=True)
+    traj.info.update(finished=pilot.finished, commands=list(pilot.sent))
+    return traj, replay_views(scene, traj)
+
+
+def replay_views(scene: Scene, traj: Trajectory) -> Views:
+    """Head camera pose and nozzle contacts at every recorded state (positions only)."""
+    model = scene.spec.compile()
+    data = mujoco.MjData(model)
+    camera = model.camera(HEAD_CAMERA).id
+    layout = scene.vessel
+    nozzle_of = np.full(model.ngeom, -1)
+    for k, label in enumerate(layout.labels):
+        for g in range(model.ngeom):
+            name = model.geom(g).name
+            if name == f"nozzle_{label}" or name.startswith(f"weld_{label}_"):
+                nozzle_of[g] = k
+    worm = np.array([model.body(model.geom_bodyid[g]).name.startswith(names.PREFIX)
+                     for g in range(model.ngeom)])
+    n = len(traj.time)
+    positions, frames = np.zeros((n, 3)), np.zeros((n, 3, 3))
+    touching = np.zeros((n, len(layout.labels)), bool)
+    for i, qpos in enumerate(traj.qpos):
+        data.qpos[:] = qpos
+        mujoco.mj_fwdPosition(model, data)
+        positions[i] = data.cam_xpos[camera]
+        frames[i] = data.cam_xmat[camera].reshape(3, 3)
+        if data.ncon:
+            g1, g2 = data.contact.geom1, data.contact.geom2
+            hit = (data.contact.dist < 0) & ((worm[g1] & (nozzle_of[g2] >= 0))
+                                             | (worm[g2] & (nozzle_of[g1] >= 0)))
+            touching[i, np.maximum(nozzle_of[g1[hit]], nozzle_of[g2[hit]])] = True
+    return Views(positions, frames, touching)
+
+
+def surface_point(scene: Scene, points: np.ndarray) -> np.ndarray:
+    """Points (n, 3) projected radially onto the head (the worm's track on the surface)."""
+    radius = scene.vessel.head_radius
+    return points * (radius / np.linalg.norm(points, axis=-1, keepdims=True))
+
+
+def grade(scene: Scene, route: Route, traj: Trajectory, views: Views,
+          params: MissionParams | None = None) -> tuple[dict, list[WeldResult]]:
+    """The mission metrics (lengths in mm) and each weld's inspection."""
+    params = params or MissionParams()
+    track = surface_point(scene, metrics.body_centre(traj))
+    start = scene.vessel.start
+    to_top = np.linalg.norm(track - route.top, axis=1)
+    back = float(np.linalg.norm(track[-1] - start))
+    every = max(1, round(PATH_SAMPLE_S / (traj.time[1] - traj.time[0])))
+    coarse = np.vstack([track[::every], track[-1:]])
+    welds = inspect_welds(traj.time, views.positions, views.frames, scene.vessel)
+    onsets = views.touching & ~np.vstack([np.zeros_like(views.touching[:1]),
+                                          views.touching[:-1]])
+    fell = metrics.fell(traj, scene.surface)
+    reached = bool(to_top.min() <= params.top_tolerance)
+    returned = back <= params.return_tolerance
+    finished = bool(traj.info.get("finished", False))
+    sim_time = float(traj.time[-1])
+    result = {
+        "completed": finished and reached and returned and not fell,
+        "reached_top": reached, "returned": returned, "fell": fell,
+        "welds_total": len(welds), "welds_inspected": sum(w.inspected for w in welds),
+        "collisions": int(onsets.sum()),
+        "sim_time_s": sim_time, "wall_time_s": traj.wall_time_s,
+        "real_time_factor": sim_time / traj.wall_time_s if traj.wall_time_s > 0 else None,
+        "path_length_mm": float(np.linalg.norm(np.diff(coarse, axis=0), axis=1).sum() * 1e3),
+        "planned_path_length_mm": route.length * 1e3,
+        "closest_to_top_mm": float(to_top.min() * 1e3),
+        "return_error_mm": back * 1e3,
+        "commands_finished": finished,
+        "max_slip_mm": metrics.max_slip(traj, scene.surface) * 1e3,
+        "welds": [{"name": w.name, "inspected": w.inspected, "seen_s": w.seen_s,
+                   "closest_mm": w.closest_m * 1e3} for w in welds if w.seen_s > 0],
+    }
+    return result, welds
+
+
+def weld_marker(scene: Scene, views: Views) -> Decorate:
+    """A ``render_frames`` decoration: a ring of light on the weld the head camera is looking
+    at in each frame."""
+    layout = scene.vessel
+
+    def decorate(model: mujoco.MjModel, data: mujoco.MjData, vscene: mujoco.MjvScene,
+                 k: int) -> None:
+        weld = looked_at(views.positions[k], views.frames[k], layout)
+        if weld is None or vscene.ngeom >= vscene.maxgeom:
+            return
+        normal = layout.normals[weld]
+        mat = _frame_with_z(normal)
+        geom = vscene.geoms[vscene.ngeom]
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CYLINDER,
+                            np.array([layout.weld_radius + 0.012, 0.0, 0.004]),
+                            layout.feet[weld] + normal * 0.01, mat.ravel(),
+                            np.array(MARK_RGBA, np.float32))
+        geom.emission = 1.0
+        vscene.ngeom += 1
+
+    return decorate
+
+
+def _frame_with_z(z: np.ndarray) -> np.ndarray:
+    """A rotation matrix whose third column is the unit vector ``z``."""
+    x = np.cross([0.0, 1.0, 0.0], z) if abs(z[1]) < 0.9 else np.cross([1.0, 0.0, 0.0], z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
