@@ -93,8 +93,8 @@ class Scenario:
 
 
 FIG8 = "article Fig. 8 / issue 3 table"
-STEP_BUG = ("issue #3: the lift-and-reach crawl lands the head on the edge with its front "
-            "magnets only, and the tail never gets up")
+STEP_BUG = ("issue #3: the lift-and-reach crawl lands the head on the step's edge with its "
+            "front magnets only, and the tail never gets up")
 SCENARIOS: tuple[Scenario, ...] = (
     Scenario("validation", "pitch max head position error (mm)", kind="validation"),
     Scenario("flat_forward", "mean_speed_mm_s", (
@@ -115,7 +115,7 @@ SCENARIOS: tuple[Scenario, ...] = (
         scene="step", gait="climb-step", duration=120.0, known_failure=STEP_BUG),
     Scenario("ditch_40mm", "crossed", (
         equals("crossed", True, "article Fig. 8a: crosses a 4 cm deep ditch"), HOLDS),
-        scene="ditch", gait="cross-ditch", duration=120.0, known_failure=STEP_BUG),
+        scene="ditch", gait="cross-ditch", duration=60.0),
     Scenario("wall_forward_0.5kg", "distance_mm", (
         at_least("distance_mm", 150.0, "article Fig. 8b: climbs the wall with a payload"),
         HOLDS), scene="wall", duration=60.0, payload=0.5),

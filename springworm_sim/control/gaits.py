@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Protocol
 
 import numpy as np
@@ -340,10 +341,18 @@ def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController 
                    name="lateral", direction=side)
 
 
-def _climb(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
-    lift = math.radians(_number(spec, opts, "lift_deg", 45.0, 0.0, 60.0))
+def _climb(params: Params, spec: str, opts: dict[str, str],
+           default_lift_deg: float = 45.0) -> GaitController:
+    lift = math.radians(_number(spec, opts, "lift_deg", default_lift_deg, 0.0, 60.0))
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, crawl(stride, lift=lift), name="climb")
+    return GaitController(params, crawl(stride, lift=lift), name=spec.split(":")[0])
+
+
+# Crossing a ditch no wider than a claw (55 mm), the crawl itself bridges it: each claw comes
+# down across the gap, or short of it, and grips once three magnets sense steel. Lifting
+# (lift_deg > 0) did worse on the article's 40 x 50 mm ditch: a raised claw lands perched on
+# an edge.
+_bridge = partial(_climb, default_lift_deg=0.0)
 
 
 def _pitch(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
@@ -364,7 +373,7 @@ GAITS: dict[str, tuple[GaitFactory, tuple[str, ...]]] = {
     "lateral": (_lateral, ("direction", "stride")),
     "pitch": (_pitch, ("angle_deg",)),
     "climb-step": (_climb, ("lift_deg", "stride")),
-    "cross-ditch": (_climb, ("lift_deg", "stride")),
+    "cross-ditch": (_bridge, ("lift_deg", "stride")),
     "hold": (_hold, ()),
 }
 """Every gait by name, with the options it takes."""
