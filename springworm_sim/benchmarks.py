@@ -16,7 +16,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from springworm_sim.params import ParamError, Params
+from springworm_sim.params import ParamError, Params, SimulationError
 from springworm_sim.sim.batch import RolloutJob, run_batch, run_job
 from springworm_sim.validate import Check, suite_checks
 
@@ -195,8 +195,23 @@ class _Task:
 
 
 def _run_task(task: _Task) -> dict:
-    """Run one scenario and grade it (in a worker process)."""
+    """Run one scenario and grade it (in a worker process); a diverging simulation fails the
+    scenario (with the reason) rather than the suite."""
     start = time.perf_counter()
+    s = task.scenario
+    try:
+        return _grade(task, start)
+    except SimulationError as exc:
+        return {"name": s.name, "passed": False, "regression": not s.known_failure,
+                **({"known_failure": s.known_failure} if s.known_failure else {}),
+                "real_time_factor": None, "wall_time_s": time.perf_counter() - start,
+                "figure": s.figure, "value": None, "error": str(exc),
+                "checks": [{"metric": "simulation", "value": None, "threshold": "stable",
+                            "passed": False, "source": str(exc)}], "metrics": {}}
+
+
+def _grade(task: _Task, start: float) -> dict:
+    """Run the scenario, check every threshold, and say whether it passed or regressed."""
     s = task.scenario
     if s.kind == "validation":
         results = suite_checks(task.params)

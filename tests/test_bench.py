@@ -73,6 +73,15 @@ def test_suite_fails_on_a_missed_threshold_and_reports_it():
     assert "**no**" in benchmarks.report(suite)
 
 
+def test_a_diverging_scenario_fails_with_the_reason_and_the_suite_goes_on(params):
+    diverging = Scenario("diverging", "distance_mm", (at_least("distance_mm", 1.0, "a"),),
+                         duration=1.0, overrides=("sim.integrator=Euler", "sim.timestep=0.004"))
+    record = benchmarks._run_task(benchmarks._Task(diverging, False, params))
+    assert not record["passed"] and record["regression"]
+    assert "diverged" in record["error"] and not record["checks"][0]["passed"]
+    assert "FAIL" in benchmarks.table({"scenarios": [record]})
+
+
 def test_known_limits_are_shown_but_do_not_fail_the_suite():
     from springworm_sim.validate import LOADED_PITCH_LIMIT, checks
 
