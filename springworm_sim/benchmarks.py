@@ -202,16 +202,12 @@ def _run_task(task: _Task) -> dict:
     try:
         return _grade(task, start)
     except SimulationError as exc:
-        return {"name": s.name, "passed": False, "regression": not s.known_failure,
-                **({"known_failure": s.known_failure} if s.known_failure else {}),
-                "real_time_factor": None, "wall_time_s": time.perf_counter() - start,
-                "figure": s.figure, "value": None, "error": str(exc),
-                "checks": [{"metric": "simulation", "value": None, "threshold": "stable",
-                            "passed": False, "source": str(exc)}], "metrics": {}}
+        failed = Check("simulation", None, "stable", False, str(exc))
+        return {**_record(s, [failed], None, {}, start), "error": str(exc)}
 
 
 def _grade(task: _Task, start: float) -> dict:
-    """Run the scenario, check every threshold, and say whether it passed or regressed."""
+    """Run the scenario and check every threshold."""
     s = task.scenario
     if s.kind == "validation":
         results = suite_checks(task.params)
@@ -222,6 +218,13 @@ def _grade(task: _Task, start: float) -> dict:
                                    task.params))
         results = [t.check(metrics) for t in s.checks]
         rtf = metrics["real_time_factor"]
+    return _record(s, results, rtf, metrics, start)
+
+
+def _record(s: Scenario, results: list[Check], rtf: float | None, metrics: dict,
+            start: float) -> dict:
+    """A scenario's entry in the suite: passed unless a check failed that is not a known
+    physical limit; a regression when that disagrees with the registry's known failure."""
     passed = all(c.passed or c.known_limit for c in results)
     figure = next((c for c in results if c.figure == s.figure), results[0])
     return {

@@ -26,12 +26,18 @@ RENDER_FRAMES = 50
 COMPILES = 5
 
 
-def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndarray]:
-    """Wall time (s) of ``mj_step`` alone over the trajectory's steps with its recorded
-    controls, and the final qpos."""
+def _start(model: mujoco.MjModel, traj: Trajectory) -> mujoco.MjData:
+    """Data at the trajectory's start state."""
     data = mujoco.MjData(model)
     data.qpos[:] = traj.qpos0
     mujoco.mj_forward(model, data)
+    return data
+
+
+def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndarray]:
+    """Wall time (s) of ``mj_step`` alone over the trajectory's steps with its recorded
+    controls, and the final qpos."""
+    data = _start(model, traj)
     every, controls = traj.control_every, traj.controls
     n = len(controls) * every
     start = time.perf_counter()
@@ -45,9 +51,7 @@ def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndar
 def batch_steps_per_s(model: mujoco.MjModel, traj: Trajectory, threads: int) -> float:
     """Physics steps per second of ``BATCH_ROLLOUTS`` open-loop rollouts of the recorded
     controls, batched by ``mujoco.rollout`` on ``threads`` threads."""
-    data = mujoco.MjData(model)
-    data.qpos[:] = traj.qpos0
-    mujoco.mj_forward(model, data)
+    data = _start(model, traj)
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
     state = np.zeros(mujoco.mj_stateSize(model, spec))
     mujoco.mj_getState(model, data, state, spec)

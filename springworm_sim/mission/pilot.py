@@ -37,32 +37,31 @@ class Pilot:
     name: str = "mission"
     direction: str = "forward"
     sent: list[str] = field(default_factory=list)  # every command, in order
-    phase_log: list[tuple[float, int, str]] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         points = list(self.route.waypoints)
         # Up to the top forwards, then back through the same waypoints tail first.
         self._goals = [(p, False) for p in points[1:]] + [(p, True) for p in points[-2::-1]]
         self._goal = 0
-        self._current: Program | None = None
-        self._done: list[Program] = []
+        # Every burst's steps join one program, which chains them and keeps their logs.
+        self._program: Program | None = None
 
     @property
     def finished(self) -> bool:
         return self._goal >= len(self._goals) and (
-            self._current is None or self._current.finished)
+            self._program is None or self._program.finished)
 
     @property
     def cycles(self) -> int:
-        return sum(p.cycles for p in self._programs)
+        return self._program.cycles if self._program else 0
 
     @property
     def cycle_log(self) -> list[float]:
-        return sorted(t for p in self._programs for t in p.cycle_log)
+        return self._program.cycle_log if self._program else []
 
     @property
-    def _programs(self) -> list[Program]:
-        return self._done + ([self._current] if self._current is not None else [])
+    def phase_log(self) -> list[tuple[float, int, str]]:
+        return self._program.phase_log if self._program else []
 
     def next_commands(self, tail: np.ndarray, head: np.ndarray) -> list[str]:
         """The next burst, from where the worm is (its tail and head plates, world m)."""
@@ -90,16 +89,13 @@ class Pilot:
         return [*lines, f"{'backward' if backward else 'forward'} {strides}"]
 
     def __call__(self, t: float, dt: float, obs: Observation) -> Command:
-        if self._current is None or (self._current.finished and self._goal < len(self._goals)):
+        if self._program is None or (self._program.finished and self._goal < len(self._goals)):
             lines = self.next_commands(*obs.overview)
             if lines:
-                program = parse_commands(lines, self.params)
-                if self._current is not None:
-                    program.steps[0].continue_from(self._current.steps[-1])
-                    self._done.append(self._current)
-                self._current = program
+                steps = parse_commands(lines, self.params).steps
+                if self._program is None:
+                    self._program = Program(steps, name=self.name)
+                else:
+                    self._program.steps += steps
                 self.sent += lines
-        logged = len(self._current.phase_log)
-        command = self._current(t, dt, obs)
-        self.phase_log += self._current.phase_log[logged:]
-        return command
+        return self._program(t, dt, obs)
