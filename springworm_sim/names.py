@@ -60,7 +60,23 @@ def reel(i: int) -> str:
     return f"reel{i}"
 
 
+def reel_body(i: int) -> str:
+    """Body of reel i: the cable's wound end, sliding along the head plate's normal."""
+    return f"reel{i}_drum"
+
+
+def reel_joint(i: int) -> str:
+    """Slide of reel i: cable wound in (m), i.e. reel angle times reel radius."""
+    return f"reel{i}_wind"
+
+
+def reel_site(i: int) -> str:
+    """Where cable i ends on its reel."""
+    return f"reel{i}_end"
+
+
 def cable_length_sensor(i: int) -> str:
+    """Length of cable i's tendon: the backbone run plus its leg up to the reel."""
     return f"cable{i}_length"
 
 

@@ -183,6 +183,14 @@ class Cables:
                             "about 30 N a 51 mm compression needs", 1.0, 500.0)
     stiffness: float = _p(20000.0, "N/m", "assumed",
                           "series stiffness of the reel servo and 0.3 mm PE line", 100.0, 1e6)
+    reel_armature: float = _p(0.01, "kg", "assumed",
+                              "the reel and motor's inertia seen by the cable (J / r^2): "
+                              "small, so the servo's own mode (sqrt(stiffness / armature) = "
+                              "1400 rad/s) is far above the gait's, as for the article's "
+                              "position-controlled motors", 1e-4, 10.0)
+    reel_travel: float = _p(0.06, "m", "assumed",
+                            "most cable a reel can pay out past rest (its leg above the plate)",
+                            0.01, 0.2)
     passive_tension: float = _p(0.3, "N", "assumed",
                                 "small force that keeps a passive cable taut on the bench, as in "
                                 "the article's FEM", 0.0, 5.0)

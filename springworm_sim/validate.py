@@ -20,7 +20,7 @@ from springworm_sim import kinematics, plots
 from springworm_sim.outputs import write_json
 from springworm_sim.params import GRAVITY, Params
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.backbone import spring_stiffness
+from springworm_sim.robot.backbone import cable_lengths, spring_stiffness
 from springworm_sim.sim.stability import check_stable
 
 MIN_ANGLE_DEG = 5.0  # errors are taken over bending angles of 5 degrees and more (article)
@@ -95,7 +95,6 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     model, data = bench_model(params, test)
     bb, cb = params.backbone, params.cables
     r, kp = cb.reel_radius, cb.stiffness * cb.reel_radius**2
-    rest_angle = bb.rest_length / r  # actuator length of a cable at the model's rest length
     drive = np.array([i - 1 for i in test.driving], dtype=int)
     passive = np.array([i - 1 for i in range(1, 5) if i not in test.driving], dtype=int)
     dt = model.opt.timestep
@@ -105,20 +104,20 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     hold = cb.passive_tension * r / kp  # reel angle lead that gives the passive tension
 
     def hold_taut(idx: np.ndarray) -> None:
-        data.ctrl[idx] = data.actuator_length[idx] - rest_angle - hold
+        data.ctrl[idx] = (cable_lengths(model, data)[idx] - bb.rest_length) / r - hold
 
     for _ in range(n_settle):
         hold_taut(np.arange(4))
         mujoco.mj_step(model, data)
-    start = data.ten_length[drive].copy()
+    start = cable_lengths(model, data)[drive]
     rows = []
     for step in range(n_drive + 1):
         s = SPEED * step * dt
-        data.ctrl[drive] = (start - s) / r - rest_angle
+        data.ctrl[drive] = (start - s - bb.rest_length) / r
         hold_taut(passive)
         mujoco.mj_step(model, data)
         if step % every == 0:
-            rows.append((data.time, data.ten_length.copy(), -data.actuator_force / r,
+            rows.append((data.time, cable_lengths(model, data), -data.actuator_force / r,
                          data.sensor("head_pos").data.copy(),
                          data.sensor("head_quat").data.copy()))
             check_stable(model, data, f"bench test {test.name}, {bb.segments} segments")

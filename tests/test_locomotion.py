@@ -5,7 +5,13 @@ import math
 import numpy as np
 import pytest
 
-from springworm_sim.control.gaits import ANGLE_RESOLUTION, Observation, build_gait
+from springworm_sim.control.gaits import (
+    ANGLE_RESOLUTION,
+    YAW_LEFT,
+    YAW_RIGHT,
+    Observation,
+    build_gait,
+)
 from springworm_sim.params import ParamError, with_overrides
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
@@ -109,6 +115,32 @@ def test_reels_respect_the_motor_speed_and_angle_resolution(params):
     dl = targets * params.cables.reel_radius
     theta = abs(dl[0] + dl[1] - dl[2] - dl[3]) / (4 * params.cables.hole_x)
     assert theta == pytest.approx(quantised, abs=1e-9)
+
+
+def _yawed(angle_deg: float) -> np.ndarray:
+    """Tail axes turned by ``angle_deg`` to the left about the start's up (y0)."""
+    a = math.radians(angle_deg)
+    return np.array([[math.cos(a), 0, math.sin(a)], [0, 1, 0], [-math.sin(a), 0, math.cos(a)]])
+
+
+@pytest.mark.parametrize(("gait", "drift_deg", "steer"),
+                         [("forward", 5.0, YAW_RIGHT), ("forward", -7.0, YAW_LEFT),
+                          ("backward", 5.0, YAW_LEFT), ("forward", 1.0, None)])
+def test_crawl_steers_back_to_its_start_heading(params, gait, drift_deg, steer):
+    """The tail IMU says the worm has drifted: the cycle's swing bends back by the drift (a
+    drift under the 2-degree resolution is left alone)."""
+    controller = build_gait(gait, params)
+    controller(0.0, 0.001, Observation(np.eye(3)))  # the start heading
+    drifted = Observation(_yawed(drift_deg))
+    k = 1
+    while not controller.current_phase.cycle_end:
+        controller(k * 0.001, 0.001, drifted)
+        k += 1
+    phase = controller.current_phase
+    if steer is None:
+        assert phase.theta == 0.0
+    else:
+        assert phase.phi == steer and math.degrees(phase.theta) == pytest.approx(abs(drift_deg))
 
 
 @pytest.mark.parametrize(

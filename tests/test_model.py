@@ -10,6 +10,7 @@ from springworm_sim import kinematics, names
 from springworm_sim.export import model_files
 from springworm_sim.params import Params, with_overrides
 from springworm_sim.robot import build_worm
+from springworm_sim.robot.backbone import cable_lengths
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.scenes import SCENES, build_scene
 from springworm_sim.scenes.base import add_surface, attach_worm, new_world
@@ -49,8 +50,8 @@ def test_structure(params, robot_model):
     assert all(m.body(names.segment(k)).id > 0 for k in range(1, n + 1))
     assert m.ntendon == 4 and m.nu == 4 + 10
     for i in range(1, 5):
-        # Each cable runs through a site on the tail, every segment and the head.
-        assert m.tendon_num[m.tendon(names.cable(i)).id] == n + 2
+        # Each cable runs through a site on the tail, every segment and the head, to its reel.
+        assert m.tendon_num[m.tendon(names.cable(i)).id] == n + 3
     adhesion = [a for a in range(m.nu) if m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_BODY]
     assert len(adhesion) == 10
     for a in adhesion:
@@ -76,13 +77,16 @@ def test_reels_pull_but_never_push(params, robot_model):
     m, r = robot_model, params.cables.reel_radius
     for i in range(1, 5):
         a = m.actuator(names.reel(i))
-        assert a.gear[0] == pytest.approx(1 / r)  # actuator length: cable length / r (rad)
-        assert a.forcerange[1] == 0.0
+        assert a.trnid[0] == m.joint(names.reel_joint(i)).id  # the servo drives the reel alone
+        assert a.gear[0] == pytest.approx(-1 / r)  # actuator length: -wound in / r (rad)
         assert a.forcerange[0] == pytest.approx(-params.cables.force_limit * r)
+        cable = m.tendon(names.cable(i))  # taut at its fixed length: the limit
+        assert m.tendon_limited[cable.id] and m.tendon_range[cable.id, 0] == 0.0
 
 
 def test_reel_angle_pays_out_cable(params):
-    """Commanding a reel angle changes the cable's length by r x angle (servo tension aside)."""
+    """Commanding a reel angle changes the cable's run by r x angle (servo stretch aside),
+    and a slack cable pushes nothing."""
     model = build_worm(params, bench=True, head_load=False).compile()
     model.opt.gravity[:] = 0
     data = mujoco.MjData(model)
@@ -92,15 +96,19 @@ def test_reel_angle_pays_out_cable(params):
     for _ in range(3000):
         mujoco.mj_step(model, data)
     tension = -data.actuator_force[:4] / r
+    assert np.all(tension > 1.0)  # the spring resists: the cables are taut
+    limit = data.efc_type == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
+    np.testing.assert_allclose(data.efc_force[limit], tension, rtol=1e-3)  # servo = cable
     stretch = tension / params.cables.stiffness  # the servo's series compliance
     expected = params.backbone.rest_length - 0.010 + stretch
-    np.testing.assert_allclose(data.ten_length, expected, atol=2e-5)
+    # The taut cable's own constraint row adds at most an eighth of the servo's stretch.
+    np.testing.assert_allclose(cable_lengths(model, data), expected, atol=stretch.max() / 8)
     # Cables are pull-only: paying out beyond slack gives zero force, not a push.
     data.ctrl[:4] = 0.05 / r
     for _ in range(2000):
         mujoco.mj_step(model, data)
-    assert np.all(data.actuator_force[:4] <= 0.0)
-    assert np.all(np.abs(data.actuator_force[:4]) < 1e-9)
+    assert not np.any(data.efc_type == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
+    np.testing.assert_allclose(data.actuator_force[:4], 0.0, atol=1e-6)
 
 
 def _set_arc_pose(model: mujoco.MjModel, data: mujoco.MjData, params: Params, l: float,
@@ -142,7 +150,7 @@ def test_simulated_cables_follow_the_constant_curvature_formula(params, theta_de
     cb = params.cables
     theory = kinematics.arc_to_cable_deltas(l, theta, phi, a=cb.hole_x, b=cb.hole_y,
                                             l0=bb.rest_length)
-    measured = data.ten_length - bb.rest_length
+    measured = cable_lengths(model, data) - bb.rest_length
     # ... and the cables run straight between sites, an element of bend a shortening each by
     # h (1 - cos a/2) + d (a - 2 sin a/2) ~ h a^2/8 + d a^3/24 more than the arc does.
     d_max = np.hypot(cb.hole_x, cb.hole_y)

@@ -224,6 +224,26 @@
                               <site name="worm/head_origin" size="0.002" group="3"/>
                               <camera name="worm/head_camera" quat="0 0 0.984808 0.173648" pos="0 0.028 0.024" fovy="70"/>
                               <light name="worm/head_lamp" castshadow="false" pos="0 0.032 0.024" dir="0 -0.34202 0.939693" cutoff="50" exponent="4" diffuse="0.9 0.9 0.85"/>
+                              <body name="worm/reel1_drum" pos="-0.022 0.02 0.06">
+                                <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+                                <joint name="worm/reel1_wind" type="slide" armature="0.01"/>
+                                <site name="worm/reel1_end" size="0.001" group="3"/>
+                              </body>
+                              <body name="worm/reel2_drum" pos="-0.022 -0.02 0.06">
+                                <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+                                <joint name="worm/reel2_wind" type="slide" armature="0.01"/>
+                                <site name="worm/reel2_end" size="0.001" group="3"/>
+                              </body>
+                              <body name="worm/reel3_drum" pos="0.022 -0.02 0.06">
+                                <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+                                <joint name="worm/reel3_wind" type="slide" armature="0.01"/>
+                                <site name="worm/reel3_end" size="0.001" group="3"/>
+                              </body>
+                              <body name="worm/reel4_drum" pos="0.022 0.02 0.06">
+                                <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+                                <joint name="worm/reel4_wind" type="slide" armature="0.01"/>
+                                <site name="worm/reel4_end" size="0.001" group="3"/>
+                              </body>
                               <body name="worm/head_tab0" pos="0 -0.03 0.0253">
                                 <inertial pos="0 0 0.00685" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
                                 <joint name="worm/head_tab0_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="1 0 0" limited="true"/>
@@ -370,7 +390,7 @@
   </worldbody>
 
   <tendon>
-    <spatial name="worm/cable1" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+    <spatial name="worm/cable1" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="worm/tail_c1"/>
       <site site="worm/seg1_c1"/>
       <site site="worm/seg2_c1"/>
@@ -383,8 +403,9 @@
       <site site="worm/seg9_c1"/>
       <site site="worm/seg10_c1"/>
       <site site="worm/head_c1"/>
+      <site site="worm/reel1_end"/>
     </spatial>
-    <spatial name="worm/cable2" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+    <spatial name="worm/cable2" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="worm/tail_c2"/>
       <site site="worm/seg1_c2"/>
       <site site="worm/seg2_c2"/>
@@ -397,8 +418,9 @@
       <site site="worm/seg9_c2"/>
       <site site="worm/seg10_c2"/>
       <site site="worm/head_c2"/>
+      <site site="worm/reel2_end"/>
     </spatial>
-    <spatial name="worm/cable3" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+    <spatial name="worm/cable3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="worm/tail_c3"/>
       <site site="worm/seg1_c3"/>
       <site site="worm/seg2_c3"/>
@@ -411,8 +433,9 @@
       <site site="worm/seg9_c3"/>
       <site site="worm/seg10_c3"/>
       <site site="worm/head_c3"/>
+      <site site="worm/reel3_end"/>
     </spatial>
-    <spatial name="worm/cable4" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+    <spatial name="worm/cable4" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="worm/tail_c4"/>
       <site site="worm/seg1_c4"/>
       <site site="worm/seg2_c4"/>
@@ -425,14 +448,15 @@
       <site site="worm/seg9_c4"/>
       <site site="worm/seg10_c4"/>
       <site site="worm/head_c4"/>
+      <site site="worm/reel4_end"/>
     </spatial>
   </tendon>
 
   <actuator>
-    <general name="worm/reel1" tendon="worm/cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219458"/>
-    <general name="worm/reel2" tendon="worm/cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
-    <general name="worm/reel3" tendon="worm/cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
-    <general name="worm/reel4" tendon="worm/cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219458"/>
+    <general name="worm/reel1" joint="worm/reel1_wind" ctrlrange="-55 29" ctrllimited="true" forcelimited="true" forcerange="-0.08 0.08" gear="-500" input="pos" biastype="affine" gainprm="0.08" biasprm="0 -0.08 -0.000113137"/>
+    <general name="worm/reel2" joint="worm/reel2_wind" ctrlrange="-55 29" ctrllimited="true" forcelimited="true" forcerange="-0.08 0.08" gear="-500" input="pos" biastype="affine" gainprm="0.08" biasprm="0 -0.08 -0.000113137"/>
+    <general name="worm/reel3" joint="worm/reel3_wind" ctrlrange="-55 29" ctrllimited="true" forcelimited="true" forcerange="-0.08 0.08" gear="-500" input="pos" biastype="affine" gainprm="0.08" biasprm="0 -0.08 -0.000113137"/>
+    <general name="worm/reel4" joint="worm/reel4_wind" ctrlrange="-55 29" ctrllimited="true" forcelimited="true" forcerange="-0.08 0.08" gear="-500" input="pos" biastype="affine" gainprm="0.08" biasprm="0 -0.08 -0.000113137"/>
     <general name="worm/head_magnet0" body="worm/head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
     <general name="worm/head_magnet1" body="worm/head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
     <general name="worm/head_magnet2" body="worm/head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>

@@ -201,6 +201,26 @@
                             <site name="head_origin" size="0.002" group="3"/>
                             <camera name="head_camera" quat="0 0 0.984808 0.173648" pos="0 0.028 0.024" fovy="70"/>
                             <light name="head_lamp" castshadow="false" pos="0 0.032 0.024" dir="0 -0.34202 0.939693" cutoff="50" exponent="4" diffuse="0.9 0.9 0.85"/>
+                            <body name="reel1_drum" pos="-0.022 0.02 0.06">
+                              <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+                              <joint name="reel1_wind" type="slide" armature="0.01"/>
+                              <site name="reel1_end" size="0.001" group="3"/>
+                            </body>
+                            <body name="reel2_drum" pos="-0.022 -0.02 0.06">
+                              <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+                              <joint name="reel2_wind" type="slide" armature="0.01"/>
+                              <site name="reel2_end" size="0.001" group="3"/>
+                            </body>
+                            <body name="reel3_drum" pos="0.022 -0.02 0.06">
+                              <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+                              <joint name="reel3_wind" type="slide" armature="0.01"/>
+                              <site name="reel3_end" size="0.001" group="3"/>
+                            </body>
+                            <body name="reel4_drum" pos="0.022 0.02 0.06">
+                              <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
+                              <joint name="reel4_wind" type="slide" armature="0.01"/>
+                              <site name="reel4_end" size="0.001" group="3"/>
+                            </body>
                             <body name="head_tab0" pos="0 -0.03 0.0253">
                               <inertial pos="0 0 0.00685" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
                               <joint name="head_tab0_bend" stiffness="0.597784" range="-0.610865 0.610865" damping="0.00176283" axis="1 0 0" limited="true"/>
@@ -346,7 +366,7 @@
   </worldbody>
 
   <tendon>
-    <spatial name="cable1" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+    <spatial name="cable1" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="tail_c1"/>
       <site site="seg1_c1"/>
       <site site="seg2_c1"/>
@@ -359,8 +379,9 @@
       <site site="seg9_c1"/>
       <site site="seg10_c1"/>
       <site site="head_c1"/>
+      <site site="reel1_end"/>
     </spatial>
-    <spatial name="cable2" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+    <spatial name="cable2" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="tail_c2"/>
       <site site="seg1_c2"/>
       <site site="seg2_c2"/>
@@ -373,8 +394,9 @@
       <site site="seg9_c2"/>
       <site site="seg10_c2"/>
       <site site="head_c2"/>
+      <site site="reel2_end"/>
     </spatial>
-    <spatial name="cable3" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+    <spatial name="cable3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="tail_c3"/>
       <site site="seg1_c3"/>
       <site site="seg2_c3"/>
@@ -387,8 +409,9 @@
       <site site="seg9_c3"/>
       <site site="seg10_c3"/>
       <site site="head_c3"/>
+      <site site="reel3_end"/>
     </spatial>
-    <spatial name="cable4" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1273">
+    <spatial name="cable4" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="tail_c4"/>
       <site site="seg1_c4"/>
       <site site="seg2_c4"/>
@@ -401,14 +424,15 @@
       <site site="seg9_c4"/>
       <site site="seg10_c4"/>
       <site site="head_c4"/>
+      <site site="reel4_end"/>
     </spatial>
   </tendon>
 
   <actuator>
-    <general name="reel1" tendon="cable1" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219458"/>
-    <general name="reel2" tendon="cable2" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
-    <general name="reel3" tendon="cable3" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.00026721"/>
-    <general name="reel4" tendon="cable4" ctrlrange="-55 55" ctrllimited="true" forcelimited="true" forcerange="-0.08 0" gear="500" input="pos" biastype="affine" gainprm="0.08" biasprm="4.4 -0.08 -0.000219458"/>
+    <general name="reel1" joint="reel1_wind" ctrlrange="-55 29" ctrllimited="true" forcelimited="true" forcerange="-0.08 0.08" gear="-500" input="pos" biastype="affine" gainprm="0.08" biasprm="0 -0.08 -0.000113137"/>
+    <general name="reel2" joint="reel2_wind" ctrlrange="-55 29" ctrllimited="true" forcelimited="true" forcerange="-0.08 0.08" gear="-500" input="pos" biastype="affine" gainprm="0.08" biasprm="0 -0.08 -0.000113137"/>
+    <general name="reel3" joint="reel3_wind" ctrlrange="-55 29" ctrllimited="true" forcelimited="true" forcerange="-0.08 0.08" gear="-500" input="pos" biastype="affine" gainprm="0.08" biasprm="0 -0.08 -0.000113137"/>
+    <general name="reel4" joint="reel4_wind" ctrlrange="-55 29" ctrllimited="true" forcelimited="true" forcerange="-0.08 0.08" gear="-500" input="pos" biastype="affine" gainprm="0.08" biasprm="0 -0.08 -0.000113137"/>
     <general name="head_magnet0" body="head_magnet0" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
     <general name="head_magnet1" body="head_magnet1" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>
     <general name="head_magnet2" body="head_magnet2" ctrlrange="0 1" ctrllimited="true" dyntype="filterexact" dynprm="0.004" gainprm="12.8"/>

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import partial
 from typing import Protocol
 
@@ -102,6 +102,7 @@ class GaitController:
     name: str = ""
     turn_to: float | None = None  # rad of heading change to reach, closing the loop on the IMU
     direction: str = "forward"  # the direction of travel the metrics measure
+    hold_heading: bool = False  # steer each cycle back to the start's heading (the tail IMU)
     cycles: int = 0
     phase_log: list[tuple[float, int, str]] = field(default_factory=list)
     cycle_log: list[float] = field(default_factory=list)  # when each cycle completed
@@ -113,6 +114,7 @@ class GaitController:
 
     def __post_init__(self) -> None:
         self._index = -1
+        self._phase: Phase | None = None
         self._reels = np.zeros(4)
         self._target = np.zeros(4)
         self._head_on = self._tail_on = True
@@ -123,6 +125,11 @@ class GaitController:
         self._heading = 0.0
         self._done_turning = False
         self._press = 0.0  # rad of pitch towards the surface, to bring the free claw onto it
+
+    @property
+    def current_phase(self) -> Phase | None:
+        """The phase being run, as steered (None before the first)."""
+        return self._phase
 
     @property
     def finished(self) -> bool:
@@ -138,6 +145,17 @@ class GaitController:
             return
         self.phases = turn_phases(left, TURN_STEP, TURN_CONTRACTION)[:2]
         self._index = -1
+
+    def _steer(self, phase: Phase) -> Phase:
+        """With ``hold_heading``, the cycle's last phase (the leading claw swinging free on the
+        extending spring) bends back towards the start's heading when the tail IMU says it is
+        off by the 2-degree resolution or more; the next phase straightens the spring and the
+        other claw follows, as in a turn. A head-anchored swing turns the tail the other way."""
+        if not (self.hold_heading and phase.cycle_end) or abs(self._heading) < ANGLE_RESOLUTION:
+            return phase
+        correction = -self._heading if phase.anchor == "tail" else self._heading
+        theta = min(abs(correction), TURN_STEP)
+        return replace(phase, theta=theta, phi=YAW_LEFT if correction > 0 else YAW_RIGHT)
 
     def reel_targets(self, phase: Phase, press: float = 0.0) -> np.ndarray:
         """Reel angles (rad) for a phase's arc, plus ``press`` rad of pitch towards the surface
@@ -155,7 +173,8 @@ class GaitController:
         self._index += 1
         if self._index >= len(self.phases):
             self._index = 0
-        phase = self.phases[self._index]
+        phase = self._steer(self.phases[self._index])
+        self._phase = phase
         self._press = 0.0
         self._target = self._reels.copy() if phase.keep_arc else self.reel_targets(phase)
         self._stage = "grip"
@@ -173,7 +192,7 @@ class GaitController:
             self._plan_turn()
         if self._stage == "done" and not self.finished:
             self._start(t)
-        phase = self.phases[self._index] if self._index >= 0 else None
+        phase = self._phase
         if phase is not None and self._stage == "grip":
             # The holding claw grips first, so the worm is never loose.
             self._head_on |= phase.anchor in ("head", "both")
@@ -311,13 +330,13 @@ TURN_CONTRACTION = 0.017  # m: turn with the spring half-contracted, so all cabl
 
 def _forward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, crawl(stride), name="forward")
+    return GaitController(params, crawl(stride), name="forward", hold_heading=True)
 
 
 def _backward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
     return GaitController(params, crawl(stride, backward=True), name="backward",
-                          direction="backward")
+                          direction="backward", hold_heading=True)
 
 
 def _turn(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
@@ -337,7 +356,8 @@ def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController 
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
     quarter = math.pi / 2 if side == "left" else -math.pi / 2
     turn = GaitController(params, [], repeat=False, name="turn", turn_to=quarter)
-    return Program([turn, GaitController(params, crawl(stride), name="forward")],
+    return Program([turn, GaitController(params, crawl(stride), name="forward",
+                                         hold_heading=True)],
                    name="lateral", direction=side)
 
 

@@ -213,33 +213,66 @@ def add_plate(body: mujoco.MjsBody, bb: Backbone, outward: float) -> None:
                   contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_BODY, mass=0)
 
 
-def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
-    """Four spatial tendons through every corner site, each wound on a pull-only reel servo.
+# The taut cable's row: 10x stiffer than the reel servo (200 kN/m against 20 kN/m, measured by
+# tests/test_model.py), so the servo sets the cable's compliance as the parameters say.
+CABLE_LIMIT_SOLREF = (0.002, 1.0)
+CABLE_LIMIT_SOLIMP = (0.99, 0.999, 1e-4, 0.5, 2.0)
+REEL_END_MASS = 1e-9  # kg: the cable's end on the reel carries no mass of its own (armature)
 
-    The reel actuator's length is the cable length over the reel radius (gear = 1/r) and its
-    control is the reel angle paid out from rest (rad): force = kp (ctrl - (L - L_rest)/r) - kv
-    dL/dt/r, limited to (-force_limit r, 0) so the reel pulls and never pushes.
+
+def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
+    """Four spatial tendons through every corner site, each ending on a reel driven by a
+    position servo; a cable pulls when taut and goes slack, never pushes.
+
+    Each reel is a slide on the head plate along its normal, carrying the cable's end
+    ``reel_travel`` above the hole at rest: winding in moves it out by s = reel angle x r.
+    The tendon runs tail to head and up to the reel; its length limit (the cable's fixed
+    length) is a one-sided constraint, so the taut cable pulls. The servo acts on the reel's
+    own joint: its stiffness sits on one degree of freedom, not across the chain, which keeps
+    the discrete integrator's solve as cheap as the chain alone (a servo on tendon length
+    couples every joint the cable crosses and cost 2x the step time). Control: the reel angle
+    paid out from rest (rad), so a taut cable's backbone run is rest_length + ctrl r.
     """
     bb, cb = params.backbone, params.cables
     n_el = bb.segments + 1
     bodies = [names.TAIL] + [names.segment(k) for k in range(1, n_el)] + [names.HEAD]
     r = cb.reel_radius
-    kp = cb.stiffness * r**2
-    for i in range(1, names.N_CABLES + 1):
+    head = spec.body(names.HEAD)
+    for i, (x, y) in enumerate(corner_offsets(cb), start=1):
+        drum = head.add_body(name=names.reel_body(i), pos=[x, y, cb.reel_travel])
+        set_inertial(drum, REEL_END_MASS, [1e-12] * 3)
+        drum.add_joint(name=names.reel_joint(i), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                       axis=[0, 0, 1], armature=cb.reel_armature)
+        drum.add_site(name=names.reel_site(i), size=[0.001, 0, 0], group=names.GROUP_COLLISION)
         tendon = spec.add_tendon(name=names.cable(i), width=max(cb.diameter, 0.0006),
-                                 rgba=CABLE_RGBA)
+                                 rgba=CABLE_RGBA, limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                                 range=[0.0, bb.rest_length + cb.reel_travel],
+                                 solref_limit=list(CABLE_LIMIT_SOLREF),
+                                 solimp_limit=list(CABLE_LIMIT_SOLIMP))
         for body in bodies:
             tendon.wrap_site(names.corner_site(body, i))
-        act = spec.add_actuator(name=names.reel(i), target=names.cable(i),
-                                trntype=mujoco.mjtTrn.mjTRN_TENDON)
-        act.set_to_position(kp=kp, dampratio=1.0)
-        act.gear[0] = 1.0 / r
-        act.biasprm[0] = kp * bb.rest_length / r  # straight rest length of every cable
+        tendon.wrap_site(names.reel_site(i))
+        act = spec.add_actuator(name=names.reel(i), target=names.reel_joint(i),
+                                trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        act.set_to_position(kp=cb.stiffness * r**2, dampratio=1.0)
+        act.gear[0] = -1.0 / r
         act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
-        act.forcerange = [-cb.force_limit * r, 0.0]
+        act.forcerange = [-cb.force_limit * r, cb.force_limit * r]
         act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
-        act.ctrlrange = [-bb.rest_length / r, bb.rest_length / r]
+        act.ctrlrange = [-bb.rest_length / r, (cb.reel_travel - 0.002) / r]
         spec.add_sensor(name=names.cable_length_sensor(i), type=mujoco.mjtSensor.mjSENS_TENDONPOS,
                         objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=names.cable(i))
         spec.add_sensor(name=names.reel_torque_sensor(i), type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
                         objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=names.reel(i))
+
+
+def cable_lengths(model: mujoco.MjModel, data: mujoco.MjData, prefix: str = "") -> np.ndarray:
+    """Each cable's run along the backbone (m), cables 1..4: its tendon less the leg up to
+    the reel, which is the reel's travel plus what it has wound in (its encoder)."""
+    run = np.empty(names.N_CABLES)
+    for i in range(1, names.N_CABLES + 1):
+        reel = model.joint(prefix + names.reel_joint(i))
+        travel = model.body_pos[reel.bodyid[0], 2]
+        run[i - 1] = (data.ten_length[model.tendon(prefix + names.cable(i)).id]
+                      - travel - data.qpos[reel.qposadr[0]])
+    return run
