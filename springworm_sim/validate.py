@@ -18,7 +18,7 @@ from tqdm import tqdm
 
 from springworm_sim import kinematics, plots
 from springworm_sim.outputs import write_json
-from springworm_sim.params import GRAVITY, Params
+from springworm_sim.params import GRAVITY, Params, SimulationError
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.backbone import cable_lengths, spring_stiffness
 from springworm_sim.sim.stability import check_stable
@@ -94,27 +94,28 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     """Settle under the passive tension, then pull the driving cables at ``SPEED``."""
     model, data = bench_model(params, test)
     bb, cb = params.backbone, params.cables
-    r, kp = cb.reel_radius, cb.stiffness * cb.reel_radius**2
+    r = cb.reel_radius
     drive = np.array([i - 1 for i in test.driving], dtype=int)
-    passive = np.array([i - 1 for i in range(1, 5) if i not in test.driving], dtype=int)
     dt = model.opt.timestep
     n_settle = round(SETTLE_S / dt)
     n_drive = round(test.max_displacement / SPEED / dt)
     every = max(1, round(SAMPLE_S / dt))
-    hold = cb.passive_tension * r / kp  # reel angle lead that gives the passive tension
-
-    def hold_taut(idx: np.ndarray) -> None:
-        data.ctrl[idx] = (cable_lengths(model, data)[idx] - bb.rest_length) / r - hold
-
+    servo = model.actuator_gainprm[:4].copy(), model.actuator_biasprm[:4].copy()
+    # The rig hangs a weight on every cable while the spring settles, and on the passive ones
+    # while the others are driven: a constant reel torque, open loop (a servo chasing the
+    # measured length would be a feedback loop as fast as the reel, unstable at 2 ms); the
+    # servo's damping stays.
+    model.actuator_gainprm[:4, 0], model.actuator_biasprm[:4, :2] = 1.0, 0.0
+    data.ctrl[:4] = -cb.passive_tension * r
     for _ in range(n_settle):
-        hold_taut(np.arange(4))
         mujoco.mj_step(model, data)
+    model.actuator_gainprm[drive], model.actuator_biasprm[drive] = (servo[0][drive],
+                                                                    servo[1][drive])
     start = cable_lengths(model, data)[drive]
     rows = []
     for step in range(n_drive + 1):
         s = SPEED * step * dt
         data.ctrl[drive] = (start - s - bb.rest_length) / r
-        hold_taut(passive)
         mujoco.mj_step(model, data)
         if step % every == 0:
             rows.append((data.time, cable_lengths(model, data), -data.actuator_force / r,
@@ -126,8 +127,11 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     quats = np.array([row[4] for row in rows])
     z_axes = np.array([_quat_z_axis(q) for q in quats])
     deltas = lengths - bb.free_length  # cables run face to face: straight free length = l0
-    l, theta, phi = kinematics.cable_deltas_to_arc(deltas, a=cb.hole_x, b=cb.hole_y,
-                                                   l0=bb.free_length, tol=0.01)
+    try:
+        l, theta, phi = kinematics.cable_deltas_to_arc(deltas, a=cb.hole_x, b=cb.hole_y,
+                                                       l0=bb.free_length, tol=0.01)
+    except ValueError as exc:  # the simulated cables no longer describe an arc
+        raise SimulationError(f"bench test {test.name}: {exc}") from exc
     pose = kinematics.arc_to_head_pose(l, theta, phi)
     theory_angle = signed_angle(pose[:, :3, 2], test.plane)
     return BenchRecord(test=test, time=time, displacement=np.mean(start - lengths[:, drive], 1),
