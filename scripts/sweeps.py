@@ -2,7 +2,7 @@
 
 Runs each variant of a benchmark row with the batch API and prints a Markdown table of the
 row's headline figures against the same thresholds. Usage:
-``python scripts/sweeps.py [--workers N] [--out FILE.md]`` (about 10 minutes on 2 cores).
+``python scripts/sweeps.py [--workers N] [--out FILE.md]`` (about 6 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -23,7 +23,9 @@ VARIANTS: tuple[tuple[str, str | None, int, tuple[str, ...]], ...] = (
     ("sphere_forward_1kg", "sphere:radius=1.5", 0, ()),
     ("sphere_forward_1kg", "sphere:radius=3.0", 0, ()),
     ("ditch_40mm", "ditch:depth=0.06", 0, ()), ("ditch_40mm", None, 1, ()),
-    ("step_20mm", "step:height=0.01", 0, ()),
+    ("step_20mm", "step:height=0.01", 0, ()), ("step_20mm", "step:height=0.03", 0, ()),
+    ("step_20mm", None, 1, ()), ("step_20mm", None, 0, ("backbone.segments=14",)),
+    ("pipe_turn_45", "pipe:radius=0.5", 0, ()),
 )
 
 

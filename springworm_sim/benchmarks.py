@@ -93,8 +93,6 @@ class Scenario:
 
 
 FIG8 = "article Fig. 8 / issue 3 table"
-STEP_BUG = ("issue #3: the lift-and-reach crawl lands the head on the step's edge with its "
-            "front magnets only, and the tail never gets up")
 SCENARIOS: tuple[Scenario, ...] = (
     Scenario("validation", "pitch max head position error (mm)", kind="validation"),
     Scenario("flat_forward", "mean_speed_mm_s", (
@@ -112,7 +110,7 @@ SCENARIOS: tuple[Scenario, ...] = (
         gait="spin", duration=90.0),
     Scenario("step_20mm", "crossed", (
         equals("crossed", True, "article Fig. 8a: climbs a 2 cm step"), HOLDS),
-        scene="step", gait="climb-step", duration=120.0, known_failure=STEP_BUG),
+        scene="step", gait="climb-step", duration=120.0),
     Scenario("ditch_40mm", "crossed", (
         equals("crossed", True, "article Fig. 8a: crosses a 4 cm deep ditch"), HOLDS),
         scene="ditch", gait="cross-ditch", duration=60.0),

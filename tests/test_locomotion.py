@@ -143,6 +143,22 @@ def test_crawl_steers_back_to_its_start_heading(params, gait, drift_deg, steer):
         assert phase.phi == steer and math.degrees(phase.theta) == pytest.approx(abs(drift_deg))
 
 
+@pytest.mark.parametrize(("seated", "presses"), [(2, True), (3, False)])
+def test_crawl_first_presses_both_claws_until_seated(params, seated, presses):
+    """A claw with magnets in range but fewer than three seated (tilted on a tight curve) makes
+    the crawl pitch towards the surface before the first stride; seated claws start at once."""
+    controller = build_gait("forward", params)
+    obs = Observation(np.eye(3), magnets_seated={"head": seated, "tail": 5})
+    first = None
+    for k in range(2000):
+        reels = controller(k * 0.001, 0.001, obs).reel_angles
+        if controller.current_phase is not controller.phases[0]:
+            break
+        first = reels
+    pressed = not np.allclose(first, 0.0)
+    assert pressed == presses
+
+
 @pytest.mark.parametrize(
     ("gait", "message"),
     [("fly", "unknown gait 'fly'"), ("turn:angle=3", "unknown option 'angle'"),

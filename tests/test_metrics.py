@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from springworm_sim.scenes.base import Plane
+from springworm_sim.scenes.base import Plane, Terrace
 from springworm_sim.sim import metrics
 from springworm_sim.sim.rollout import Trajectory
 
@@ -57,6 +57,17 @@ def test_slip_and_fall():
     assert m["max_slip_mm"] == pytest.approx(4.0, abs=0.05) and not m["fell"]
     assert metrics.summarise(scripted(slip=0.05), FLOOR)["fell"]
     assert metrics.summarise(scripted(lift=0.05), FLOOR)["fell"]
+
+
+def test_standing_on_a_step_is_not_falling():
+    """Claws lifted 50 mm are off a floor, but not off a 50 mm step whose top they are on."""
+    lifted = scripted(lift=0.05)  # claws at x = -0.05 and +0.05
+    top = Terrace(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]), -0.1, 0.05)
+    assert metrics.summarise(lifted, FLOOR)["fell"]
+    assert not metrics.summarise(lifted, top)["fell"]
+    # Beyond the edge the height is measured from the step's top, before it from the floor.
+    np.testing.assert_allclose(top.height(np.array([[-0.2, 0, 0.05], [0.0, 0, 0.05]])),
+                               [0.05, 0.0])
 
 
 def test_crossed_needs_both_claws_past_the_edge():

@@ -43,6 +43,10 @@ class Phase:
     keep_arc: bool = False  # leave the backbone as it is (a magnet switch or a wait)
     dwell: float = 0.0  # s to stay once there
     seek: float = SEEK_MAX  # rad the backbone may pitch towards the surface to find it
+    seat: bool = False  # both claws on: pitch towards the surface until both are seated
+    # The free claw comes down until seated before its magnets go on: over an edge, magnets
+    # switched on when merely in range clamp it perched on the edge.
+    land_flat: bool = False
 
 
 @dataclass(frozen=True)
@@ -55,6 +59,9 @@ class Observation:
     # Where the tail and head plates are (world, m), as a camera watching from outside sees
     # them: the remote operator's view (mission.pilot); the robot's own gaits never use it.
     overview: tuple[np.ndarray, np.ndarray] | None = None
+    # Magnets flat on the steel (within 0.1 mm), not merely within range: a claw perched on
+    # an edge or tilted on a tight curve has several in range but few seated.
+    magnets_seated: dict[str, int] = field(default_factory=lambda: {"head": 5, "tail": 5})
 
 
 def yaw_about(axes: np.ndarray, start_axes: np.ndarray) -> float:
@@ -103,6 +110,7 @@ class GaitController:
     turn_to: float | None = None  # rad of heading change to reach, closing the loop on the IMU
     direction: str = "forward"  # the direction of travel the metrics measure
     hold_heading: bool = False  # steer each cycle back to the start's heading (the tail IMU)
+    loop_from: int = 0  # a cyclic gait repeats from this phase (those before run once)
     cycles: int = 0
     phase_log: list[tuple[float, int, str]] = field(default_factory=list)
     cycle_log: list[float] = field(default_factory=list)  # when each cycle completed
@@ -125,6 +133,9 @@ class GaitController:
         self._heading = 0.0
         self._done_turning = False
         self._press = 0.0  # rad of pitch towards the surface, to bring the free claw onto it
+        self._best = (-1, 0.0)
+        self._held = 0
+        self._seek_over = False
 
     @property
     def current_phase(self) -> Phase | None:
@@ -145,6 +156,35 @@ class GaitController:
             return
         self.phases = turn_phases(left, TURN_STEP, TURN_CONTRACTION)[:2]
         self._index = -1
+
+    def _seek(self, phase: Phase, obs: Observation) -> bool:
+        """Whether to press again: pitch towards the surface, 2 degrees at a time, until the
+        free claw has three magnets in range; then, with its magnets on as well, until three
+        are seated. A press that loses magnets (the claw pivots off them, or the bend levers
+        the holding claw off) is undone, back to the best press, and the seek ends."""
+        other = {"head": "tail", "tail": "head"}.get(phase.anchor)
+        free = ("head", "tail") if phase.seat else (other,) if other else ()
+        if not free or self._seek_over:
+            return False
+        in_range = min(obs.magnets_touching[c] for c in free)
+        seated = min(obs.magnets_seated[c] for c in free)
+        held = obs.magnets_seated.get(phase.anchor, 0)
+        score = in_range + seated
+        if self._best[0] < 0:
+            self._held = held
+        if self._press > self._best[1] and (score < self._best[0] or held < self._held):
+            self._press, self._seek_over = self._best[1], True
+            return True
+        if seated >= SEEK_MIN_MAGNETS or self._press >= phase.seek:
+            return False
+        if in_range >= SEEK_MIN_MAGNETS and not phase.land_flat:
+            # Close enough: its magnets on pull it flat as well.
+            self._head_on |= "head" in free
+            self._tail_on |= "tail" in free
+        if score > self._best[0]:
+            self._best = (score, self._press)
+        self._press += ANGLE_RESOLUTION
+        return True
 
     def _steer(self, phase: Phase) -> Phase:
         """With ``hold_heading``, the cycle's last phase (the leading claw swinging free on the
@@ -172,10 +212,13 @@ class GaitController:
     def _start(self, t: float) -> None:
         self._index += 1
         if self._index >= len(self.phases):
-            self._index = 0
+            self._index = self.loop_from
         phase = self._steer(self.phases[self._index])
         self._phase = phase
         self._press = 0.0
+        self._best = (-1, 0.0)  # the most magnets the seek has had, and at what press
+        self._held = 0
+        self._seek_over = False
         self._target = self._reels.copy() if phase.keep_arc else self.reel_targets(phase)
         self._stage = "grip"
         self._timer = t
@@ -214,11 +257,7 @@ class GaitController:
                 self._stage, self._timer = "settle", t
         elif phase is not None and self._stage == "settle" and (
                 t - self._timer >= max(SETTLE_S, phase.dwell)):
-            free = {"head": "tail", "tail": "head"}.get(phase.anchor)
-            if (free is not None and obs.magnets_touching[free] < SEEK_MIN_MAGNETS
-                    and self._press < phase.seek):
-                # The free claw is off the surface: pitch towards it, 2 degrees at a time.
-                self._press += ANGLE_RESOLUTION
+            if self._seek(phase, obs):
                 self._target = self.reel_targets(phase, self._press)
                 self._stage = "move"
             else:
@@ -289,8 +328,9 @@ def crawl(stride: float, backward: bool = False, lift: float = 0.0) -> list[Phas
     """Inchworm: one claw holds while the spring contracts, the other while it extends.
 
     With ``lift`` (rad) the spring also pitches up, so the moving claw rises over an obstacle;
-    it then comes down, 2 degrees at a time, until its magnets sense steel (wherever that is:
-    the gait does not know where the step or ditch is).
+    it then comes down, 2 degrees at a time, until three of its magnets are seated on steel
+    (wherever that is: the gait does not know where the step is; merely in range, a claw can
+    be perched on the edge).
     """
     first, second = ("tail", "head") if backward else ("head", "tail")
     if not lift:
@@ -298,9 +338,9 @@ def crawl(stride: float, backward: bool = False, lift: float = 0.0) -> list[Phas
     # Lift first, then move: the rising claw clears an edge before it travels towards it.
     seek = lift + SEEK_MAX
     return [Phase(first, 0.0, lift, PITCH_UP, seek=0.0),
-            Phase(first, stride, lift, PITCH_UP, seek=seek),
+            Phase(first, stride, lift, PITCH_UP, seek=seek, land_flat=True),
             Phase(second, stride, lift, PITCH_UP, seek=0.0),
-            Phase(second, 0.0, lift, PITCH_UP, cycle_end=True, seek=seek)]
+            Phase(second, 0.0, lift, PITCH_UP, cycle_end=True, seek=seek, land_flat=True)]
 
 
 def pitch_phases(angle: float) -> list[Phase]:
@@ -328,15 +368,19 @@ TURN_STEP = math.radians(20.0)  # at most this much heading per turning cycle
 TURN_CONTRACTION = 0.017  # m: turn with the spring half-contracted, so all cables stay taut
 
 
+SEAT = Phase("both", 0.0, seat=True)  # press both claws flat on a curved surface, once
+
+
 def _forward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, crawl(stride), name="forward", hold_heading=True)
+    return GaitController(params, [SEAT, *crawl(stride)], name="forward", hold_heading=True,
+                          loop_from=1)
 
 
 def _backward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, crawl(stride, backward=True), name="backward",
-                          direction="backward", hold_heading=True)
+    return GaitController(params, [SEAT, *crawl(stride, backward=True)], name="backward",
+                          direction="backward", hold_heading=True, loop_from=1)
 
 
 def _turn(params: Params, spec: str, opts: dict[str, str]) -> GaitController:

@@ -77,6 +77,19 @@ class Plane(Surface):
 
 
 @dataclass(frozen=True)
+class Terrace(Plane):
+    """A plane that rises by ``rise`` beyond ``edge`` (m along ``forward``): a step's top is
+    surface too, so a worm standing on it has not fallen."""
+
+    edge: float = 0.0
+    rise: float = 0.0
+
+    def height(self, points: np.ndarray) -> np.ndarray:
+        offset = np.asarray(points) - self.origin
+        return offset @ self.plane_normal - self.rise * (offset @ self.forward > self.edge)
+
+
+@dataclass(frozen=True)
 class VerticalCylinder(Surface):
     """The outside of a vertical cylinder (axis along z through ``centre``); forward is up."""
 

@@ -13,6 +13,7 @@ from springworm_sim.scenes.base import (
     Plane,
     Scene,
     Sphere,
+    Terrace,
     VerticalCylinder,
     add_surface,
     attach_worm,
@@ -110,7 +111,7 @@ def step(params: Params, payload: float = 0.0, height: float = 0.02,
                 pos=[edge + 0.5, 0.0, height / 2], size=[0.5, 0.5, height / 2],
                 material="steel")
     attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
-    floor = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
+    floor = Terrace(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]), edge, height)
     return Scene("step", spec, floor, params, crossing=edge)
 
 
