@@ -161,7 +161,8 @@ class GaitController:
         """Whether to press again: pitch towards the surface, 2 degrees at a time, until the
         free claw has three magnets in range; then, with its magnets on as well, until three
         are seated. A press that loses magnets (the claw pivots off them, or the bend levers
-        the holding claw off) is undone, back to the best press, and the seek ends."""
+        the holding claw off) is undone, back to the best press, and the seek ends; landing
+        over an edge, a claw loses magnets on the way down and keeps going."""
         other = {"head": "tail", "tail": "head"}.get(phase.anchor)
         free = ("head", "tail") if phase.seat else (other,) if other else ()
         if not free or self._seek_over:
@@ -172,7 +173,8 @@ class GaitController:
         score = in_range + seated
         if self._best[0] < 0:
             self._held = held
-        if self._press > self._best[1] and (score < self._best[0] or held < self._held):
+        if (not phase.land_flat and self._press > self._best[1]
+                and (score < self._best[0] or held < self._held)):
             self._press, self._seek_over = self._best[1], True
             return True
         if seated >= SEEK_MIN_MAGNETS or self._press >= phase.seek:
