@@ -389,7 +389,7 @@
   </worldbody>
 
   <tendon>
-    <spatial name="worm/cable1" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
+    <spatial name="worm/cable1" group="3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="worm/tail_c1"/>
       <site site="worm/seg1_c1"/>
       <site site="worm/seg2_c1"/>
@@ -404,7 +404,7 @@
       <site site="worm/head_c1"/>
       <site site="worm/reel1_end"/>
     </spatial>
-    <spatial name="worm/cable2" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
+    <spatial name="worm/cable2" group="3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="worm/tail_c2"/>
       <site site="worm/seg1_c2"/>
       <site site="worm/seg2_c2"/>
@@ -419,7 +419,7 @@
       <site site="worm/head_c2"/>
       <site site="worm/reel2_end"/>
     </spatial>
-    <spatial name="worm/cable3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
+    <spatial name="worm/cable3" group="3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="worm/tail_c3"/>
       <site site="worm/seg1_c3"/>
       <site site="worm/seg2_c3"/>
@@ -434,7 +434,7 @@
       <site site="worm/head_c3"/>
       <site site="worm/reel3_end"/>
     </spatial>
-    <spatial name="worm/cable4" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
+    <spatial name="worm/cable4" group="3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="worm/tail_c4"/>
       <site site="worm/seg1_c4"/>
       <site site="worm/seg2_c4"/>

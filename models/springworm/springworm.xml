@@ -366,7 +366,7 @@
   </worldbody>
 
   <tendon>
-    <spatial name="cable1" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
+    <spatial name="cable1" group="3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="tail_c1"/>
       <site site="seg1_c1"/>
       <site site="seg2_c1"/>
@@ -381,7 +381,7 @@
       <site site="head_c1"/>
       <site site="reel1_end"/>
     </spatial>
-    <spatial name="cable2" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
+    <spatial name="cable2" group="3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="tail_c2"/>
       <site site="seg1_c2"/>
       <site site="seg2_c2"/>
@@ -396,7 +396,7 @@
       <site site="head_c2"/>
       <site site="reel2_end"/>
     </spatial>
-    <spatial name="cable3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
+    <spatial name="cable3" group="3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="tail_c3"/>
       <site site="seg1_c3"/>
       <site site="seg2_c3"/>
@@ -411,7 +411,7 @@
       <site site="head_c3"/>
       <site site="reel3_end"/>
     </spatial>
-    <spatial name="cable4" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
+    <spatial name="cable4" group="3" limited="true" range="0 0.17" solreflimit="0.002" solimplimit="0.99 0.999 0.0001" width="0.0006" rgba="0.95 0.95 0.85 1" springlength="0.1873">
       <site site="tail_c4"/>
       <site site="seg1_c4"/>
       <site site="seg2_c4"/>

@@ -244,8 +244,11 @@ def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
         drum.add_joint(name=names.reel_joint(i), type=mujoco.mjtJoint.mjJNT_SLIDE,
                        axis=[0, 0, 1], armature=cb.reel_armature)
         drum.add_site(name=names.reel_site(i), size=[0.001, 0, 0], group=names.GROUP_COLLISION)
+        # Drawn in the hidden collision group: the leg out to the reel slide is a model
+        # artefact (it pokes out of the head as the reel winds), not where the cable goes.
         tendon = spec.add_tendon(name=names.cable(i), width=max(cb.diameter, 0.0006),
-                                 rgba=CABLE_RGBA, limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                                 rgba=CABLE_RGBA, group=names.GROUP_COLLISION,
+                                 limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                                  range=[0.0, bb.rest_length + cb.reel_travel],
                                  solref_limit=list(CABLE_LIMIT_SOLREF),
                                  solimp_limit=list(CABLE_LIMIT_SOLIMP))
