@@ -20,7 +20,7 @@ from springworm_sim import kinematics, plots
 from springworm_sim.outputs import write_json
 from springworm_sim.params import GRAVITY, Params, SimulationError
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.backbone import cable_lengths, spring_stiffness
+from springworm_sim.robot.backbone import cable_runs, spring_stiffness
 from springworm_sim.sim.stability import check_stable
 
 MIN_ANGLE_DEG = 5.0  # errors are taken over bending angles of 5 degrees and more (article)
@@ -111,14 +111,15 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
         mujoco.mj_step(model, data)
     model.actuator_gainprm[drive], model.actuator_biasprm[drive] = (servo[0][drive],
                                                                     servo[1][drive])
-    start = cable_lengths(model, data)[drive]
+    runs = cable_runs(model)
+    start = runs(data)[drive]
     rows = []
     for step in range(n_drive + 1):
         s = SPEED * step * dt
         data.ctrl[drive] = (start - s - bb.rest_length) / r
         mujoco.mj_step(model, data)
         if step % every == 0:
-            rows.append((data.time, cable_lengths(model, data), -data.actuator_force / r,
+            rows.append((data.time, runs(data), -data.actuator_force / r,
                          data.sensor("head_pos").data.copy(),
                          data.sensor("head_quat").data.copy()))
             check_stable(model, data, f"bench test {test.name}, {bb.segments} segments")

@@ -10,7 +10,7 @@ from springworm_sim import kinematics, names
 from springworm_sim.export import model_files
 from springworm_sim.params import Params, with_overrides
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.backbone import cable_lengths
+from springworm_sim.robot.backbone import cable_runs
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.scenes import SCENES, build_scene
 from springworm_sim.scenes.base import add_surface, attach_worm, new_world
@@ -102,7 +102,7 @@ def test_reel_angle_pays_out_cable(params):
     stretch = tension / params.cables.stiffness  # the servo's series compliance
     expected = params.backbone.rest_length - 0.010 + stretch
     # The taut cable's own constraint row adds at most an eighth of the servo's stretch.
-    np.testing.assert_allclose(cable_lengths(model, data), expected, atol=stretch.max() / 8)
+    np.testing.assert_allclose(cable_runs(model)(data), expected, atol=stretch.max() / 8)
     # Cables are pull-only: paying out beyond slack gives zero force, not a push.
     data.ctrl[:4] = 0.05 / r
     for _ in range(2000):
@@ -150,7 +150,7 @@ def test_simulated_cables_follow_the_constant_curvature_formula(params, theta_de
     cb = params.cables
     theory = kinematics.arc_to_cable_deltas(l, theta, phi, a=cb.hole_x, b=cb.hole_y,
                                             l0=bb.rest_length)
-    measured = cable_lengths(model, data) - bb.rest_length
+    measured = cable_runs(model)(data) - bb.rest_length
     # ... and the cables run straight between sites, an element of bend a shortening each by
     # h (1 - cos a/2) + d (a - 2 sin a/2) ~ h a^2/8 + d a^3/24 more than the arc does.
     d_max = np.hypot(cb.hole_x, cb.hole_y)

@@ -132,10 +132,7 @@ class GaitController:
         self._start_axes: np.ndarray | None = None
         self._heading = 0.0
         self._done_turning = False
-        self._press = 0.0  # rad of pitch towards the surface, to bring the free claw onto it
-        self._best = (-1, 0.0)
-        self._held = 0
-        self._seek_over = False
+        self._reset_seek()
 
     @property
     def current_phase(self) -> Phase | None:
@@ -156,6 +153,13 @@ class GaitController:
             return
         self.phases = turn_phases(left, TURN_STEP, TURN_CONTRACTION)[:2]
         self._index = -1
+
+    def _reset_seek(self) -> None:
+        """A new phase seeks from scratch."""
+        self._press = 0.0  # rad of pitch towards the surface, to bring the free claw onto it
+        self._best = (-1, 0.0)  # the best score the seek has had, and at what press
+        self._held = 0  # the holding claw's seated magnets before the first press
+        self._seek_over = False
 
     def _seek(self, phase: Phase, obs: Observation) -> bool:
         """Whether to press again: pitch towards the surface, 2 degrees at a time, until the
@@ -217,10 +221,7 @@ class GaitController:
             self._index = self.loop_from
         phase = self._steer(self.phases[self._index])
         self._phase = phase
-        self._press = 0.0
-        self._best = (-1, 0.0)  # the most magnets the seek has had, and at what press
-        self._held = 0
-        self._seek_over = False
+        self._reset_seek()
         self._target = self._reels.copy() if phase.keep_arc else self.reel_targets(phase)
         self._stage = "grip"
         self._timer = t

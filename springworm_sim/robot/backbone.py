@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import mujoco
@@ -269,13 +269,12 @@ def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
                         objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=names.reel(i))
 
 
-def cable_lengths(model: mujoco.MjModel, data: mujoco.MjData, prefix: str = "") -> np.ndarray:
-    """Each cable's run along the backbone (m), cables 1..4: its tendon less the leg up to
-    the reel, which is the reel's travel plus what it has wound in (its encoder)."""
-    run = np.empty(names.N_CABLES)
-    for i in range(1, names.N_CABLES + 1):
-        reel = model.joint(prefix + names.reel_joint(i))
-        travel = model.body_pos[reel.bodyid[0], 2]
-        run[i - 1] = (data.ten_length[model.tendon(prefix + names.cable(i)).id]
-                      - travel - data.qpos[reel.qposadr[0]])
-    return run
+def cable_runs(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarray]:
+    """A reader of each cable's run along the backbone (m), cables 1..4: its tendon less the
+    leg up to the reel, which is the reel's travel plus what it has wound in (its encoder).
+    The indices are looked up once, so the reader can run every sample of a loop."""
+    reels = [model.joint(names.reel_joint(i)) for i in range(1, names.N_CABLES + 1)]
+    tendons = np.array([model.tendon(names.cable(i)).id for i in range(1, names.N_CABLES + 1)])
+    wound = np.array([reel.qposadr[0] for reel in reels])
+    travel = np.array([model.body_pos[reel.bodyid[0], 2] for reel in reels])
+    return lambda data: data.ten_length[tendons] - travel - data.qpos[wound]
