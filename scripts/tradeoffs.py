@@ -2,7 +2,9 @@
 
 For each option set: the bare ``mj_step`` cost on the flat crawl (the pipeline's own controls
 replayed), the pipeline's real-time factor, the flat crawl's speed and stride, and the [model]
-validation figures. Usage: ``python scripts/tradeoffs.py [--duration S] [--out FILE.md]``.
+validation figures; with ``--suite``, also how many scenarios of ``springworm bench --quick``
+pass under the option (the real fidelity check: the flat crawl survives options that lose the
+climbs). Usage: ``python scripts/tradeoffs.py [--duration S] [--suite] [--out FILE.md]``.
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from springworm_sim.benchmarks import SCENARIOS, run_suite
 from springworm_sim.control.gaits import build_gait
 from springworm_sim.params import Params, SimulationError, with_overrides
 from springworm_sim.perf import bare_replay
@@ -26,6 +29,8 @@ OPTIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("integrator implicitfast", ("sim.integrator=implicitfast",)),
     ("solver CG", ("contact.solver=CG",)),
     ("cone pyramidal", ("contact.cone=pyramidal",)),
+    ("1 contact pad per magnet", ("claws.pads_per_magnet=1",)),
+    ("1 pad per magnet, timestep 2 ms", ("claws.pads_per_magnet=1", "sim.timestep=0.002")),
     ("5 segments", ("backbone.segments=5",)),
     ("20 segments", ("backbone.segments=20",)),
 )
@@ -64,15 +69,31 @@ def _cell(row: dict, key: str, fmt: str = ".2f") -> str:
     return format(value, fmt)
 
 
+def quick_suite(overrides: tuple[str, ...]) -> dict:
+    """How many scenarios of the quick suite pass under the option, and which fail."""
+    suite = run_suite(SCENARIOS, quick=True, params=with_overrides(Params(), list(overrides)))
+    failed = [r["name"] for r in suite["scenarios"] if not r["passed"]]
+    return {"suite": f"{len(suite['scenarios']) - len(failed)}/{len(suite['scenarios'])}",
+            "suite_failed": failed}
+
+
 def markdown(rows: list[dict]) -> str:
+    """The trade-off table, then (with the suite) which scenarios each option fails."""
+    suite = any("suite" in r for r in rows)
     head = ("| option | us/step | bare RTF | pipeline RTF | flat speed mm/s | stride mm | "
-            "yaw pos err mm | bare pitch pos err mm | precompression mm |")
-    lines = [head, "|---" * 9 + "|"]
+            "yaw pos err mm | bare pitch pos err mm | precompression mm |"
+            + (" quick suite passes |" if suite else ""))
+    lines = [head, "|---" * (9 + suite) + "|"]
     for r in rows:
         cells = [_cell(r, "us_per_step", ".0f"), _cell(r, "bare_rtf"), _cell(r, "pipeline_rtf"),
                  _cell(r, "speed"), _cell(r, "stride", ".1f"), _cell(r, FIGURES[0], ".3f"),
                  _cell(r, FIGURES[1], ".3f"), _cell(r, FIGURES[2])]
+        cells += [r.get("suite", "-")] if suite else []
         lines.append(f"| {r['option']} | " + " | ".join(cells) + " |")
+    if suite:
+        lines += ["", "Quick-suite scenarios that fail under each option:", ""]
+        lines += [f"- {r['option']}: {', '.join(r.get('suite_failed', [])) or 'none'}"
+                  for r in rows]
     return "\n".join(lines) + "\n"
 
 
@@ -80,10 +101,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=25.0)
     parser.add_argument("--workers", type=int, default=1, help="1 keeps the timings clean")
+    parser.add_argument("--suite", action="store_true",
+                        help="also run the quick benchmark suite under each option (on every core)")
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     rows = run_batch([(label, o, args.duration) for label, o in OPTIONS], args.workers,
                      processes=True, fn=measure)
+    if args.suite:
+        for row, (_, overrides) in zip(rows, OPTIONS, strict=True):
+            row.update(quick_suite(overrides))
+            print(f"{row['option']}: quick suite {row['suite']}", flush=True)
     text = markdown(rows)
     if args.out:
         args.out.write_text(text)

@@ -230,6 +230,9 @@ class Claws:
                               "air gap g0 at which a magnet's pull falls to a quarter: "
                               "F = magnet_force / (1 + g / g0)^2, typical of small DC holding "
                               "magnets", 1e-6, 0.01)
+    pads_per_magnet: int = _p(3, "1", "assumed",
+                              "contact pads on each magnet's face: 3 seat the face flat on "
+                              "steel; 1 (at the centre) is the cheaper trade-off", 1, 3)
     contact_gap: float = _p(0.002, "m", "assumed",
                             "range across which a magnet is simulated to pull (beyond it the "
                             "force-gap law is under 0.3 % of contact)", 0.0, 0.02)

@@ -59,7 +59,7 @@ def test_structure(params, robot_model):
         geoms = [g for g in range(m.ngeom) if m.geom_bodyid[g] == body]
         pads = [g for g in geoms if m.geom_contype[g] or m.geom_conaffinity[g]]
         # The magnet pulls through its pads, and they touch only ferromagnetic surfaces.
-        assert len(pads) == 3
+        assert len(pads) == params.claws.pads_per_magnet
         assert all(m.geom_contype[g] == names.FERRO_BIT for g in pads)
         assert all(m.geom_conaffinity[g] == 0 for g in pads)
         assert all(m.geom_gap[g] == params.claws.contact_gap for g in pads)
@@ -213,6 +213,19 @@ def test_magnets_off_the_worm_falls(params):
 
 def test_magnets_do_not_pull_on_non_magnetic_surfaces(params):
     assert _hang(params, ferromagnetic=False, on=1.0) > 0.05
+
+
+def test_one_pad_per_magnet_sits_at_its_face_centre_and_holds(params):
+    """The cheaper contact option: one pad a magnet, on the magnet's axis; it still holds."""
+    one = with_overrides(params, ["claws.pads_per_magnet=1"])
+    m = build_worm(one).compile()
+    for c in names.CLAWS:
+        for j in range(names.MAGNETS_PER_CLAW):
+            body = m.body(names.magnet(c, j)).id
+            pads = [g for g in range(m.ngeom) if m.geom_bodyid[g] == body and m.geom_contype[g]]
+            assert len(pads) == 1
+            assert m.geom_pos[pads[0]][[0, 2]] == pytest.approx([0.0, 0.0], abs=1e-12)
+    assert _hang(one, ferromagnetic=True, on=1.0) < 0.003
 
 
 def test_weak_magnets_cannot_hold(params):

@@ -2,9 +2,9 @@
 
 The sheet's hub is bolted to the plate; each cantilever is a pseudo-rigid link with one hinge
 at the hub edge that bends out of the sheet's plane, so the claw conforms to a curved surface.
-Each electromagnet is a body of its own whose only geoms are three small pads: its adhesion
-actuator pulls through them, and they collide only with ferromagnetic surfaces, across the
-contact gap. The magnet housing (on the cantilever) touches non-magnetic surfaces instead.
+Each electromagnet is a body of its own whose only geoms are small pads (three by default): its
+adhesion actuator pulls through them, and they collide only with ferromagnetic surfaces, across
+the contact gap. The magnet housing (on the cantilever) touches non-magnetic surfaces instead.
 """
 
 from __future__ import annotations
@@ -114,10 +114,11 @@ def build_claw(spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: f
         mag.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, quat=_Y_AXIS_QUAT,
                      size=[r_mag, h_mag / 2, 0], rgba=MAGNET_RGBA, contype=0, conaffinity=0,
                      group=names.GROUP_BODY, mass=0)
-        for p in range(3):
-            beta = 2 * math.pi * p / 3 + alpha
-            pad = [0.55 * r_mag * math.cos(beta), -h_mag / 2 + PAD_RADIUS,
-                   0.55 * r_mag * math.sin(beta)]
+        n_pads = c.pads_per_magnet
+        for p in range(n_pads):
+            beta = 2 * math.pi * p / n_pads + alpha
+            reach = 0.55 * r_mag * (n_pads > 1)  # a single pad sits at the face's centre
+            pad = [reach * math.cos(beta), -h_mag / 2 + PAD_RADIUS, reach * math.sin(beta)]
             mag.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=pad, size=[PAD_RADIUS, 0, 0],
                          contype=names.FERRO_BIT, conaffinity=0, gap=c.contact_gap,
                          group=names.GROUP_COLLISION, mass=0, rgba=[0.2, 0.2, 0.2, 1])
