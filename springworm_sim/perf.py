@@ -34,18 +34,39 @@ def _start(model: mujoco.MjModel, traj: Trajectory) -> mujoco.MjData:
     return data
 
 
-def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndarray]:
+# MuJoCo's stage timers shown in the profile, by the name we give them.
+STAGES = {"position": mujoco.mjtTimer.mjTIMER_POSITION,
+          "  kinematics, tendons": mujoco.mjtTimer.mjTIMER_POS_KINEMATICS,
+          "  inertia (make and factor M)": mujoco.mjtTimer.mjTIMER_POS_INERTIA,
+          "  collision": mujoco.mjtTimer.mjTIMER_POS_COLLISION,
+          "  constraint rows": mujoco.mjtTimer.mjTIMER_POS_MAKE,
+          "velocity": mujoco.mjtTimer.mjTIMER_VELOCITY,
+          "actuation": mujoco.mjtTimer.mjTIMER_ACTUATION,
+          "constraint solve": mujoco.mjtTimer.mjTIMER_CONSTRAINT,
+          "step": mujoco.mjtTimer.mjTIMER_STEP}
+
+
+def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndarray, dict]:
     """Wall time (s) of ``mj_step`` alone over the trajectory's steps with its recorded
-    controls, and the final qpos."""
+    controls, the final qpos, and where the step time went (MuJoCo's stage timers, us a step)
+    with the mean contacts, constraint rows and solver iterations (sampled at each control)."""
     data = _start(model, traj)
     every, controls = traj.control_every, traj.controls
     n = len(controls) * every
+    counts = np.zeros(3)
     start = time.perf_counter()
     for k in range(n):
         if k % every == 0:
             data.ctrl[:] = controls[k // every]
+            counts += data.ncon, data.nefc, data.solver_niter[0]
         mujoco.mj_step(model, data)
-    return time.perf_counter() - start, data.qpos.copy()
+    wall = time.perf_counter() - start
+    counts /= len(controls)
+    profile = {"stages_us": {name: data.timer[t].duration / max(data.timer[t].number, 1) * 1e6
+                             for name, t in STAGES.items()},
+               "contacts": counts[0], "constraint_rows": counts[1],
+               "solver_iterations": counts[2]}
+    return wall, data.qpos.copy(), profile
 
 
 def batch_steps_per_s(model: mujoco.MjModel, traj: Trajectory, threads: int) -> float:
@@ -75,7 +96,7 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
     sim_s = float(len(traj.controls) * traj.control_every * scene.params.sim.timestep)
     pipeline_s = traj.wall_time_s + metrics_s
     model = scene.spec.compile()
-    bare_s, bare_qpos = bare_replay(model, traj)
+    bare_s, bare_qpos, profile = bare_replay(model, traj)
     compile_s = []
     for _ in range(COMPILES):
         spec = build_scene("flat", params).spec
@@ -96,6 +117,7 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
             "bare_replay_identical": bool(np.array_equal(bare_qpos, traj.qpos_final)),
             "us_per_step": bare_s / (sim_s / scene.params.sim.timestep) * 1e6,
             "mean_speed_mm_s": summary["mean_speed_mm_s"],
+            "profile": profile,
         },
         "batch": {"rollouts": BATCH_ROLLOUTS, "steps_each": BATCH_STEPS,
                   "steps_per_s": {str(n): v for n, v in sps.items()},
@@ -124,6 +146,12 @@ def table(perf: dict) -> str:
         ("compile_ms", f"{perf['compile_ms']:.1f}", ""),
         ("render_fps (640x480)", f"{perf['render_fps']:.1f}", ""),
     ]
+    prof = ff["profile"]
+    rows += [(f"profile: {name}", f"{us:.0f}", "us/step")
+             for name, us in prof["stages_us"].items()]
+    rows += [("profile: contacts / constraint rows", f"{prof['contacts']:.1f} / "
+              f"{prof['constraint_rows']:.1f}", ""),
+             ("profile: solver iterations", f"{prof['solver_iterations']:.2f}", "per step")]
     width = max(len(r[0]) for r in rows)
     return "\n".join(f"{name:<{width}}  {value:>10}  {target}".rstrip()
                      for name, value, target in rows)

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from springworm_sim import benchmarks
+from springworm_sim import benchmarks, perf
 from springworm_sim.benchmarks import REGISTRY, Scenario, at_least, equals, within
 from springworm_sim.perf import bare_replay
 from springworm_sim.scenes import build_scene
@@ -112,8 +112,13 @@ def test_bare_replay_of_the_recorded_controls_ends_in_the_same_state(params):
     from springworm_sim.control.gaits import build_gait
 
     traj = rollout(scene, build_gait("forward", params), 1.0, progress=False)
-    wall, qpos = bare_replay(scene.spec.compile(), traj)
+    wall, qpos, profile = bare_replay(scene.spec.compile(), traj)
     assert wall > 0 and np.array_equal(qpos, traj.qpos_final)
+    # The profile: the worm stands on its pads, and the stages add up to the step.
+    stages = profile["stages_us"]
+    parts = sum(stages[k] for k in ("position", "velocity", "actuation", "constraint solve"))
+    assert 0.8 * stages["step"] < parts <= stages["step"]
+    assert profile["contacts"] >= 10 and profile["solver_iterations"] >= 1
     changed = dataclasses.replace(traj, controls=traj.controls * 0.5)
     assert not np.array_equal(bare_replay(scene.spec.compile(), changed)[1], traj.qpos_final)
 
@@ -133,3 +138,16 @@ def test_bad_bench_input_is_one_line_and_exit_2(tmp_path, args, fragment):
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and fragment in lines[0], result.stderr
     assert not any(tmp_path.iterdir())
+
+
+def test_perf_reports_every_figure_and_the_profile(params):
+    """`bench --perf` on a short crawl: every figure of the [bench] issue, and the profile."""
+    result = perf.measure(params, duration=1.0)
+    ff = result["flat_forward"]
+    assert ff["bare_replay_identical"]
+    for key in ("real_time_factor", "bare_step_real_time_factor", "overhead_ratio", "us_per_step"):
+        assert ff[key] > 0
+    assert set(result["batch"]["steps_per_s"]) == {"1", "2"}
+    assert result["compile_ms"] > 0 and result["render_fps"] > 0
+    text = perf.table(result)
+    assert "flat_forward.real_time_factor" in text and "profile: constraint solve" in text
