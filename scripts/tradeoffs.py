@@ -47,7 +47,7 @@ def measure(option: tuple[str, tuple[str, ...], float]) -> dict:
         scene = build_scene("flat", params)
         traj = rollout(scene, build_gait("forward", params), duration, progress=False)
         m = metrics.summarise(traj, scene.surface)
-        wall, _, _ = bare_replay(scene.spec.compile(), traj)
+        wall, _ = bare_replay(scene.spec.compile(), traj)
         steps = len(traj.controls) * traj.control_every
         row.update(us_per_step=wall / steps * 1e6,
                    bare_rtf=steps * params.sim.timestep / wall,

@@ -8,6 +8,8 @@ start, so it is the limit for this model and gait (it must end in the same state
 from __future__ import annotations
 
 import time
+from collections import deque
+from collections.abc import Iterator
 
 import mujoco
 import numpy as np
@@ -46,27 +48,37 @@ STAGES = {"position": mujoco.mjtTimer.mjTIMER_POSITION,
           "step": mujoco.mjtTimer.mjTIMER_STEP}
 
 
-def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndarray, dict]:
-    """Wall time (s) of ``mj_step`` alone over the trajectory's steps with its recorded
-    controls, the final qpos, and where the step time went (MuJoCo's stage timers, us a step)
-    with the mean contacts, constraint rows and solver iterations (sampled at each control)."""
+def _replay(model: mujoco.MjModel, traj: Trajectory) -> Iterator[mujoco.MjData]:
+    """Step from the trajectory's start with its recorded controls; the data after each step."""
     data = _start(model, traj)
     every, controls = traj.control_every, traj.controls
-    n = len(controls) * every
-    counts = np.zeros(3)
-    start = time.perf_counter()
-    for k in range(n):
+    for k in range(len(controls) * every):
         if k % every == 0:
             data.ctrl[:] = controls[k // every]
-            counts += data.ncon, data.nefc, data.solver_niter[0]
         mujoco.mj_step(model, data)
-    wall = time.perf_counter() - start
-    counts /= len(controls)
-    profile = {"stages_us": {name: data.timer[t].duration / max(data.timer[t].number, 1) * 1e6
-                             for name, t in STAGES.items()},
-               "contacts": counts[0], "constraint_rows": counts[1],
-               "solver_iterations": counts[2]}
-    return wall, data.qpos.copy(), profile
+        yield data
+
+
+def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndarray]:
+    """Wall time (s) of ``mj_step`` alone over the trajectory's steps with its recorded
+    controls, and the final qpos."""
+    start = time.perf_counter()
+    data = deque(_replay(model, traj), maxlen=1)[0]  # run it through, keep the last
+    return time.perf_counter() - start, data.qpos.copy()
+
+
+def profile_replay(model: mujoco.MjModel, traj: Trajectory) -> dict:
+    """Where the step time goes over the same replay (MuJoCo's stage timers, us a step), with
+    the mean contacts, constraint rows and solver iterations a step; a pass of its own, so that
+    reading them does not slow the bare loop."""
+    counts, n = np.zeros(3), 0
+    for data in _replay(model, traj):
+        counts += data.ncon, data.nefc, data.solver_niter[0]
+        n += 1
+    counts /= n
+    return {"stages_us": {name: data.timer[t].duration / max(data.timer[t].number, 1) * 1e6
+                          for name, t in STAGES.items()},
+            "contacts": counts[0], "constraint_rows": counts[1], "solver_iterations": counts[2]}
 
 
 def batch_steps_per_s(model: mujoco.MjModel, traj: Trajectory, threads: int) -> float:
@@ -96,7 +108,8 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
     sim_s = float(len(traj.controls) * traj.control_every * scene.params.sim.timestep)
     pipeline_s = traj.wall_time_s + metrics_s
     model = scene.spec.compile()
-    bare_s, bare_qpos, profile = bare_replay(model, traj)
+    bare_s, bare_qpos = bare_replay(model, traj)
+    profile = profile_replay(model, traj)
     compile_s = []
     for _ in range(COMPILES):
         spec = build_scene("flat", params).spec

@@ -10,7 +10,6 @@ import pytest
 
 from springworm_sim import benchmarks, perf
 from springworm_sim.benchmarks import REGISTRY, Scenario, at_least, equals, within
-from springworm_sim.perf import bare_replay
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim.batch import RolloutJob, run_batch, run_job
 from springworm_sim.sim.rollout import rollout
@@ -112,15 +111,16 @@ def test_bare_replay_of_the_recorded_controls_ends_in_the_same_state(params):
     from springworm_sim.control.gaits import build_gait
 
     traj = rollout(scene, build_gait("forward", params), 1.0, progress=False)
-    wall, qpos, profile = bare_replay(scene.spec.compile(), traj)
+    wall, qpos = perf.bare_replay(scene.spec.compile(), traj)
     assert wall > 0 and np.array_equal(qpos, traj.qpos_final)
     # The profile: the worm stands on its pads, and the stages add up to the step.
+    profile = perf.profile_replay(scene.spec.compile(), traj)
     stages = profile["stages_us"]
     parts = sum(stages[k] for k in ("position", "velocity", "actuation", "constraint solve"))
     assert 0.8 * stages["step"] < parts <= stages["step"]
     assert profile["contacts"] >= 10 and profile["solver_iterations"] >= 1
     changed = dataclasses.replace(traj, controls=traj.controls * 0.5)
-    assert not np.array_equal(bare_replay(scene.spec.compile(), changed)[1], traj.qpos_final)
+    assert not np.array_equal(perf.bare_replay(scene.spec.compile(), changed)[1], traj.qpos_final)
 
 
 @pytest.mark.parametrize(("args", "fragment"), [
