@@ -12,6 +12,7 @@ from springworm_sim.control.gaits import (
     Observation,
     build_gait,
 )
+from springworm_sim.control.remote import parse_commands
 from springworm_sim.params import ParamError, with_overrides
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
@@ -123,13 +124,16 @@ def _yawed(angle_deg: float) -> np.ndarray:
     return np.array([[math.cos(a), 0, math.sin(a)], [0, 1, 0], [-math.sin(a), 0, math.cos(a)]])
 
 
+@pytest.mark.parametrize("remote", [False, True])
 @pytest.mark.parametrize(("gait", "drift_deg", "steer"),
                          [("forward", 5.0, YAW_RIGHT), ("forward", -7.0, YAW_LEFT),
                           ("backward", 5.0, YAW_LEFT), ("forward", 1.0, None)])
-def test_crawl_steers_back_to_its_start_heading(params, gait, drift_deg, steer):
+def test_crawl_steers_back_to_its_start_heading(params, gait, drift_deg, steer, remote):
     """The tail IMU says the worm has drifted: the cycle's swing bends back by the drift (a
-    drift under the 2-degree resolution is left alone)."""
-    controller = build_gait(gait, params)
+    drift under the 2-degree resolution is left alone), in the automatic gait and in a remote
+    `forward N` / `backward N` alike."""
+    controller = (parse_commands([f"{gait} 3"], params).steps[0] if remote
+                  else build_gait(gait, params))
     controller(0.0, 0.001, Observation(np.eye(3)))  # the start heading
     drifted = Observation(_yawed(drift_deg))
     k = 1

@@ -57,7 +57,9 @@ def parse_commands(lines: Iterable[str], params: Params) -> Program:
     magnets = {"head": True, "tail": True}
 
     def add(phases: list[Phase], name: str, turn_to: float | None = None) -> None:
-        steps.append(GaitController(params, phases, repeat=False, name=name, turn_to=turn_to))
+        # A crawl holds the heading it started on, as the automatic gaits do.
+        steps.append(GaitController(params, phases, repeat=False, name=name, turn_to=turn_to,
+                                    hold_heading=name in ("forward", "backward")))
 
     for lineno, raw in enumerate(lines, start=1):
         words = raw.split("#", 1)[0].split()
