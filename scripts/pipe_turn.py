@@ -19,6 +19,7 @@ import numpy as np
 
 from springworm_sim import names
 from springworm_sim.control.gaits import build_gait
+from springworm_sim.outputs import emit
 from springworm_sim.params import Params, with_overrides
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
@@ -92,9 +93,7 @@ def main() -> None:
     lines += [f"| {t:.2f} | {tail} | {head} | {seated} | {peel:.3f} |"
               for t, tail, head, seated, peel in timeline(results[0][1])]
     text = "\n".join(lines) + "\n"
-    if args.out:
-        args.out.write_text(text)
-    print(text, end="")
+    emit(text, args.out)
 
 
 if __name__ == "__main__":

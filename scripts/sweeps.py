@@ -11,6 +11,7 @@ import argparse
 from pathlib import Path
 
 from springworm_sim.benchmarks import REGISTRY
+from springworm_sim.outputs import emit
 from springworm_sim.sim.batch import RolloutJob, run_batch
 
 # (benchmark row, scene override or None, seed, extra overrides)
@@ -49,9 +50,7 @@ def main() -> None:
         verdict = "yes" if all(c.passed for c in checks) else "**no**"
         lines.append(f"| {name} ({job.duration:g} s) | {variant} | {figures} | {verdict} |")
     text = "\n".join(lines) + "\n"
-    if args.out:
-        args.out.write_text(text)
-    print(text, end="")
+    emit(text, args.out)
 
 
 if __name__ == "__main__":

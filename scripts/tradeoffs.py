@@ -14,6 +14,7 @@ from pathlib import Path
 
 from springworm_sim.benchmarks import SCENARIOS, run_suite
 from springworm_sim.control.gaits import build_gait
+from springworm_sim.outputs import emit
 from springworm_sim.params import Params, SimulationError, with_overrides
 from springworm_sim.perf import bare_replay
 from springworm_sim.scenes import build_scene
@@ -112,9 +113,7 @@ def main() -> None:
             row.update(quick_suite(overrides))
             print(f"{row['option']}: quick suite {row['suite']}", flush=True)
     text = markdown(rows)
-    if args.out:
-        args.out.write_text(text)
-    print(text, end="")
+    emit(text, args.out)
 
 
 if __name__ == "__main__":

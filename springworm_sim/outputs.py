@@ -41,3 +41,10 @@ def output_dir(out: str | Path, params: Params) -> Iterator[Path]:
 def write_json(path: Path, data: Any) -> None:
     """JSON with a stable layout (sorted keys are not used: the order is the schema's)."""
     path.write_text(json.dumps(data, indent=2) + "\n")
+
+
+def emit(text: str, path: Path | None = None) -> None:
+    """A script's Markdown result: written to ``path`` when one is given, and printed."""
+    if path:
+        path.write_text(text)
+    print(text, end="")
