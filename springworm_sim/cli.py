@@ -361,7 +361,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--report", metavar="FILE.md", help="Markdown report, with a plot beside it")
     p.add_argument("--quick", action="store_true", help="shorter runs where they still mean it")
     p.add_argument("--only", metavar="NAME,...", help="run only these scenarios")
-    p.add_argument("--perf", action="store_true", help="measure speed instead (flat crawl)")
+    p.add_argument("--perf", action="store_true",
+                   help="measure speed instead (flat crawl), with a profile of the step")
     p.add_argument("--workers", type=int, help="parallel processes (default: every core)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_param_options(p)
