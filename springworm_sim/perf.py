@@ -36,16 +36,17 @@ def _start(model: mujoco.MjModel, traj: Trajectory) -> mujoco.MjData:
     return data
 
 
-# MuJoCo's stage timers shown in the profile, by the name we give them.
+# MuJoCo's stage timers in the profile; the position stage's parts are indented in the table.
 STAGES = {"position": mujoco.mjtTimer.mjTIMER_POSITION,
-          "  kinematics, tendons": mujoco.mjtTimer.mjTIMER_POS_KINEMATICS,
-          "  inertia (make and factor M)": mujoco.mjtTimer.mjTIMER_POS_INERTIA,
-          "  collision": mujoco.mjtTimer.mjTIMER_POS_COLLISION,
-          "  constraint rows": mujoco.mjtTimer.mjTIMER_POS_MAKE,
+          "kinematics_and_tendons": mujoco.mjtTimer.mjTIMER_POS_KINEMATICS,
+          "inertia": mujoco.mjtTimer.mjTIMER_POS_INERTIA,
+          "collision": mujoco.mjtTimer.mjTIMER_POS_COLLISION,
+          "constraint_rows": mujoco.mjtTimer.mjTIMER_POS_MAKE,
           "velocity": mujoco.mjtTimer.mjTIMER_VELOCITY,
           "actuation": mujoco.mjtTimer.mjTIMER_ACTUATION,
-          "constraint solve": mujoco.mjtTimer.mjTIMER_CONSTRAINT,
+          "constraint_solve": mujoco.mjtTimer.mjTIMER_CONSTRAINT,
           "step": mujoco.mjtTimer.mjTIMER_STEP}
+POSITION_PARTS = ("kinematics_and_tendons", "inertia", "collision", "constraint_rows")
 
 
 def _replay(model: mujoco.MjModel, traj: Trajectory) -> Iterator[mujoco.MjData]:
@@ -160,8 +161,8 @@ def table(perf: dict) -> str:
         ("render_fps (640x480)", f"{perf['render_fps']:.1f}", ""),
     ]
     prof = ff["profile"]
-    rows += [(f"profile: {name}", f"{us:.0f}", "us/step")
-             for name, us in prof["stages_us"].items()]
+    rows += [(f"profile: {'  ' * (name in POSITION_PARTS)}{name.replace('_', ' ')}",
+              f"{us:.0f}", "us/step") for name, us in prof["stages_us"].items()]
     rows += [("profile: contacts / constraint rows", f"{prof['contacts']:.1f} / "
               f"{prof['constraint_rows']:.1f}", ""),
              ("profile: solver iterations", f"{prof['solver_iterations']:.2f}", "per step")]

@@ -116,7 +116,7 @@ def test_bare_replay_of_the_recorded_controls_ends_in_the_same_state(params):
     # The profile: the worm stands on its pads, and the stages add up to the step.
     profile = perf.profile_replay(scene.spec.compile(), traj)
     stages = profile["stages_us"]
-    parts = sum(stages[k] for k in ("position", "velocity", "actuation", "constraint solve"))
+    parts = sum(stages[k] for k in ("position", "velocity", "actuation", "constraint_solve"))
     assert 0.8 * stages["step"] < parts <= stages["step"]
     assert profile["contacts"] >= 10 and profile["solver_iterations"] >= 1
     changed = dataclasses.replace(traj, controls=traj.controls * 0.5)
