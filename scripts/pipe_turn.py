@@ -46,9 +46,9 @@ def run(variant: tuple[str, tuple[str, ...], bool, float]) -> tuple[dict, Trajec
     scene = build_scene("pipe", with_overrides(Params(), list(overrides)))
     if not gravity:
         scene.spec.option.gravity = [0.0, 0.0, 0.0]
-    for joint in scene.spec.joints:
-        if joint.name.endswith("_twist"):
-            joint.stiffness = joint.stiffness * twist
+    for k in range(1, scene.params.backbone.segments + 2):  # every element's twist hinge
+        joint = scene.spec.joint(names.scoped(names.backbone_joint(k, "twist")))
+        joint.stiffness = joint.stiffness * twist
     traj = rollout(scene, build_gait(GAIT, scene.params), DURATION, progress=False)
     return metrics.summarise(traj, scene.surface), traj
 
