@@ -20,6 +20,8 @@ VARIANTS: tuple[tuple[str, str | None, int, tuple[str, ...]], ...] = (
     ("flat_forward", None, 0, ("backbone.segments=8",)),
     ("flat_forward", None, 0, ("backbone.segments=14",)),
     ("wall_forward_0.5kg", None, 1, ()),
+    ("wall_forward_0.5kg", None, 0, ("backbone.segments=5",)),
+    ("wall_forward_0.5kg", None, 0, ("backbone.segments=20",)),
     ("pipe_forward", "pipe:radius=0.25", 0, ()), ("pipe_forward", "pipe:radius=0.5", 0, ()),
     ("sphere_forward_1kg", "sphere:radius=1.5", 0, ()),
     ("sphere_forward_1kg", "sphere:radius=3.0", 0, ()),

@@ -38,7 +38,8 @@ def _add_param_options(parser: argparse.ArgumentParser) -> None:
 
 def _add_payload_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--payload", type=float, default=0.0, metavar="KG",
-                        help="a steel block of this mass strapped on top of the tail plate")
+                        help="a steel block of this mass strapped on top of the middle of the "
+                             "spring")
 
 
 def _params(args: argparse.Namespace) -> Params:

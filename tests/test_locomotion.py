@@ -71,6 +71,15 @@ def test_wall_forward_climbs_by_pressing_the_free_claw_on(params):
     assert m["distance_mm"] > 50 and not m["fell"]
 
 
+def test_wall_climb_with_payload_draws_the_landed_head_in(params):
+    """With 0.5 kg on its back the spring bends off the wall and the head lands nose-in on one
+    magnet; drawn in with both claws on, it seats before the tail lets go, so the head does
+    not slide down the wall while it holds alone (10 mm a cycle without the draw-in)."""
+    _, m = run(params, "wall", "forward", 8.5, payload=0.5)
+    assert m["cycles"] >= 1 and not m["fell"]
+    assert m["max_slip_mm"] < 4.0
+
+
 def test_wall_with_three_kilograms_makes_no_headway(params):
     """Negative control: 3 kg is far more than 16 N of magnets can carry up a wall."""
     _, m = run(params, "wall", "forward", 6.0, payload=3.0)

@@ -26,6 +26,7 @@ ANGLE_RESOLUTION = math.radians(2.0)  # article: angle control with a resolution
 SETTLE_S = 0.05  # s of dwell after the reels arrive, before the next phase switches magnets
 SEEK_MIN_MAGNETS = 3  # a free claw grips only when this many of its magnets sense the surface
 SEEK_MAX = math.radians(20.0)  # the most the backbone pitches towards the surface to find it
+DRAW_IN = 0.003  # m the cables draw a claw that the seek could not seat towards the other
 YAW_LEFT = 0.0  # phi that bends the spring towards +x0, the robot's left: a left turn
 YAW_RIGHT = math.pi  # towards -x0 (cables 1 and 2 pulled): a right turn
 PITCH_UP = math.pi / 2
@@ -160,6 +161,7 @@ class GaitController:
         self._best = (-1, 0.0)  # the best score the seek has had, and at what press
         self._held = 0  # the holding claw's seated magnets before the first press
         self._seek_over = False
+        self._drawn = False  # the draw-in has been done (at most once a phase)
 
     def _seek(self, phase: Phase, obs: Observation) -> bool:
         """Whether to press again: pitch towards the surface, 2 degrees at a time, until the
@@ -190,6 +192,19 @@ class GaitController:
         if score > self._best[0]:
             self._best = (score, self._press)
         self._press += ANGLE_RESOLUTION
+        return True
+
+    def _draw_in(self, phase: Phase, obs: Observation) -> bool:
+        """Whether to draw the free claw in, once: when the seek could not seat it (a payload's
+        moment bends the spring off a wall and the claw lands nose-in on its leading magnets),
+        both claws on, the cables pull it ``DRAW_IN`` towards the holding claw; the pull,
+        above the steel, levers its trailing magnets down before the other claw lets go."""
+        other = {"head": "tail", "tail": "head"}.get(phase.anchor)
+        if (other is None or phase.land_flat or self._drawn or self._press <= 0
+                or obs.magnets_seated[other] >= SEEK_MIN_MAGNETS):
+            return False
+        self._drawn = True
+        self._head_on = self._tail_on = True
         return True
 
     def _steer(self, phase: Phase) -> Phase:
@@ -262,6 +277,10 @@ class GaitController:
                 t - self._timer >= max(SETTLE_S, phase.dwell)):
             if self._seek(phase, obs):
                 self._target = self.reel_targets(phase, self._press)
+                self._stage = "move"
+            elif self._draw_in(phase, obs):
+                self._target = self.reel_targets(
+                    replace(phase, contraction=phase.contraction + DRAW_IN), self._press)
                 self._stage = "move"
             else:
                 self._stage = "done"
