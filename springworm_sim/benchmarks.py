@@ -137,7 +137,7 @@ SCENARIOS: tuple[Scenario, ...] = (
         scene="pipe", gait="turn:angle_deg=45", duration=30.0,
         known_failure="issue #3: the tail re-grips on the cylinder with 3 magnets seated, and "
                       "the worm's weight (0.2 N m) peels it off when the head lets go; it turns "
-                      "without gravity or with magnets 2x as strong (scripts/pipe_turn.py)"),
+                      "without gravity (scripts/pipe_turn.py)"),
     Scenario("sphere_forward_1kg", "distance_mm", (
         at_least("distance_mm", 150.0, "article Fig. 9: 1 kg payload on the RPV sphere"),
         HOLDS), scene="sphere", duration=60.0, payload=1.0),

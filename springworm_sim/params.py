@@ -115,7 +115,8 @@ class Backbone:
                         20000.0)
     segments: int = _p(10, "1", "assumed",
                        "rigid bodies between the plates; 10 gives the validation figures within "
-                       "0.3 mm of 20 (tests/test_validation.py) at a third of the cost", 2, 60)
+                       "0.1 mm of 20 (springworm validate's segment study) at a third of the "
+                       "cost", 2, 60)
     damping_ratio: float = _p(0.7, "1", "assumed",
                               "damping of each joint's local mode; keeps the chain stable at the "
                               "1 ms step with implicit damping, quasi-static gaits unaffected",
