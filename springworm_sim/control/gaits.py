@@ -133,6 +133,7 @@ class GaitController:
         self._start_axes: np.ndarray | None = None
         self._heading = 0.0
         self._done_turning = False
+        self._left: float | None = None  # rad of turn left when the last turning cycle began
         self._reset_seek()
 
     @property
@@ -147,11 +148,15 @@ class GaitController:
         return not self.repeat and self._index >= len(self.phases) - 1 and self._stage == "done"
 
     def _plan_turn(self) -> None:
-        """Closed loop on heading: another turning cycle for what is left, until within 2 deg."""
+        """Closed loop on heading: another turning cycle for what is left, until within 2 deg
+        or until a cycle gains less than half that (on a wall each swing sags by more than the
+        resolution, and the loop would go round the target, sinking a stride a cycle)."""
         left = self.turn_to - self._heading
-        if abs(left) < ANGLE_RESOLUTION:
+        if abs(left) < ANGLE_RESOLUTION or (
+                self._left is not None and abs(left) > abs(self._left) - ANGLE_RESOLUTION / 2):
             self._done_turning = True
             return
+        self._left = left
         self.phases = turn_phases(left, TURN_STEP, TURN_CONTRACTION)[:2]
         self._index = -1
 
