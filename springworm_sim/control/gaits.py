@@ -148,12 +148,14 @@ class GaitController:
         return not self.repeat and self._index >= len(self.phases) - 1 and self._stage == "done"
 
     def _plan_turn(self) -> None:
-        """Closed loop on heading: another turning cycle for what is left, until within 2 deg
-        or until a cycle gains less than half that (on a wall each swing sags by more than the
-        resolution, and the loop would go round the target, sinking a stride a cycle)."""
+        """Closed loop on heading: another turning cycle for what is left, until within 2 deg,
+        or until a correction under half a turning step gains less than half that: on a wall
+        each swing sags by more than such a correction, and the loop went on for six cycles
+        short of the target, sinking 20 mm a cycle. A larger shortfall is tried again."""
         left = self.turn_to - self._heading
-        if abs(left) < ANGLE_RESOLUTION or (
-                self._left is not None and abs(left) > abs(self._left) - ANGLE_RESOLUTION / 2):
+        stalled = (self._left is not None and abs(self._left) < TURN_STEP / 2
+                   and abs(left) > abs(self._left) - ANGLE_RESOLUTION / 2)
+        if abs(left) < ANGLE_RESOLUTION or stalled:
             self._done_turning = True
             return
         self._left = left
