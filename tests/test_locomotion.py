@@ -59,11 +59,14 @@ def test_turn_closes_the_loop_on_heading(params):
     assert not m["fell"]
 
 
-def test_turn_stops_when_a_cycle_brings_it_no_closer(params):
-    """The turn's loop ends when a correcting cycle leaves the heading no nearer the target (on
-    a wall, gravity sags each swing by more than the 2-degree resolution, and the loop went
-    round 94 and 85 degrees for six more cycles, sinking 20 mm a cycle)."""
-    headings = [0.0, 20.0, 40.0, 60.0, 80.0, 95.0, 85.0, 90.0]  # after 0, 1, 2, ... cycles
+@pytest.mark.parametrize(("headings", "cycles"), [
+    # 85 after the sixth cycle is no nearer than 95: a small correction that gains nothing ends
+    # the turn (on a wall each swing sags by more than it, and the loop went on for six cycles).
+    ([0.0, 20.0, 40.0, 60.0, 80.0, 95.0, 85.0, 90.0], 6),
+    # Still 20 degrees short after a cycle that gained nothing: a large shortfall is tried again.
+    ([0.0, 20.0, 40.0, 60.0, 70.0, 70.0, 90.0], 6),
+])
+def test_turn_stops_when_a_small_correction_brings_it_no_closer(params, headings, cycles):
     controller = build_gait("turn:angle_deg=90", params)
     k = 0
     while not controller.finished and k < 200_000:
@@ -71,7 +74,7 @@ def test_turn_stops_when_a_cycle_brings_it_no_closer(params):
         controller(k * 0.001, 0.001, obs)
         k += 1
     assert controller.finished
-    assert controller.cycles == 6  # 85 after the sixth: no nearer than 95, so it stops there
+    assert controller.cycles == cycles
 
 
 def test_wall_hold_keeps_the_worm(params):
