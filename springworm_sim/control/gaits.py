@@ -30,6 +30,7 @@ DRAW_IN = 0.003  # m the cables draw a claw that the seek could not seat towards
 YAW_LEFT = 0.0  # phi that bends the spring towards +x0, the robot's left: a left turn
 YAW_RIGHT = math.pi  # towards -x0 (cables 1 and 2 pulled): a right turn
 PITCH_UP = math.pi / 2
+OTHER_CLAW = {"head": "tail", "tail": "head"}  # the free claw when one claw anchors
 
 
 @dataclass(frozen=True)
@@ -176,7 +177,7 @@ class GaitController:
         are seated. A press that loses magnets (the claw pivots off them, or the bend levers
         the holding claw off) is undone, back to the best press, and the seek ends; landing
         over an edge, a claw loses magnets on the way down and keeps going."""
-        other = {"head": "tail", "tail": "head"}.get(phase.anchor)
+        other = OTHER_CLAW.get(phase.anchor)
         free = ("head", "tail") if phase.seat else (other,) if other else ()
         if not free or self._seek_over:
             return False
@@ -206,7 +207,7 @@ class GaitController:
         moment bends the spring off a wall and the claw lands nose-in on its leading magnets),
         both claws on, the cables pull it ``DRAW_IN`` towards the holding claw; the pull,
         above the steel, levers its trailing magnets down before the other claw lets go."""
-        other = {"head": "tail", "tail": "head"}.get(phase.anchor)
+        other = OTHER_CLAW.get(phase.anchor)
         if (other is None or phase.land_flat or self._drawn or self._press <= 0
                 or obs.magnets_seated[other] >= SEEK_MIN_MAGNETS):
             return False
