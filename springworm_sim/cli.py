@@ -93,6 +93,7 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     import mujoco
 
     from springworm_sim.control.gaits import build_gait
+    from springworm_sim.outputs import write_csv
     from springworm_sim.params import to_dict
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim import metrics
@@ -104,6 +105,8 @@ def cmd_rollout(args: argparse.Namespace) -> None:
         raise ParamError(f"--duration {args.duration:g}: must be > 0 s")
     if args.video and Path(args.video).suffix.lower() not in (".mp4", ".gif"):
         raise ParamError(f"--video {args.video}: expected an .mp4 or .gif file")
+    if args.phases and Path(args.phases).suffix.lower() != ".csv":
+        raise ParamError(f"--phases {args.phases}: expected a .csv file")
     scene = build_scene(args.scene, params, args.payload)
     if args.commands:
         from springworm_sim.control.remote import parse_commands
@@ -120,12 +123,16 @@ def cmd_rollout(args: argparse.Namespace) -> None:
               **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
               "payload_kg": args.payload, "mujoco_version": mujoco.__version__,
               "params": to_dict(params)}
-    def video() -> None:
-        camera = "track" if args.camera == "track" else "worm/head_camera"
-        render_video(scene.spec.compile(), traj.time, traj.qpos, args.video, camera,
-                     progress=not args.quiet)
+    def outputs() -> None:
+        if args.video:
+            camera = "track" if args.camera == "track" else "worm/head_camera"
+            render_video(scene.spec.compile(), traj.time, traj.qpos, args.video, camera,
+                         progress=not args.quiet)
+        if args.phases:
+            write_csv(Path(args.phases),
+                      metrics.phases(traj, scene.surface, controller.direction))
 
-    _write_atomic(Path(args.metrics), result, video if args.video else None)
+    _write_atomic(Path(args.metrics), result, outputs)
     print(f"{args.scene} {args.gait}: {result['distance_mm']:.1f} mm, "
           f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
           f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}")
@@ -258,8 +265,8 @@ class BenchmarkFailed(Exception):
 
 
 def _write_atomic(path: Path, data: object, then: Callable[[], None] | None = None) -> None:
-    """Write JSON through a temporary file, and ``then`` (a video), before the JSON appears:
-    a failed run leaves no half-written output."""
+    """Write JSON through a temporary file, and ``then`` (a video, a phase table) before the
+    JSON appears: a failed run leaves no half-written output."""
     from springworm_sim.outputs import write_json
 
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -325,6 +332,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--metrics", required=True, metavar="FILE.json")
     p.add_argument("--video", metavar="FILE.mp4")
     p.add_argument("--camera", default="track", help="track (follows the worm) or head")
+    p.add_argument("--phases", metavar="FILE.csv", help="one row per gait phase: the holding "
+                   "claw, each claw's advance, slip, heading and seated magnets")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_payload_option(p)
     _add_param_options(p)

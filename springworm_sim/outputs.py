@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import json
 import shutil
 import tempfile
@@ -41,6 +42,20 @@ def output_dir(out: str | Path, params: Params) -> Iterator[Path]:
 def write_json(path: Path, data: Any) -> None:
     """JSON with a stable layout (sorted keys are not used: the order is the schema's)."""
     path.write_text(json.dumps(data, indent=2) + "\n")
+
+
+def write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
+    """Rows of one schema as CSV with a header, through a temporary file (none half-written)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    try:
+        with tmp.open("w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0]) if rows else [])
+            writer.writeheader()
+            writer.writerows(rows)
+        tmp.replace(path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def emit(text: str, path: Path | None = None) -> None:

@@ -26,6 +26,7 @@ def run(*args: str) -> subprocess.CompletedProcess:
         (["model", "--segments", "4", "NO_OUT"], "the following arguments are required: --out"),
         (["fly", "--out", "x"], "invalid choice: 'fly'"),
         (["render", "--out", "picture.jpg"], "expected a .png file"),
+        (["rollout", "--metrics", "m.json", "--phases", "p.txt", "NO_OUT"], "expected a .csv"),
         (["model", "--payload", "-1"], "payload: must be a finite mass >= 0 kg"),
     ],
 )
@@ -52,6 +53,32 @@ def test_diverging_physics_is_one_line_and_no_output(tmp_path):
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and "the simulation diverged" in lines[0], result.stderr
     assert not out.exists() and not any(tmp_path.iterdir())
+
+
+def test_rollout_writes_metrics_phases_and_video(tmp_path):
+    """A short crawl: the issue's metrics keys, one CSV row per logged phase, and a 640x480
+    video at the rollout's pace (25 frames per simulated second, settle included)."""
+    import csv
+
+    import imageio.v3 as iio
+
+    out = tmp_path / "out"
+    assert main(["rollout", "--duration", "1.5", "--quiet", "--metrics", str(out / "m.json"),
+                 "--phases", str(out / "p.csv"), "--video", str(out / "v.gif")]) == 0
+    m = json.loads((out / "m.json").read_text())
+    for key in ("scene", "gait", "sim_time_s", "wall_time_s", "real_time_factor",
+                "distance_mm", "mean_speed_mm_s", "stride_mm", "cycles", "heading_change_deg",
+                "fell", "crossed", "max_slip_mm", "payload_kg", "mujoco_version", "params"):
+        assert key in m, key
+    assert m["sim_time_s"] == pytest.approx(2.0, abs=0.01) and m["fell"] is False
+    rows = list(csv.DictReader((out / "p.csv").open()))
+    # Forward: both claws are pressed on, then the head holds while the tail comes up.
+    assert [r["anchor"] for r in rows[:2]] == ["both", "head"]
+    assert float(rows[1]["tail_advance_mm"]) > 5 and int(rows[1]["head_seated_start"]) >= 3
+    assert float(rows[1]["slip_mm"]) < 1.0
+    frames = iio.imread(out / "v.gif")
+    assert frames.shape[1:3] == (480, 640) and len(frames) == 50
+    assert sorted(p.name for p in out.iterdir()) == ["m.json", "p.csv", "v.gif"]
 
 
 def test_bad_toml_file_is_named(tmp_path):

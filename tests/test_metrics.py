@@ -10,8 +10,11 @@ from springworm_sim.sim.rollout import Trajectory
 FLOOR = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
 
 
-def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0) -> Trajectory:
-    """A worm 0.1 m long moving at ``speed`` along x and turning at ``turn_rate`` (rad/s)."""
+def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0,
+             anchors=("head", "tail")) -> Trajectory:
+    """A worm 0.1 m long moving at ``speed`` along x and turning at ``turn_rate`` (rad/s), in
+    2 s phases from t = 1 s held in turn by ``anchors``; the head claw has 5 magnets seated,
+    but 2 from 3 s to 5 s, the tail 4 throughout."""
     t = np.arange(0, seconds + 1e-9, 0.01)
     moving = np.clip(t - 1.0, 0, None)  # the gait starts at t = 1 s
     centre = np.column_stack([speed * moving, np.zeros_like(t), 0.04 + lift * (t > 5)])
@@ -22,10 +25,12 @@ def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0) -> Tra
     claws = {"head": np.tile(head[0], (len(t), 1)), "tail": np.tile(tail[0], (len(t), 1))}
     claws["head"][:, 2] = claws["tail"][:, 2] = lift * (t > 5)
     claws["head"][:, 1] += slip * np.clip(t - 2.0, 0, 1)  # slides sideways while holding
-    log = [(1.0 + 2.0 * k, k % 2, ("head", "tail")[k % 2]) for k in range(5)]
+    log = [(1.0 + 2.0 * k, k % 2, anchors[k % 2]) for k in range(5)]
+    seated = {"head": np.where((t >= 3.0) & (t < 5.0), 2, 5), "tail": np.full(len(t), 4)}
     cycle_log = [5.0, 9.0]  # each cycle is two 2 s phases
     return Trajectory(time=t, qpos=np.zeros((len(t), 1)), tail=tail, head=head, claws=claws,
                       magnets_on={"head": np.ones(len(t), bool), "tail": np.ones(len(t), bool)},
+                      seated=seated,
                       phase_log=log, cycle_log=cycle_log, cycles=2, start_time=1.0,
                       wall_time_s=2.0, qpos0=np.zeros(1), qpos_final=np.zeros(1),
                       controls=np.zeros((0, 1)), control_every=5)
@@ -57,6 +62,33 @@ def test_slip_and_fall():
     assert m["max_slip_mm"] == pytest.approx(4.0, abs=0.05) and not m["fell"]
     assert metrics.summarise(scripted(slip=0.05), FLOOR)["fell"]
     assert metrics.summarise(scripted(lift=0.05), FLOOR)["fell"]
+
+
+def test_phases_break_the_gait_down():
+    """One row per 2 s phase: who held, how far each claw and the heading went, the holding
+    claw's slide (the head slides 4 mm sideways from 2 s to 3 s) and the seated magnets."""
+    rows = metrics.phases(scripted(speed=0.01, turn_rate=np.radians(1), slip=0.004), FLOOR)
+    assert [r["phase"] for r in rows] == [0, 1, 0, 1, 0]
+    assert [r["anchor"] for r in rows] == ["head", "tail", "head", "tail", "head"]
+    assert [r["start_s"] for r in rows] == pytest.approx([1, 3, 5, 7, 9])
+    assert [r["duration_s"] for r in rows][:4] == pytest.approx([1.99] * 4)
+    assert rows[0]["slip_mm"] == pytest.approx(4.0, abs=0.05)  # the head held, and slid
+    assert rows[1]["slip_mm"] == pytest.approx(0.0)  # the tail held still
+    assert all(r["head_advance_mm"] == pytest.approx(0.0, abs=1e-9) for r in rows[1:])
+    assert rows[0]["heading_deg"] == pytest.approx(1.99)  # 1 degree a second since 1 s
+    assert rows[1]["heading_deg"] == pytest.approx(3.99)
+    assert (rows[1]["head_seated_start"], rows[1]["head_seated_end"]) == (2, 2)
+    assert (rows[2]["head_seated_start"], rows[0]["head_seated_end"]) == (5, 5)
+    assert {r["tail_seated_start"] for r in rows} == {4}
+
+
+def test_a_phase_with_both_claws_off_has_no_holding_claw():
+    """A command stream may switch both magnets off (anchor 'none'): nothing holds, so
+    nothing slips, and the metrics are still computed."""
+    traj = scripted(slip=0.004, anchors=("none", "tail"))
+    assert metrics.max_slip(traj, FLOOR) == pytest.approx(0.0)
+    assert metrics.phases(traj, FLOOR)[0]["slip_mm"] == 0.0
+    assert metrics.summarise(traj, FLOOR)["max_slip_mm"] == pytest.approx(0.0)
 
 
 def test_standing_on_a_step_is_not_falling():

@@ -46,21 +46,61 @@ def fell(traj: Trajectory, surface: Surface) -> bool:
     return off or max_slip(traj, surface) > FALL_SLIP
 
 
+def _phase_spans(traj: Trajectory) -> list[tuple[int, str, np.ndarray]]:
+    """(phase index, anchoring claw, recorded-sample mask) for each logged phase with at least
+    two samples, the last running to the end of the recording."""
+    log = [*traj.phase_log, (traj.time[-1] + 1.0, -1, "")]
+    spans = []
+    for (t0, index, anchor), (t1, _, _) in itertools.pairwise(log):
+        mask = (traj.time >= t0) & (traj.time < t1)
+        if mask.sum() >= 2:
+            spans.append((index, anchor, mask))
+    return spans
+
+
+def _holding(traj: Trajectory, anchor: str) -> list[str]:
+    """The claws that hold in a phase anchored by ``anchor`` (none when both are off)."""
+    return [c for c in traj.claws if anchor in (c, "both")]
+
+
+def _slip(traj: Trajectory, surface: Surface, claw: str, mask: np.ndarray) -> float:
+    """Largest drift (m) of ``claw`` along the surface from where it was at the span's start."""
+    pos = traj.claws[claw][mask]
+    drift = pos - pos[0]
+    normal = surface.normal(pos[0])
+    drift -= np.outer(drift @ normal, normal)
+    return float(np.max(np.linalg.norm(drift, axis=1)))
+
+
 def max_slip(traj: Trajectory, surface: Surface) -> float:
     """Largest drift (m) of a holding claw, along the surface, over one phase it held alone."""
-    worst = 0.0
-    log = [*traj.phase_log, (traj.time[-1] + 1.0, -1, "")]
-    for (t0, _, anchor), (t1, _, _) in itertools.pairwise(log):
-        mask = (traj.time >= t0) & (traj.time < t1)
-        if mask.sum() < 2:
-            continue
-        for claw in (traj.claws if anchor == "both" else [anchor]):
-            pos = traj.claws[claw][mask]
-            drift = pos - pos[0]
-            normal = surface.normal(pos[0])
-            drift -= np.outer(drift @ normal, normal)
-            worst = max(worst, float(np.max(np.linalg.norm(drift, axis=1))))
-    return worst
+    return max((_slip(traj, surface, claw, mask) for _, anchor, mask in _phase_spans(traj)
+                for claw in _holding(traj, anchor)), default=0.0)
+
+
+def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> list[dict]:
+    """One row per gait phase (lengths in mm, angles in degrees): which claw held, how far each
+    claw moved along the intended direction, the holding claws' largest slide, the heading at
+    the phase's end, and each claw's seated magnets at its start and end: what tells a gait
+    that lands a claw on too few magnets from one whose holding claw slides. Rounded to the
+    recording's resolution (ms, 0.01 mm and 0.01 degree), for a table a person reads."""
+    head = heading(traj, surface)
+    rows = []
+    for index, anchor, mask in _phase_spans(traj):
+        k0, k1 = np.flatnonzero(mask)[[0, -1]]
+        row = {"phase": index, "anchor": anchor, "start_s": round(float(traj.time[k0]), 3),
+               "duration_s": round(float(traj.time[k1] - traj.time[k0]), 3)}
+        for claw, pos in traj.claws.items():
+            row[f"{claw}_advance_mm"] = round(
+                surface.advance(pos[k0], pos[k1], direction) * 1e3, 2)
+        slip = max((_slip(traj, surface, c, mask) for c in _holding(traj, anchor)), default=0.0)
+        row["slip_mm"] = round(slip * 1e3, 2)
+        row["heading_deg"] = round(float(np.degrees(head[k1] - head[_gait_start(traj)])), 2)
+        for claw, seated in traj.seated.items():
+            row[f"{claw}_seated_start"] = int(seated[k0])
+            row[f"{claw}_seated_end"] = int(seated[k1])
+        rows.append(row)
+    return rows
 
 
 def stride(traj: Trajectory, surface: Surface, direction: str = "forward") -> float | None:

@@ -34,6 +34,7 @@ class Trajectory:
     head: np.ndarray  # (n, 3) O1
     claws: dict[str, np.ndarray]  # claw -> (n, 3) mean position of its magnets
     magnets_on: dict[str, np.ndarray]  # claw -> (n,) bool command
+    seated: dict[str, np.ndarray]  # claw -> (n,) magnets seated, as last sensed
     phase_log: list[tuple[float, int, str]]  # (time, phase index, anchoring claw)
     cycle_log: list[float]  # when each gait cycle completed
     cycles: int
@@ -142,6 +143,7 @@ def rollout(scene: Scene, controller: Controller, duration: float,
             break
         if step % control_every == 0:
             obs = plant.sense(data)
+            seated = dict(obs.magnets_seated)
             if data.time < SETTLE_S:
                 plant.apply(data, np.zeros(4), True, True)
             else:
@@ -156,7 +158,7 @@ def rollout(scene: Scene, controller: Controller, duration: float,
             rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
                          data.site_xpos[plant.sites[1]].copy(),
                          {c: data.xpos[b].mean(axis=0) for c, b in plant.magnet_bodies.items()},
-                         dict(plant.on)))
+                         dict(plant.on), seated))
         if int(data.time) > shown:
             bar.update(int(data.time) - shown)
             shown = int(data.time)
@@ -168,6 +170,7 @@ def rollout(scene: Scene, controller: Controller, duration: float,
         tail=np.array([r[2] for r in rows]), head=np.array([r[3] for r in rows]),
         claws={c: np.array([r[4][c] for r in rows]) for c in names.CLAWS},
         magnets_on={c: np.array([r[5][c] for r in rows]) for c in names.CLAWS},
+        seated={c: np.array([r[6][c] for r in rows]) for c in names.CLAWS},
         phase_log=list(controller.phase_log), cycle_log=list(controller.cycle_log),
         cycles=controller.cycles, start_time=SETTLE_S,
         wall_time_s=wall, qpos0=qpos0, qpos_final=data.qpos.copy(), controls=np.array(controls),
