@@ -100,6 +100,10 @@ def test_standing_on_a_step_is_not_falling():
     # Beyond the edge the height is measured from the step's top, before it from the floor.
     np.testing.assert_allclose(top.height(np.array([[-0.2, 0, 0.05], [0.0, 0, 0.05]])),
                                [0.05, 0.0])
+    # A claw seated on the top, 7 mm up, with its centre 1 mm short of the edge, is on the
+    # steel (the 30 mm step's rollout was declared fallen so); 40 mm short, it is off it.
+    np.testing.assert_allclose(top.height(np.array([[-0.101, 0, 0.057], [-0.14, 0, 0.057]])),
+                               [np.hypot(0.001, 0.007), np.hypot(0.04, 0.007)])
 
 
 def test_crossed_needs_both_claws_past_the_edge():

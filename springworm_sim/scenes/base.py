@@ -85,8 +85,13 @@ class Terrace(Plane):
     rise: float = 0.0
 
     def height(self, points: np.ndarray) -> np.ndarray:
+        """Distance to the steel: above the top beyond the edge; before it, the nearer of the
+        floor and the step (a claw seated on the top with its centre just short of the edge
+        is on the surface, not ``rise`` above the floor)."""
         offset = np.asarray(points) - self.origin
-        return offset @ self.plane_normal - self.rise * (offset @ self.forward > self.edge)
+        up, along = offset @ self.plane_normal, offset @ self.forward
+        to_step = np.hypot(self.edge - along, np.maximum(up - self.rise, 0.0))
+        return np.where(along > self.edge, up - self.rise, np.minimum(up, to_step))
 
 
 @dataclass(frozen=True)
