@@ -27,6 +27,7 @@ VARIANTS: tuple[tuple[str, str | None, int, tuple[str, ...]], ...] = (
     ("sphere_forward_1kg", "sphere:radius=3.0", 0, ()),
     ("ditch_40mm", "ditch:depth=0.06", 0, ()), ("ditch_40mm", None, 1, ()),
     ("step_20mm", "step:height=0.01", 0, ()), ("step_20mm", "step:height=0.03", 0, ()),
+    ("step_20mm", "step:height=0.04", 0, ()),
     ("step_20mm", None, 1, ()), ("step_20mm", None, 0, ("backbone.segments=14",)),
     ("pipe_turn_45", "pipe:radius=0.5", 0, ()),
 )

@@ -42,6 +42,34 @@ def _add_payload_option(parser: argparse.ArgumentParser) -> None:
                              "spring")
 
 
+def _add_trajectory_outputs(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--video", metavar="FILE.mp4", help="rendered afterwards (.mp4 or .gif)")
+    parser.add_argument("--phases", metavar="FILE.csv", help="one row per gait phase: the "
+                        "holding claw, each claw's advance, slip, heading and seated magnets")
+
+
+def _check_trajectory_outputs(args: argparse.Namespace) -> None:
+    if args.video and Path(args.video).suffix.lower() not in (".mp4", ".gif"):
+        raise ParamError(f"--video {args.video}: expected an .mp4 or .gif file")
+    if args.phases and Path(args.phases).suffix.lower() != ".csv":
+        raise ParamError(f"--phases {args.phases}: expected a .csv file")
+
+
+def _trajectory_outputs(args: argparse.Namespace, video: Callable[[], None],
+                        phases: Callable[[], list[dict]]) -> Callable[[], None]:
+    """What is written before the metrics JSON appears: the video and the phase table, as
+    asked for on the command line."""
+    from springworm_sim.outputs import write_csv
+
+    def write() -> None:
+        if args.video:
+            video()
+        if args.phases:
+            write_csv(Path(args.phases), phases())
+
+    return write
+
+
 def _params(args: argparse.Namespace) -> Params:
     """Parameters from the defaults, the file, then each override, in that order."""
     params = load_params(args.params) if args.params else Params()
@@ -93,7 +121,6 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     import mujoco
 
     from springworm_sim.control.gaits import build_gait
-    from springworm_sim.outputs import write_csv
     from springworm_sim.params import to_dict
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim import metrics
@@ -103,10 +130,7 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     params = _params(args)
     if not args.duration > 0:
         raise ParamError(f"--duration {args.duration:g}: must be > 0 s")
-    if args.video and Path(args.video).suffix.lower() not in (".mp4", ".gif"):
-        raise ParamError(f"--video {args.video}: expected an .mp4 or .gif file")
-    if args.phases and Path(args.phases).suffix.lower() != ".csv":
-        raise ParamError(f"--phases {args.phases}: expected a .csv file")
+    _check_trajectory_outputs(args)
     scene = build_scene(args.scene, params, args.payload)
     if args.commands:
         from springworm_sim.control.remote import parse_commands
@@ -123,16 +147,13 @@ def cmd_rollout(args: argparse.Namespace) -> None:
               **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
               "payload_kg": args.payload, "mujoco_version": mujoco.__version__,
               "params": to_dict(params)}
-    def outputs() -> None:
-        if args.video:
-            camera = "track" if args.camera == "track" else "worm/head_camera"
-            render_video(scene.spec.compile(), traj.time, traj.qpos, args.video, camera,
-                         progress=not args.quiet)
-        if args.phases:
-            write_csv(Path(args.phases),
-                      metrics.phases(traj, scene.surface, controller.direction))
+    def video() -> None:
+        camera = "track" if args.camera == "track" else "worm/head_camera"
+        render_video(scene.spec.compile(), traj.time, traj.qpos, args.video, camera,
+                     progress=not args.quiet)
 
-    _write_atomic(Path(args.metrics), result, outputs)
+    _write_atomic(Path(args.metrics), result, _trajectory_outputs(
+        args, video, lambda: metrics.phases(traj, scene.surface, controller.direction)))
     print(f"{args.scene} {args.gait}: {result['distance_mm']:.1f} mm, "
           f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
           f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}")
@@ -145,11 +166,11 @@ def cmd_mission(args: argparse.Namespace) -> None:
     from springworm_sim.mission.run import HEAD_CAMERA, grade, run_mission, weld_marker
     from springworm_sim.params import to_dict
     from springworm_sim.scenes import build_scene
+    from springworm_sim.sim import metrics
     from springworm_sim.sim.render import render_video
 
     params = _params(args)
-    if args.video and Path(args.video).suffix.lower() not in (".mp4", ".gif"):
-        raise ParamError(f"--video {args.video}: expected an .mp4 or .gif file")
+    _check_trajectory_outputs(args)
     if args.camera not in ("overview", "head"):
         raise ParamError(f"--camera {args.camera}: expected overview or head")
     if not 1 <= args.fps <= 60:
@@ -176,7 +197,8 @@ def cmd_mission(args: argparse.Namespace) -> None:
         render_video(model, traj.time, traj.qpos, args.video, camera, fps=args.fps,
                      progress=not args.quiet, decorate=weld_marker(scene, views))
 
-    _write_atomic(Path(args.metrics), result, video if args.video else None)
+    _write_atomic(Path(args.metrics), result, _trajectory_outputs(
+        args, video, lambda: metrics.phases(traj, scene.surface)))
     print(f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
           f"{result['returned']} ({result['return_error_mm']:.0f} mm), fell {result['fell']}, "
           f"welds {result['welds_inspected']}/{result['welds_total']}, collisions "
@@ -330,10 +352,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--metrics", required=True, metavar="FILE.json")
-    p.add_argument("--video", metavar="FILE.mp4")
+    _add_trajectory_outputs(p)
     p.add_argument("--camera", default="track", help="track (follows the worm) or head")
-    p.add_argument("--phases", metavar="FILE.csv", help="one row per gait phase: the holding "
-                   "claw, each claw's advance, slip, heading and seated magnets")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_payload_option(p)
     _add_param_options(p)
@@ -344,7 +364,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--route", metavar="FILE", help="waypoints by hand (polar_deg azimuth_deg "
                    "a line) instead of the planned route")
     p.add_argument("--metrics", required=True, metavar="FILE.json")
-    p.add_argument("--video", metavar="FILE.mp4")
+    _add_trajectory_outputs(p)
     p.add_argument("--camera", default="overview", help="overview or head")
     p.add_argument("--fps", type=int, default=10, help="video frames per simulated second "
                    "(the video plays at the mission's real pace)")

@@ -314,6 +314,7 @@ def test_pilot_steers_to_each_waypoint_and_retraces_the_route_tail_first(params)
     (["--camera", "side"], "expected overview or head"),
     (["--route", "missing.txt"], "--route missing.txt: file not found"),
     (["--video", "m.avi"], "expected an .mp4 or .gif file"),
+    (["--phases", "p.json"], "--phases p.json: expected a .csv file"),
 ])
 def test_bad_mission_input_is_one_line_and_exit_2(tmp_path, args, fragment):
     import subprocess
