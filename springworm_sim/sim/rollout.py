@@ -143,7 +143,6 @@ def rollout(scene: Scene, controller: Controller, duration: float,
             break
         if step % control_every == 0:
             obs = plant.sense(data)
-            seated = dict(obs.magnets_seated)
             if data.time < SETTLE_S:
                 plant.apply(data, np.zeros(4), True, True)
             else:
@@ -158,7 +157,7 @@ def rollout(scene: Scene, controller: Controller, duration: float,
             rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
                          data.site_xpos[plant.sites[1]].copy(),
                          {c: data.xpos[b].mean(axis=0) for c, b in plant.magnet_bodies.items()},
-                         dict(plant.on), seated))
+                         dict(plant.on), obs.magnets_seated))
         if int(data.time) > shown:
             bar.update(int(data.time) - shown)
             shown = int(data.time)
