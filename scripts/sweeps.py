@@ -2,7 +2,7 @@
 
 Runs each variant of a benchmark row with the batch API and prints a Markdown table of the
 row's headline figures against the same thresholds. Usage:
-``python scripts/sweeps.py [--workers N] [--out FILE.md]`` (about 6 minutes on 2 cores).
+``python scripts/sweeps.py [--workers N] [--out FILE.md]`` (about 7 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -29,6 +29,11 @@ VARIANTS: tuple[tuple[str, str | None, int, tuple[str, ...]], ...] = (
     ("step_20mm", "step:height=0.01", 0, ()), ("step_20mm", "step:height=0.03", 0, ()),
     ("step_20mm", "step:height=0.04", 0, ()),
     ("step_20mm", None, 1, ()), ("step_20mm", None, 0, ("backbone.segments=14",)),
+    ("wall_turn_90", None, 1, ()), ("wall_turn_90", None, 0, ("backbone.segments=20",)),
+    ("wall_lateral", None, 1, ()),
+    ("sphere_forward_1kg", None, 1, ()),
+    ("sphere_forward_1kg", None, 0, ("backbone.segments=5",)),
+    ("sphere_spin", "sphere:radius=1.5", 0, ()), ("sphere_lateral", None, 1, ()),
     ("pipe_turn_45", "pipe:radius=0.5", 0, ()),
 )
 
