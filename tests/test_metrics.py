@@ -25,7 +25,7 @@ def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0,
     claws = {"head": np.tile(head[0], (len(t), 1)), "tail": np.tile(tail[0], (len(t), 1))}
     claws["head"][:, 2] = claws["tail"][:, 2] = lift * (t > 5)
     claws["head"][:, 1] += slip * np.clip(t - 2.0, 0, 1)  # slides sideways while holding
-    log = [(1.0 + 2.0 * k, k % 2, anchors[k % 2]) for k in range(5)]
+    log = [(1.0 + 2.0 * k, k % 2, anchors[k % 2], "forward") for k in range(5)]
     seated = {"head": np.where((t >= 3.0) & (t < 5.0), 2, 5), "tail": np.full(len(t), 4)}
     cycle_log = [5.0, 9.0]  # each cycle is two 2 s phases
     return Trajectory(time=t, qpos=np.zeros((len(t), 1)), tail=tail, head=head, claws=claws,
@@ -68,7 +68,7 @@ def test_phases_break_the_gait_down():
     """One row per 2 s phase: who held, how far each claw and the heading went, the holding
     claw's slide (the head slides 4 mm sideways from 2 s to 3 s) and the seated magnets."""
     rows = metrics.phases(scripted(speed=0.01, turn_rate=np.radians(1), slip=0.004), FLOOR)
-    assert [r["phase"] for r in rows] == [0, 1, 0, 1, 0]
+    assert [r["phase"] for r in rows] == [0, 1, 0, 1, 0] and rows[0]["gait"] == "forward"
     assert [r["anchor"] for r in rows] == ["head", "tail", "head", "tail", "head"]
     assert [r["start_s"] for r in rows] == pytest.approx([1, 3, 5, 7, 9])
     assert [r["duration_s"] for r in rows][:4] == pytest.approx([1.99] * 4)

@@ -87,7 +87,7 @@ class Controller(Protocol):
 
     name: str
     direction: str
-    phase_log: list[tuple[float, int, str]]
+    phase_log: list[tuple[float, int, str, str]]
 
     @property
     def finished(self) -> bool: ...
@@ -114,7 +114,7 @@ class GaitController:
     hold_heading: bool = False  # steer each cycle back to the start's heading (the tail IMU)
     loop_from: int = 0  # a cyclic gait repeats from this phase (those before run once)
     cycles: int = 0
-    phase_log: list[tuple[float, int, str]] = field(default_factory=list)
+    phase_log: list[tuple[float, int, str, str]] = field(default_factory=list)
     cycle_log: list[float] = field(default_factory=list)  # when each cycle completed
 
     def continue_from(self, other: GaitController) -> None:
@@ -248,7 +248,7 @@ class GaitController:
         self._target = self._reels.copy() if phase.keep_arc else self.reel_targets(phase)
         self._stage = "grip"
         self._timer = t
-        self.phase_log.append((t, self._index, phase.anchor))
+        self.phase_log.append((t, self._index, phase.anchor, self.name))
 
     def __call__(self, t: float, dt: float, obs: Observation) -> Command:
         """The command for time ``t``; ``dt`` is the control period."""
@@ -310,7 +310,7 @@ class Program:
 
     def __post_init__(self) -> None:
         self._current = 0
-        self.phase_log: list[tuple[float, int, str]] = []
+        self.phase_log: list[tuple[float, int, str, str]] = []
 
     @property
     def cycles(self) -> int:

@@ -60,7 +60,7 @@ class Pilot:
         return self._program.cycle_log if self._program else []
 
     @property
-    def phase_log(self) -> list[tuple[float, int, str]]:
+    def phase_log(self) -> list[tuple[float, int, str, str]]:
         return self._program.phase_log if self._program else []
 
     def next_commands(self, tail: np.ndarray, head: np.ndarray) -> list[str]:

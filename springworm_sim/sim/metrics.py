@@ -46,15 +46,15 @@ def fell(traj: Trajectory, surface: Surface) -> bool:
     return off or max_slip(traj, surface) > FALL_SLIP
 
 
-def _phase_spans(traj: Trajectory) -> list[tuple[int, str, np.ndarray]]:
-    """(phase index, anchoring claw, recorded-sample mask) for each logged phase with at least
-    two samples, the last running to the end of the recording."""
-    log = [*traj.phase_log, (traj.time[-1] + 1.0, -1, "")]
+def _phase_spans(traj: Trajectory) -> list[tuple[str, int, str, np.ndarray]]:
+    """(gait, phase index, anchoring claw, recorded-sample mask) for each logged phase with at
+    least two samples, the last running to the end of the recording."""
+    log = [*traj.phase_log, (traj.time[-1] + 1.0, -1, "", "")]
     spans = []
-    for (t0, index, anchor), (t1, _, _) in itertools.pairwise(log):
+    for (t0, index, anchor, gait), (t1, *_) in itertools.pairwise(log):
         mask = (traj.time >= t0) & (traj.time < t1)
         if mask.sum() >= 2:
-            spans.append((index, anchor, mask))
+            spans.append((gait, index, anchor, mask))
     return spans
 
 
@@ -74,21 +74,23 @@ def _slip(traj: Trajectory, surface: Surface, claw: str, mask: np.ndarray) -> fl
 
 def max_slip(traj: Trajectory, surface: Surface) -> float:
     """Largest drift (m) of a holding claw, along the surface, over one phase it held alone."""
-    return max((_slip(traj, surface, claw, mask) for _, anchor, mask in _phase_spans(traj)
+    return max((_slip(traj, surface, claw, mask) for _, _, anchor, mask in _phase_spans(traj)
                 for claw in _holding(traj, anchor)), default=0.0)
 
 
 def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> list[dict]:
-    """One row per gait phase (lengths in mm, angles in degrees): which claw held, how far each
-    claw moved along the intended direction, the holding claws' largest slide, the heading at
-    the phase's end, and each claw's seated magnets at its start and end: what tells a gait
-    that lands a claw on too few magnets from one whose holding claw slides. Rounded to the
-    recording's resolution (ms, 0.01 mm and 0.01 degree), for a table a person reads."""
+    """One row per gait phase (lengths in mm, angles in degrees): the gait (in a command stream,
+    the command), which claw held, how far each claw moved along the intended direction, the
+    holding claws' largest slide, the heading at the phase's end, and each claw's seated magnets
+    at its start and end: what tells a gait that lands a claw on too few magnets from one whose
+    holding claw slides. Rounded to the recording's resolution (ms, 0.01 mm and 0.01 degree),
+    for a table a person reads."""
     head = heading(traj, surface)
     rows = []
-    for index, anchor, mask in _phase_spans(traj):
+    for gait, index, anchor, mask in _phase_spans(traj):
         k0, k1 = np.flatnonzero(mask)[[0, -1]]
-        row = {"phase": index, "anchor": anchor, "start_s": round(float(traj.time[k0]), 3),
+        row = {"gait": gait, "phase": index, "anchor": anchor,
+               "start_s": round(float(traj.time[k0]), 3),
                "duration_s": round(float(traj.time[k1] - traj.time[k0]), 3)}
         for claw, pos in traj.claws.items():
             row[f"{claw}_advance_mm"] = round(

@@ -35,7 +35,7 @@ class Trajectory:
     claws: dict[str, np.ndarray]  # claw -> (n, 3) mean position of its magnets
     magnets_on: dict[str, np.ndarray]  # claw -> (n,) bool command
     seated: dict[str, np.ndarray]  # claw -> (n,) magnets seated, as last sensed
-    phase_log: list[tuple[float, int, str]]  # (time, phase index, anchoring claw)
+    phase_log: list[tuple[float, int, str, str]]  # (time, phase index, anchoring claw, gait)
     cycle_log: list[float]  # when each gait cycle completed
     cycles: int
     start_time: float  # when the gait started (after the settle)
