@@ -60,12 +60,13 @@ def _trajectory_outputs(args: argparse.Namespace, video: Callable[[], None],
     """What is written before the metrics JSON appears: the video and the phase table, as
     asked for on the command line."""
     from springworm_sim.outputs import write_csv
+    from springworm_sim.sim.metrics import PHASE_COLUMNS
 
     def write() -> None:
         if args.video:
             video()
         if args.phases:
-            write_csv(Path(args.phases), phases())
+            write_csv(Path(args.phases), phases(), PHASE_COLUMNS)
 
     return write
 

@@ -80,6 +80,7 @@ def test_phases_break_the_gait_down():
     assert (rows[1]["head_seated_start"], rows[1]["head_seated_end"]) == (2, 2)
     assert (rows[2]["head_seated_start"], rows[0]["head_seated_end"]) == (5, 5)
     assert {r["tail_seated_start"] for r in rows} == {4}
+    assert all(tuple(r) == metrics.PHASE_COLUMNS for r in rows)
 
 
 def test_a_phase_with_both_claws_off_has_no_holding_claw():

@@ -6,11 +6,15 @@ import itertools
 
 import numpy as np
 
+from springworm_sim.names import CLAWS
 from springworm_sim.scenes import Surface
 from springworm_sim.sim.rollout import Trajectory
 
 FALL_HEIGHT = 0.03  # m: both claws this far off the surface means the worm lost its hold
 FALL_SLIP = 0.03  # m: a holding claw that slides this far has lost its hold
+PHASE_COLUMNS = ("gait", "phase", "anchor", "start_s", "duration_s",
+                 *(f"{c}_advance_mm" for c in CLAWS), "slip_mm", "heading_deg",
+                 *(f"{c}_seated_{end}" for c in CLAWS for end in ("start", "end")))
 
 
 def body_centre(traj: Trajectory) -> np.ndarray:
