@@ -1,5 +1,6 @@
-"""Speed, measured side by side in one process: the full pipeline, the bare step loop it drives,
-batched physics on 1 and 2 threads, model compilation and offscreen rendering.
+"""Speed, measured side by side: the full pipeline, the bare step loop it drives, the same crawl
+as a fresh `springworm rollout` process timed from outside, batched physics on 1 and 2 threads,
+model compilation and offscreen rendering.
 
 The bare loop replays the pipeline's own controls on the same compiled model from the same
 start, so it is the limit for this model and gait (it must end in the same state, bit for bit).
@@ -7,16 +8,21 @@ start, so it is the limit for this model and gait (it must end in the same state
 
 from __future__ import annotations
 
+import json
+import subprocess
+import sys
+import tempfile
 import time
 from collections import deque
 from collections.abc import Iterator
+from pathlib import Path
 
 import mujoco
 import numpy as np
 from mujoco import rollout as mj_rollout
 
 from springworm_sim.control.gaits import build_gait
-from springworm_sim.params import Params
+from springworm_sim.params import Params, save_params
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
 from springworm_sim.sim.render import render_frames
@@ -98,6 +104,21 @@ def batch_steps_per_s(model: mujoco.MjModel, traj: Trajectory, threads: int) -> 
     return BATCH_ROLLOUTS * control.shape[1] / wall
 
 
+def whole_process(params: Params, duration: float) -> tuple[float, float]:
+    """(simulated s, wall s) of the flat crawl as a fresh ``springworm rollout`` process, timed
+    from outside: interpreter start, imports, compilation, the rollout and the metrics file."""
+    with tempfile.TemporaryDirectory() as tmp:
+        save_params(params, Path(tmp) / "params.toml")
+        command = [sys.executable, "-m", "springworm_sim.cli", "rollout", "--scene", "flat",
+                   "--gait", "forward", "--duration", str(duration), "--quiet",
+                   "--params", str(Path(tmp) / "params.toml"), "--metrics",
+                   str(Path(tmp) / "m.json")]
+        start = time.perf_counter()
+        subprocess.run(command, check=True, capture_output=True)
+        wall = time.perf_counter() - start
+        return json.loads((Path(tmp) / "m.json").read_text())["sim_time_s"], wall
+
+
 def measure(params: Params | None = None, duration: float = 45.0) -> dict:
     """Every figure of ``springworm bench --perf``."""
     params = params or Params()
@@ -117,6 +138,7 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
         start = time.perf_counter()
         spec.compile()
         compile_s.append(time.perf_counter() - start)
+    process_sim_s, process_wall_s = whole_process(params, duration)
     sps = {n: batch_steps_per_s(model, traj, n) for n in (1, 2)}
     start = time.perf_counter()
     frames = sum(1 for _ in render_frames(model, traj.time[:RENDER_FRAMES], traj.qpos,
@@ -126,6 +148,8 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
         "flat_forward": {
             "sim_time_s": sim_s,
             "real_time_factor": sim_s / pipeline_s,
+            "whole_process_real_time_factor": process_sim_s / process_wall_s,
+            "whole_process_s": process_wall_s,
             "bare_step_real_time_factor": sim_s / bare_s,
             "overhead_ratio": pipeline_s / bare_s,
             "bare_replay_identical": bool(np.array_equal(bare_qpos, traj.qpos_final)),
@@ -149,7 +173,9 @@ def table(perf: dict) -> str:
     """The speed figures as lines of text, with the targets of the [bench] issue."""
     ff, batch = perf["flat_forward"], perf["batch"]
     rows = [
-        ("flat_forward.real_time_factor", f"{ff['real_time_factor']:.2f}", ">= 20"),
+        ("flat_forward.whole_process_real_time_factor",
+         f"{ff['whole_process_real_time_factor']:.2f}", ">= 20 (a fresh process, timed outside)"),
+        ("flat_forward.real_time_factor", f"{ff['real_time_factor']:.2f}", "the pipeline"),
         ("flat_forward.bare_step_real_time_factor", f"{ff['bare_step_real_time_factor']:.2f}",
          "the limit"),
         ("flat_forward.overhead_ratio", f"{ff['overhead_ratio']:.3f}", "<= 1.25"),

@@ -145,9 +145,13 @@ def test_perf_reports_every_figure_and_the_profile(params):
     result = perf.measure(params, duration=1.0)
     ff = result["flat_forward"]
     assert ff["bare_replay_identical"]
-    for key in ("real_time_factor", "bare_step_real_time_factor", "overhead_ratio", "us_per_step"):
+    for key in ("real_time_factor", "bare_step_real_time_factor", "overhead_ratio", "us_per_step",
+                "whole_process_real_time_factor"):
         assert ff[key] > 0
+    # A fresh process pays for the interpreter, the imports and the compile on top.
+    assert ff["whole_process_real_time_factor"] < ff["real_time_factor"]
     assert set(result["batch"]["steps_per_s"]) == {"1", "2"}
     assert result["compile_ms"] > 0 and result["render_fps"] > 0
     text = perf.table(result)
+    assert "flat_forward.whole_process_real_time_factor" in text
     assert "flat_forward.real_time_factor" in text and "profile: constraint solve" in text
