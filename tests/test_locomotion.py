@@ -53,20 +53,15 @@ def test_pitch_lifts_the_head(params):
     assert abs(m["distance_mm"]) < 5
 
 
-@pytest.mark.parametrize(("gait", "seconds", "distance_mm", "heading_deg"), [
-    ("climb-step", 14.0, 35.0, None),  # lift-and-reach: the claws come down on the floor (50 mm)
-    ("cross-ditch", 8.0, 50.0, None),  # the plain crawl (67 mm)
-    ("spin", 8.0, None, 90.0),  # the first cycles of the 360-degree turn (122 degrees)
+@pytest.mark.parametrize(("gait", "seconds", "metric", "at_least"), [
+    ("climb-step", 14.0, "distance_mm", 35.0),  # lift-and-reach: the claws come down (50 mm)
+    ("cross-ditch", 8.0, "distance_mm", 50.0),  # the plain crawl (67 mm)
+    ("spin", 8.0, "heading_change_deg", 90.0),  # the first cycles of the spin (122 degrees)
 ])
-def test_every_other_gait_makes_headway_on_flat_ground(params, gait, seconds, distance_mm,
-                                                        heading_deg):
+def test_every_other_gait_makes_headway_on_flat_ground(params, gait, seconds, metric, at_least):
     """The obstacle gaits still crawl where there is no obstacle, and the spin turns."""
     _, m = run(params, "flat", gait, seconds)
-    assert not m["fell"]
-    if distance_mm is not None:
-        assert m["distance_mm"] > distance_mm, m
-    if heading_deg is not None:
-        assert m["heading_change_deg"] > heading_deg, m
+    assert m[metric] > at_least and not m["fell"], m
 
 
 def test_hold_stays_put_on_flat_ground(params):
