@@ -1,12 +1,13 @@
-"""Why the 45-degree turn on the 0.31 m pipe falls: the same turn under changed physics, and the
-holding claw's load over the first re-grip.
+"""Why the 45-degree turn on the 0.31 m pipe falls: the same turn under changed physics, the
+plain crawl started along a helix on the pipe, and the holding claw's load over the first re-grip.
 
 Runs the benchmark's rollout (`pipe`, `turn:angle_deg=45`, 30 s) with the defaults, without
-gravity, with a spring 10x softer or stiffer in torsion and with stronger magnets, then replays
-the defaults' recorded states to show, while the tail holds alone, how many of its magnets are
-seated and the moment that the worm's weight exerts about the tail claw's centre in the
-surface's tangent plane (the moment that peels it).
-Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 2 minutes on 2 cores).
+gravity, with a spring 10x and 1000x softer or 10x stiffer in torsion and with stronger magnets;
+then the forward crawl (20 s) started at headings of 0 to 45 degrees up the pipe
+(`pipe:heading_deg=...`), and at 45 degrees under changed physics; then replays the defaults'
+recorded turn to show, while the tail holds alone, how many of its magnets are seated and the
+moment that the worm's weight exerts about the tail claw's centre in the surface's tangent plane.
+Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 3 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -26,31 +27,57 @@ from springworm_sim.sim import metrics
 from springworm_sim.sim.batch import run_batch
 from springworm_sim.sim.rollout import Plant, Trajectory, rollout
 
-GAIT, DURATION = "turn:angle_deg=45", 30.0
-# (label, parameter overrides, gravity on, factor on the spring's twist-hinge stiffness)
-VARIANTS: tuple[tuple[str, tuple[str, ...], bool, float], ...] = (
+TURN, TURN_S, CRAWL_S = "turn:angle_deg=45", 30.0, 20.0
+GENTLE_LAW = ("claws.air_gap_scale=0.0005", "claws.contact_gap=0.004")
+# (label, scene, gait, seconds, parameter overrides, gravity on, factor on the twist stiffness)
+Variant = tuple[str, str, str, float, tuple[str, ...], bool, float]
+TURNS: tuple[Variant, ...] = tuple((label, "pipe", TURN, TURN_S, sets, gravity, twist)
+                                   for label, sets, gravity, twist in (
     ("defaults", (), True, 1.0),
     ("gravity off", (), False, 1.0),
     ("spring twist stiffness x0.1", (), True, 0.1),
+    ("spring twist stiffness x0.001", (), True, 0.001),
     ("spring twist stiffness x10", (), True, 10.0),
     ("magnet_force x1.5 (19.2 N)", ("claws.magnet_force=19.2",), True, 1.0),
     ("magnet_force x2 (25.6 N)", ("claws.magnet_force=25.6",), True, 1.0),
-)
+))
+CRAWLS: tuple[Variant, ...] = tuple(
+    (f"heading {heading} deg{', ' + label if label else ''}", f"pipe:heading_deg={heading}",
+     "forward", CRAWL_S, sets, True, twist) for heading, label, sets, twist in (
+        (0, "", (), 1.0), (5, "", (), 1.0), (10, "", (), 1.0), (20, "", (), 1.0),
+        (45, "", (), 1.0),
+        (45, "spring twist stiffness x0.001", (), 0.001),
+        (45, "cantilevers 5x softer (1 mm wide)", ("claws.cantilever_width=0.001",), 1.0),
+        (45, "magnet_force x2 (25.6 N)", ("claws.magnet_force=25.6",), 1.0),
+        (45, "g0 0.5 mm, same seated pull (44 N a claw on the 500 mm sphere, not 16)",
+         GENTLE_LAW, 1.0)))
 TIMELINE_S = (1.5, 3.6)  # s of the defaults' timeline shown: the first swing and re-grip
 TIMELINE_EVERY = 10  # recorded samples (10 ms each) between timeline rows
 
 
-def run(variant: tuple[str, tuple[str, ...], bool, float]) -> tuple[dict, Trajectory]:
-    """The benchmark's turn under one variant: its metrics and trajectory."""
-    _, overrides, gravity, twist = variant
-    scene = build_scene("pipe", with_overrides(Params(), list(overrides)))
+def run(variant: Variant) -> tuple[dict, list[dict], Trajectory]:
+    """One rollout under a variant: its metrics, phase table and trajectory."""
+    _, scene_spec, gait, seconds, overrides, gravity, twist = variant
+    scene = build_scene(scene_spec, with_overrides(Params(), list(overrides)))
     if not gravity:
         scene.spec.option.gravity = [0.0, 0.0, 0.0]
     for k in range(1, scene.params.backbone.segments + 2):  # every element's twist hinge
         joint = scene.spec.joint(names.scoped(names.backbone_joint(k, "twist")))
         joint.stiffness = joint.stiffness * twist
-    traj = rollout(scene, build_gait(GAIT, scene.params), DURATION, progress=False)
-    return metrics.summarise(traj, scene.surface), traj
+    controller = build_gait(gait, scene.params)
+    traj = rollout(scene, controller, seconds, progress=False)
+    return (metrics.summarise(traj, scene.surface, controller.direction),
+            metrics.phases(traj, scene.surface, controller.direction), traj)
+
+
+def worst_hold(phases: list[dict]) -> str:
+    """The one-claw phase in which the holding claw slid furthest: which claw, on how many
+    seated magnets it started, and how far it slid (a fall is a slide of 100 mm or more)."""
+    holds = [r for r in phases if r["anchor"] in names.CLAWS]
+    if not holds:
+        return "-"
+    row = max(holds, key=lambda r: r["slip_mm"])
+    return f"{row['anchor']} on {row[row['anchor'] + '_seated_start']}, {row['slip_mm']:.1f} mm"
 
 
 def timeline(traj: Trajectory) -> list[tuple[float, bool, bool, int, float]]:
@@ -83,15 +110,23 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
-    results = run_batch(list(VARIANTS), processes=True, fn=run)
-    lines = ["| variant | heading change deg | fell |", "|---|---|---|"]
-    for (label, *_), (m, _) in zip(VARIANTS, results, strict=True):
+    results = run_batch([*TURNS, *CRAWLS], processes=True, fn=run)
+    turns, crawls = results[:len(TURNS)], results[len(TURNS):]
+    lines = ["The turn (`pipe`, `turn:angle_deg=45`, 30 s):", "",
+             "| variant | heading change deg | fell |", "|---|---|---|"]
+    for (label, *_), (m, _, _) in zip(TURNS, turns, strict=True):
         lines.append(f"| {label} | {m['heading_change_deg']:.1f} | {m['fell']} |")
-    lines += ["", "The defaults, while the first swing and re-grip run:", "",
+    lines += ["", "The forward crawl, 20 s, started along a helix (`pipe:heading_deg=...`):", "",
+              "| start | distance mm | fell | worst one-claw phase: claw, seated magnets, slide |",
+              "|---|---|---|---|"]
+    for (label, *_), (m, phases, _) in zip(CRAWLS, crawls, strict=True):
+        lines.append(f"| {label} | {m['distance_mm']:.1f} | {m['fell']} | "
+                     f"{worst_hold(phases)} |")
+    lines += ["", "The defaults' turn, while the first swing and re-grip run:", "",
               "| t s | tail on | head on | tail magnets seated | peel moment N m |",
               "|---|---|---|---|---|"]
     lines += [f"| {t:.2f} | {tail} | {head} | {seated} | {peel:.3f} |"
-              for t, tail, head, seated, peel in timeline(results[0][1])]
+              for t, tail, head, seated, peel in timeline(turns[0][2])]
     text = "\n".join(lines) + "\n"
     emit(text, args.out)
 

@@ -217,10 +217,22 @@ def test_bad_gaits_are_refused(params, gait, message):
         build_gait(gait, params)
 
 
+@pytest.mark.parametrize(("scene", "heading"), [("wall", 30.0), ("pipe", -30.0)])
+def test_a_start_heading_turns_the_worm_on_the_surface(params, scene, heading):
+    """``heading_deg`` starts the worm turned on the wall, or along a helix on the pipe, with
+    both claws on the steel: it holds there, at the heading asked for."""
+    traj, m = run(params, f"{scene}:heading_deg={heading:g}", "hold", 1.0)
+    start = build_scene(f"{scene}:heading_deg={heading:g}", params).surface
+    assert math.degrees(metrics.heading(traj, start)[0]) == pytest.approx(heading, abs=1.0)
+    assert not m["fell"] and abs(m["heading_change_deg"]) < 1.0
+    assert min(int(traj.seated[c][-1]) for c in traj.seated) >= 2
+
+
 @pytest.mark.parametrize(
     ("scene", "message"),
     [("moon", "unknown scene 'moon'"), ("wall:height=1", "unknown option 'height'"),
-     ("wall:start_height=-1", "must be > 0"), ("flat:x=1", "allowed: none")],
+     ("wall:start_height=-1", "must be > 0"), ("flat:x=1", "allowed: none"),
+     ("pipe:heading_deg=120", r"heading_deg must be in \[-90, 90\]")],
 )
 def test_bad_scenes_are_refused(params, scene, message):
     with pytest.raises(ParamError, match=message):

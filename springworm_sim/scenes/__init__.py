@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import inspect
+import math
 
 from springworm_sim.params import ParamError, Params, parse_spec
 from springworm_sim.scenes.base import Scene, SceneBuilder, Surface, flat
@@ -11,7 +12,12 @@ from springworm_sim.scenes.terrains import ditch, pipe, sphere, step, wall
 
 SCENES: dict[str, SceneBuilder] = {"flat": flat, "step": step, "ditch": ditch, "wall": wall,
                                    "pipe": pipe, "sphere": sphere, "rpv": rpv}
-"""Every scene by name; its keyword arguments (in metres) are its parameters."""
+"""Every scene by name; its keyword arguments (metres, or degrees if named so) are its
+parameters, which must be positive unless ``SIGNED_OPTIONS`` gives their range."""
+
+SIGNED_OPTIONS: dict[str, tuple[float, float]] = {"heading_deg": (-90.0, 90.0)}
+"""Options that may be zero or negative, with their allowed ranges (a start heading: up the
+wall or pipe at 0, to the left if positive, no further round than horizontal)."""
 
 
 def scene_options(name: str) -> dict[str, float]:
@@ -35,9 +41,12 @@ def build_scene(spec: str, params: Params, payload: float = 0.0) -> Scene:
             values[key] = float(text)
         except ValueError:
             raise ParamError(f"--scene {spec}: {key} must be a number, got {text!r}") from None
-        if not values[key] > 0:
+        lo, hi = SIGNED_OPTIONS.get(key, (0.0, math.inf))
+        if key in SIGNED_OPTIONS and not lo <= values[key] <= hi:
+            raise ParamError(f"--scene {spec}: {key} must be in [{lo:g}, {hi:g}], got {text}")
+        if key not in SIGNED_OPTIONS and not values[key] > 0:
             raise ParamError(f"--scene {spec}: {key} must be > 0, got {text}")
     return SCENES[name](params, payload=payload, **values)
 
 
-__all__ = ["SCENES", "Scene", "Surface", "build_scene", "scene_options"]
+__all__ = ["SCENES", "SIGNED_OPTIONS", "Scene", "Surface", "build_scene", "scene_options"]

@@ -1,4 +1,4 @@
-"""Terrains: a vertical steel wall (more to come: step, ditch, pipe, sphere)."""
+"""Terrains: a vertical steel wall, a vertical pipe, a sphere, a step and a ditch."""
 
 from __future__ import annotations
 
@@ -20,13 +20,12 @@ from springworm_sim.scenes.base import (
     new_world,
 )
 
-# Worm frame on a wall whose face looks along +x: z0 up, y0 away from the wall, x0 along -y.
-HEAD_UP_ON_WALL = (math.sqrt(0.5), 0.0, 0.0, -math.sqrt(0.5))
-
 
 def wall(params: Params, payload: float = 0.0, thickness: float = 0.002,
-         start_height: float = 0.15) -> Scene:
-    """A vertical 2 mm steel plate; the worm starts on it, head up, above a steel floor."""
+         start_height: float = 0.15, heading_deg: float = 0.0) -> Scene:
+    """A vertical 2 mm steel plate above a steel floor; the worm starts on it, its tail plate
+    ``start_height`` up, heading up, or turned about its tail claw by ``heading_deg`` to the
+    left (right if negative)."""
     spec = new_world("wall", params)
     spec.stat.center = [0.0, 0.0, start_height + 0.1]
     add_surface(spec.worldbody, params, True, name="wall", type=mujoco.mjtGeom.mjGEOM_BOX,
@@ -34,8 +33,11 @@ def wall(params: Params, payload: float = 0.0, thickness: float = 0.002,
                 material="steel")
     add_surface(spec.worldbody, params, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
                 size=[2.0, 2.0, 0.05], material="steel")
-    attach_worm(spec, params, payload, np.array([standing_height(params), 0.0, start_height]),
-                quat=HEAD_UP_ON_WALL)
+    # The face looks along +x; seen from it with the head up, the worm's left is -y.
+    psi = math.radians(heading_deg)
+    below = np.array([0.0, 0.0, start_height - _tail_claw_setback(params)])
+    above = below + _claw_span(params) * np.array([0.0, -math.sin(psi), math.cos(psi)])
+    attach_worm(spec, params, payload, *_straddle(params, below, above, np.array([1.0, 0, 0])))
     surface = Plane(np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     return Scene("wall", spec, surface, params)
 
@@ -47,9 +49,33 @@ def _frame_quat(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
     return quat
 
 
+def _claw_span(params: Params) -> float:
+    """Distance (m) between the claw centres of the straight worm at rest."""
+    bb, c = params.backbone, params.claws
+    return bb.rest_length + 2 * (bb.plate_thickness + c.offset)
+
+
+def _tail_claw_setback(params: Params) -> float:
+    """Distance (m) along the body from the tail claw's centre to the tail frame O0."""
+    return params.backbone.plate_thickness + params.claws.offset
+
+
+def _straddle(params: Params, below: np.ndarray, above: np.ndarray,
+              normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Tail frame pose (position, quaternion) of the straight worm whose tail claw stands on
+    the surface point ``below`` and head claw on ``above``, its up (y0) along ``normal``."""
+    z0 = (above - below) / np.linalg.norm(above - below)
+    y0 = normal - (normal @ z0) * z0
+    y0 /= np.linalg.norm(y0)
+    pos = below + y0 * standing_height(params) + z0 * _tail_claw_setback(params)
+    return pos, _frame_quat(np.cross(y0, z0), y0, z0)
+
+
 def pipe(params: Params, payload: float = 0.0, radius: float = 0.31,
-         start_height: float = 0.2) -> Scene:
-    """A vertical steel pipe of radius ``radius``; the worm on its outside, head up."""
+         start_height: float = 0.2, heading_deg: float = 0.0) -> Scene:
+    """A vertical steel pipe of radius ``radius``; the worm on its outside, its tail plate
+    ``start_height`` up, heading up, or turned about its tail claw by ``heading_deg`` to the
+    left (right if negative), its head claw on the helix of that heading."""
     spec = new_world("pipe", params)
     spec.stat.center = [radius, 0.0, start_height + 0.1]
     add_surface(spec.worldbody, params, True, 1 / (2 * radius), name="pipe",
@@ -57,10 +83,15 @@ def pipe(params: Params, payload: float = 0.0, radius: float = 0.31,
                 material="steel")
     add_surface(spec.worldbody, params, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
                 size=[3.0, 3.0, 0.05], material="steel")
-    # y0 (the worm's up) radially out along +x, z0 up the pipe.
-    y0, z0 = np.array([1.0, 0, 0]), np.array([0.0, 0, 1])
-    pos = np.array([radius + standing_height(params), 0.0, start_height])
-    attach_worm(spec, params, payload, pos, quat=_frame_quat(np.cross(y0, z0), y0, z0))
+    # The tail claw on the pipe at azimuth 0 (+x); seen from outside with the head up, the
+    # worm's left is towards -azimuth. The head claw is one claw span along the helix.
+    psi, span = math.radians(heading_deg), _claw_span(params)
+    turn = -span * math.sin(psi) / radius
+    below = np.array([radius, 0.0, start_height - _tail_claw_setback(params)])
+    above = np.array([radius * math.cos(turn), radius * math.sin(turn),
+                      below[2] + span * math.cos(psi)])
+    normal = np.array([math.cos(turn / 2), math.sin(turn / 2), 0.0])
+    attach_worm(spec, params, payload, *_straddle(params, below, above, normal))
     return Scene("pipe", spec, VerticalCylinder(np.zeros(3), radius), params)
 
 
@@ -82,22 +113,13 @@ def sphere_pose(params: Params, radius: float, polar: float,
     """Tail frame pose (position, quaternion) of the worm on a sphere centred at the origin,
     midway between its claws at ``polar``/``azimuth`` (rad), heading up towards the top."""
     # Both claws on the surface: the body lies along the chord between the points under the
-    # claws, which straddle the start point, with y0 along the mean normal there.
-    bb, c = params.backbone, params.claws
-    claw_span = bb.rest_length + 2 * (bb.plate_thickness + c.offset)
-    half = claw_span / 2 / radius
-    below, above = (radius * np.array([math.sin(a), 0.0, math.cos(a)])
-                    for a in (polar + half, polar - half))
-    z0 = (above - below) / np.linalg.norm(above - below)
-    y0 = np.array([math.sin(polar), 0.0, math.cos(polar)])
-    y0 -= (y0 @ z0) * z0
-    y0 /= np.linalg.norm(y0)
-    tail_claw = below + y0 * standing_height(params)
-    pos = tail_claw + z0 * (bb.plate_thickness + c.offset)
+    # claws, which straddle the start point, with y0 along the normal there.
+    half = _claw_span(params) / 2 / radius
     ca, sa = math.cos(azimuth), math.sin(azimuth)
     turn = np.array([[ca, -sa, 0.0], [sa, ca, 0.0], [0.0, 0.0, 1.0]])
-    y0, z0 = turn @ y0, turn @ z0
-    return turn @ pos, _frame_quat(np.cross(y0, z0), y0, z0)
+    below, above = (turn @ (radius * np.array([math.sin(a), 0.0, math.cos(a)]))
+                    for a in (polar + half, polar - half))
+    return _straddle(params, below, above, turn @ [math.sin(polar), 0.0, math.cos(polar)])
 
 
 def step(params: Params, payload: float = 0.0, height: float = 0.02,
