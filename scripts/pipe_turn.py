@@ -1,13 +1,14 @@
 """Why the 45-degree turn on the 0.31 m pipe falls: the same turn under changed physics, the
-plain crawl started along a helix on the pipe, and the holding claw's load over the first re-grip.
+plain crawl started along a helix, the turn on larger pipes, and the tail's load as it re-grips.
 
 Runs the benchmark's rollout (`pipe`, `turn:angle_deg=45`, 30 s) with the defaults, without
 gravity, with a spring 10x and 1000x softer or 10x stiffer in torsion and with stronger magnets;
 then the forward crawl (20 s) started at headings of 0 to 45 degrees up the pipe
-(`pipe:heading_deg=...`), and at 45 degrees under changed physics; then replays the defaults'
-recorded turn to show, while the tail holds alone, how many of its magnets are seated and the
-moment that the worm's weight exerts about the tail claw's centre in the surface's tangent plane.
-Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 3 minutes on 2 cores).
+(`pipe:heading_deg=...`), and at 45 degrees under changed physics; then the turn on pipes of 0.5
+to 1 m radius; then replays the defaults' recorded turn to show, while the tail holds alone, how
+many of its magnets are seated and the moment that the worm's weight exerts about the tail
+claw's centre in the surface's tangent plane.
+Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 80 s on 2 cores).
 """
 
 from __future__ import annotations
@@ -51,6 +52,9 @@ CRAWLS: tuple[Variant, ...] = tuple(
         (45, "magnet_force x2 (25.6 N)", ("claws.magnet_force=25.6",), 1.0),
         (45, "g0 0.5 mm, same seated pull (44 N a claw on the 500 mm sphere, not 16)",
          GENTLE_LAW, 1.0)))
+RADII: tuple[Variant, ...] = tuple((f"radius {r} m", f"pipe:radius={r}", TURN, TURN_S, (),
+                                    True, 1.0) for r in (0.5, 0.6, 0.68, 0.75, 1.0))
+WORST = "worst one-claw phase: claw, seated magnets, slide"
 TIMELINE_S = (1.5, 3.6)  # s of the defaults' timeline shown: the first swing and re-grip
 TIMELINE_EVERY = 10  # recorded samples (10 ms each) between timeline rows
 
@@ -110,17 +114,23 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
-    results = run_batch([*TURNS, *CRAWLS], processes=True, fn=run)
-    turns, crawls = results[:len(TURNS)], results[len(TURNS):]
+    results = run_batch([*TURNS, *CRAWLS, *RADII], processes=True, fn=run)
+    turns, crawls = results[:len(TURNS)], results[len(TURNS):len(TURNS) + len(CRAWLS)]
     lines = ["The turn (`pipe`, `turn:angle_deg=45`, 30 s):", "",
              "| variant | heading change deg | fell |", "|---|---|---|"]
     for (label, *_), (m, _, _) in zip(TURNS, turns, strict=True):
         lines.append(f"| {label} | {m['heading_change_deg']:.1f} | {m['fell']} |")
     lines += ["", "The forward crawl, 20 s, started along a helix (`pipe:heading_deg=...`):", "",
-              "| start | distance mm | fell | worst one-claw phase: claw, seated magnets, slide |",
+              f"| start | distance mm | fell | {WORST} |",
               "|---|---|---|---|"]
     for (label, *_), (m, phases, _) in zip(CRAWLS, crawls, strict=True):
         lines.append(f"| {label} | {m['distance_mm']:.1f} | {m['fell']} | "
+                     f"{worst_hold(phases)} |")
+    lines += ["", "The turn on larger pipes (the 0.31 m pipe's is the defaults' row above):", "",
+              f"| pipe | heading change deg | fell | {WORST} |",
+              "|---|---|---|---|"]
+    for (label, *_), (m, phases, _) in zip(RADII, results[-len(RADII):], strict=True):
+        lines.append(f"| {label} | {m['heading_change_deg']:.1f} | {m['fell']} | "
                      f"{worst_hold(phases)} |")
     lines += ["", "The defaults' turn, while the first swing and re-grip run:", "",
               "| t s | tail on | head on | tail magnets seated | peel moment N m |",
