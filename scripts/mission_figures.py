@@ -1,6 +1,6 @@
 """The README's mission pictures: the overview of the route and a head-camera frame of a weld.
 
-Runs the mission (``--scene``, by default the quick one from 17 degrees), then renders from the
+Runs the mission (``--scene``, by default the shorter one from 17 degrees), then renders from the
 recording: ``docs/mission_overview.png`` (the planned route in yellow, the worm's track in
 cyan, from the overview camera with a render-only light: the vessel is dark) and
 ``docs/mission_weld.png`` (the head camera, lit by the head lamp only, at the moment it looks

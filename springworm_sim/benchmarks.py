@@ -83,7 +83,6 @@ class Scenario:
     payload: float = 0.0
     overrides: tuple[str, ...] = ()
     kind: str = "rollout"  # or "validation" (the [model] bench test) or "mission" (on rpv)
-    quick_scene: str | None = None  # the scene for --quick (a mission from nearer the top)
     known_failure: str = ""  # an open bug that makes this scenario fail, and where it is tracked
 
     def job(self, quick: bool, params: Params) -> RolloutJob:
@@ -153,7 +152,7 @@ SCENARIOS: tuple[Scenario, ...] = (
         equals("returned", True, "issue 5: back within 50 mm of the start"), HOLDS,
         at_least("welds_inspected", 4, "issue 5: at least 4 welds inspected"),
         at_most("collisions", 0, "the worm passes between the nozzles without touching them")),
-        scene="rpv", kind="mission", duration=600.0, quick_scene="rpv:start_deg=17"),
+        scene="rpv", kind="mission", duration=600.0),
 )
 """Every benchmark by name: the [locomotion] table, its negative controls and the validation."""
 
@@ -213,8 +212,7 @@ def _grade(task: _Task, start: float) -> dict:
         rtf, metrics = None, {}
     else:
         metrics = (run_job(s.job(task.quick, task.params)) if s.kind == "rollout" else
-                   mission_metrics(s.quick_scene if task.quick and s.quick_scene else s.scene,
-                                   task.params))
+                   mission_metrics(s.scene, task.params))
         results = [t.check(metrics) for t in s.checks]
         rtf = metrics["real_time_factor"]
     return _record(s, results, rtf, metrics, start)
