@@ -85,9 +85,9 @@ class Scenario:
     kind: str = "rollout"  # or "validation" (the [model] bench test) or "mission" (on rpv)
     known_failure: str = ""  # an open bug that makes this scenario fail, and where it is tracked
 
-    def job(self, quick: bool, params: Params) -> RolloutJob:
+    def job(self, quick: bool, params: Params, seed: int = 0) -> RolloutJob:
         duration = self.quick_duration if quick and self.quick_duration else self.duration
-        return RolloutJob(self.scene, self.gait, duration, self.payload,
+        return RolloutJob(self.scene, self.gait, duration, self.payload, seed=seed,
                           overrides=self.overrides, params=params)
 
 
@@ -159,7 +159,7 @@ SCENARIOS: tuple[Scenario, ...] = (
 REGISTRY = {s.name: s for s in SCENARIOS}
 
 
-def mission_metrics(scene_spec: str, params: Params) -> dict:
+def mission_metrics(scene_spec: str, params: Params, seed: int = 0) -> dict:
     """Plan the route on the scene, drive it and grade it (the ``springworm mission`` JSON)."""
     from springworm_sim.mission.route import plan_route
     from springworm_sim.mission.run import grade, run_mission
@@ -167,7 +167,7 @@ def mission_metrics(scene_spec: str, params: Params) -> dict:
 
     scene = build_scene(scene_spec, params)
     route = plan_route(scene.vessel)
-    traj, views = run_mission(scene, route, progress=False)
+    traj, views = run_mission(scene, route, progress=False, seed=seed)
     return {**grade(scene, route, traj, views)[0], "commands": traj.info["commands"]}
 
 
@@ -190,6 +190,7 @@ class _Task:
     scenario: Scenario
     quick: bool
     params: Params = field(default_factory=Params)
+    seed: int = 0
 
 
 def _run_task(task: _Task) -> dict:
@@ -201,7 +202,7 @@ def _run_task(task: _Task) -> dict:
         return _grade(task, start)
     except SimulationError as exc:
         failed = Check("simulation", None, "stable", False, str(exc))
-        return {**_record(s, [failed], None, {}, start), "error": str(exc)}
+        return {**_record(s, [failed], None, {}, start, task.seed), "error": str(exc)}
 
 
 def _grade(task: _Task, start: float) -> dict:
@@ -211,21 +212,22 @@ def _grade(task: _Task, start: float) -> dict:
         results = suite_checks(task.params)
         rtf, metrics = None, {}
     else:
-        metrics = (run_job(s.job(task.quick, task.params)) if s.kind == "rollout" else
-                   mission_metrics(s.scene, task.params))
+        metrics = (run_job(s.job(task.quick, task.params, task.seed)) if s.kind == "rollout"
+                   else mission_metrics(s.scene, task.params, task.seed))
         results = [t.check(metrics) for t in s.checks]
         rtf = metrics["real_time_factor"]
-    return _record(s, results, rtf, metrics, start)
+    return _record(s, results, rtf, metrics, start, task.seed)
 
 
 def _record(s: Scenario, results: list[Check], rtf: float | None, metrics: dict,
-            start: float) -> dict:
+            start: float, seed: int = 0) -> dict:
     """A scenario's entry in the suite: passed unless a check failed that is not a known
     physical limit; a regression when that disagrees with the registry's known failure."""
     passed = all(c.passed or c.known_limit for c in results)
     figure = next((c for c in results if c.figure == s.figure), results[0])
     return {
         "name": s.name, "passed": passed, "regression": passed == bool(s.known_failure),
+        "seed": seed,
         **({"known_failure": s.known_failure} if s.known_failure else {}),
         "real_time_factor": rtf,
         "wall_time_s": time.perf_counter() - start,
@@ -239,20 +241,35 @@ def _record(s: Scenario, results: list[Check], rtf: float | None, metrics: dict,
 
 
 def run_suite(scenarios: Sequence[Scenario], quick: bool = False, params: Params | None = None,
-              workers: int | None = None, progress: bool = True) -> dict:
-    """Run the scenarios in parallel (longest first, so the pool ends together)."""
+              workers: int | None = None, progress: bool = True, seeds: int = 1) -> dict:
+    """Run the scenarios in parallel (longest first, so the pool ends together), each under
+    ``seeds`` seeds (0, 1, ...; the validation bench has none): a scenario passes only if it
+    passes under every seed, and its entry shows the first seed that fails (else seed 0)."""
+    if seeds < 1:
+        raise ParamError(f"--seeds {seeds}: must be >= 1")
     params = params or Params()
     start = time.perf_counter()
     order = sorted(scenarios, key=lambda s: -(s.quick_duration if quick and s.quick_duration
                                               else s.duration))
-    tasks = [_Task(s, quick, params) for s in order]
+    tasks = [_Task(s, quick, params, seed) for s in order
+             for seed in range(1 if s.kind == "validation" else seeds)]
     done = run_batch(tasks, workers, processes=True, progress=progress, fn=_run_task)
-    by_name = {r["name"]: r for r in done}
-    results = [by_name[s.name] for s in scenarios]
+    results = [_merge_seeds(s, [r for r in done if r["name"] == s.name]) for s in scenarios]
     return {"passed": all(r["passed"] for r in results),
             "regressions": [r["name"] for r in results if r["regression"]],
-            "wall_time_s": time.perf_counter() - start, "quick": quick,
+            "wall_time_s": time.perf_counter() - start, "quick": quick, "seeds": seeds,
             "scenarios": results}
+
+
+def _merge_seeds(s: Scenario, runs: list[dict]) -> dict:
+    """One entry for a scenario run under several seeds: the first failing seed's (else seed
+    0's), passed only if every seed passed, with each seed's verdict and figure."""
+    runs = sorted(runs, key=lambda r: r["seed"])
+    shown = next((r for r in runs if not r["passed"]), runs[0])
+    passed = all(r["passed"] for r in runs)
+    return {**shown, "passed": passed, "regression": passed == bool(s.known_failure),
+            "seeds": [{"seed": r["seed"], "passed": r["passed"], "value": r["value"]}
+                      for r in runs]}
 
 
 def table(suite: dict) -> str:
@@ -262,7 +279,7 @@ def table(suite: dict) -> str:
         for c in r["checks"]:
             verdict = _verdict(r, c, "pass", "FAIL")
             rtf = r["real_time_factor"]
-            rows.append((r["name"], c["metric"], _fmt(c["value"]), c["threshold"], verdict,
+            rows.append((_label(r), c["metric"], _fmt(c["value"]), c["threshold"], verdict,
                          "-" if rtf is None else f"{rtf:.2f}"))
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     return "\n".join("  ".join(v.ljust(w) for v, w in zip(row, widths, strict=True)).rstrip()
@@ -278,6 +295,15 @@ def _verdict(scenario: dict, check: dict, yes: str, no: str) -> str:
     if "known_failure" in scenario:
         return "no (known bug)" if yes == "yes" else "known"
     return no
+
+
+def _label(scenario: dict) -> str:
+    """A scenario's name, with the seed shown and how many seeds passed when it ran several."""
+    seeds = scenario.get("seeds", [])
+    if len(seeds) < 2:
+        return scenario["name"]
+    ok = sum(x["passed"] for x in seeds)
+    return f"{scenario['name']} (seed {scenario['seed']}; {ok}/{len(seeds)} seeds pass)"
 
 
 def _fmt(value: object) -> str:
@@ -301,7 +327,7 @@ def report(suite: dict, plot_name: str | None = None) -> str:
         rtf = "-" if r["real_time_factor"] is None else f"{r['real_time_factor']:.2f}"
         for c in r["checks"]:
             verdict = _verdict(r, c, "yes", "**no**")
-            lines.append(f"| {r['name']} | {c['metric']} | {_fmt(c['value'])} | "
+            lines.append(f"| {_label(r)} | {c['metric']} | {_fmt(c['value'])} | "
                          f"{c['threshold']} | {verdict} | {rtf} | {c['source']} |")
     limits = [(r["name"], c) for r in suite["scenarios"] for c in r["checks"]
               if "known_limit" in c]

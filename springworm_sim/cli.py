@@ -251,18 +251,21 @@ def cmd_bench(args: argparse.Namespace) -> None:
         raise ParamError(f"--report {args.report}: expected a .md file")
     if args.workers is not None and args.workers < 1:
         raise ParamError(f"--workers {args.workers}: must be >= 1")
+    if args.seeds < 1:
+        raise ParamError(f"--seeds {args.seeds}: must be >= 1")
     if args.perf:
         from springworm_sim import perf
 
-        if args.only or args.report:
-            raise ParamError("--perf: measures the flat crawl; --only and --report do not apply")
+        if args.only or args.report or args.seeds != 1:
+            raise ParamError("--perf: measures the flat crawl; --only, --report and --seeds do "
+                             "not apply")
         result = {"perf": perf.measure(params, 25.0 if args.quick else 45.0)}
         _write_atomic(json_path, result)
         print(perf.table(result["perf"]))
         return
     scenarios = benchmarks.select(args.only)
     suite = benchmarks.run_suite(scenarios, args.quick, params, args.workers,
-                                 progress=not args.quiet)
+                                 progress=not args.quiet, seeds=args.seeds)
     _write_atomic(json_path, suite)
     if args.report:
         from springworm_sim.plots import benchmark_figures
@@ -392,6 +395,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--report", metavar="FILE.md", help="Markdown report, with a plot beside it")
     p.add_argument("--quick", action="store_true", help="shorter runs where they still mean it")
     p.add_argument("--only", metavar="NAME,...", help="run only these scenarios")
+    p.add_argument("--seeds", type=int, default=1, metavar="N",
+                   help="run each scenario under seeds 0..N-1; it passes only under all")
     p.add_argument("--perf", action="store_true",
                    help="measure speed instead (flat crawl), with a profile of the step")
     p.add_argument("--workers", type=int, help="parallel processes (default: every core)")

@@ -72,6 +72,26 @@ def test_suite_fails_on_a_missed_threshold_and_reports_it():
     assert "**no**" in benchmarks.report(suite)
 
 
+def test_a_scenario_passes_only_if_it_passes_under_every_seed(params):
+    """``seeds``: a threshold that seed 0 meets and seed 1 misses passes with one seed and
+    fails with two, the entry showing the failing seed and each seed's verdict."""
+    d0, d1 = (run_job(RolloutJob("flat", "forward", 1.5, seed=s, params=params))["distance_mm"]
+              for s in (0, 1))
+    bound = at_least if d0 > d1 else benchmarks.at_most
+    split = Scenario("split_by_seed", "distance_mm",
+                     (bound("distance_mm", (d0 + d1) / 2, "between the two seeds"),),
+                     duration=1.5)
+    one = benchmarks.run_suite([split], params=params, workers=2, progress=False)
+    two = benchmarks.run_suite([split], params=params, workers=2, progress=False, seeds=2)
+    assert one["passed"] and one["scenarios"][0]["seeds"] == [
+        {"seed": 0, "passed": True, "value": d0}]
+    entry = two["scenarios"][0]
+    assert not two["passed"] and two["regressions"] == ["split_by_seed"]
+    assert entry["seed"] == 1 and entry["value"] == d1
+    assert [x["passed"] for x in entry["seeds"]] == [True, False]
+    assert "(seed 1; 1/2 seeds pass)" in benchmarks.table(two)
+
+
 def test_a_diverging_scenario_fails_with_the_reason_and_the_suite_goes_on(params):
     diverging = Scenario("diverging", "distance_mm", (at_least("distance_mm", 1.0, "a"),),
                          duration=1.0, overrides=("sim.integrator=Euler", "sim.timestep=0.004"))
@@ -126,8 +146,9 @@ def test_bare_replay_of_the_recorded_controls_ends_in_the_same_state(params):
 @pytest.mark.parametrize(("args", "fragment"), [
     (["--only", "moonwalk"], "unknown scenario 'moonwalk'"),
     (["--report", "r.txt"], "expected a .md file"),
-    (["--perf", "--only", "flat_forward"], "--only and --report do not apply"),
+    (["--perf", "--only", "flat_forward"], "--only, --report and --seeds do not apply"),
     (["--workers", "0"], "--workers 0: must be >= 1"),
+    (["--seeds", "0"], "--seeds 0: must be >= 1"),
 ])
 def test_bad_bench_input_is_one_line_and_exit_2(tmp_path, args, fragment):
     out = tmp_path / "b.json"
