@@ -54,7 +54,6 @@ CRAWLS: tuple[Variant, ...] = tuple(
          GENTLE_LAW, 1.0)))
 RADII: tuple[Variant, ...] = tuple((f"radius {r} m", f"pipe:radius={r}", TURN, TURN_S, (),
                                     True, 1.0) for r in (0.5, 0.6, 0.68, 0.75, 1.0))
-WORST = "worst one-claw phase: claw, seated magnets, slide"
 TIMELINE_S = (1.5, 3.6)  # s of the defaults' timeline shown: the first swing and re-grip
 TIMELINE_EVERY = 10  # recorded samples (10 ms each) between timeline rows
 
@@ -82,6 +81,16 @@ def worst_hold(phases: list[dict]) -> str:
         return "-"
     row = max(holds, key=lambda r: r["slip_mm"])
     return f"{row['anchor']} on {row[row['anchor'] + '_seated_start']}, {row['slip_mm']:.1f} mm"
+
+
+def hold_table(first: str, metric: str, heading: str, variants: tuple[Variant, ...],
+               results: list[tuple[dict, list[dict], Trajectory]]) -> list[str]:
+    """Markdown rows: each variant's ``metric``, whether it fell, and its worst one-claw phase."""
+    lines = [f"| {first} | {heading} | fell | worst one-claw phase: claw, seated magnets, slide |",
+             "|---|---|---|---|"]
+    for (label, *_), (m, phases, _) in zip(variants, results, strict=True):
+        lines.append(f"| {label} | {m[metric]:.1f} | {m['fell']} | {worst_hold(phases)} |")
+    return lines
 
 
 def timeline(traj: Trajectory) -> list[tuple[float, bool, bool, int, float]]:
@@ -115,23 +124,17 @@ def main() -> None:
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     results = run_batch([*TURNS, *CRAWLS, *RADII], processes=True, fn=run)
-    turns, crawls = results[:len(TURNS)], results[len(TURNS):len(TURNS) + len(CRAWLS)]
+    n_turns, n_crawls = len(TURNS), len(CRAWLS)
+    turns = results[:n_turns]
+    crawls, radii = results[n_turns:n_turns + n_crawls], results[n_turns + n_crawls:]
     lines = ["The turn (`pipe`, `turn:angle_deg=45`, 30 s):", "",
              "| variant | heading change deg | fell |", "|---|---|---|"]
     for (label, *_), (m, _, _) in zip(TURNS, turns, strict=True):
         lines.append(f"| {label} | {m['heading_change_deg']:.1f} | {m['fell']} |")
-    lines += ["", "The forward crawl, 20 s, started along a helix (`pipe:heading_deg=...`):", "",
-              f"| start | distance mm | fell | {WORST} |",
-              "|---|---|---|---|"]
-    for (label, *_), (m, phases, _) in zip(CRAWLS, crawls, strict=True):
-        lines.append(f"| {label} | {m['distance_mm']:.1f} | {m['fell']} | "
-                     f"{worst_hold(phases)} |")
-    lines += ["", "The turn on larger pipes (the 0.31 m pipe's is the defaults' row above):", "",
-              f"| pipe | heading change deg | fell | {WORST} |",
-              "|---|---|---|---|"]
-    for (label, *_), (m, phases, _) in zip(RADII, results[-len(RADII):], strict=True):
-        lines.append(f"| {label} | {m['heading_change_deg']:.1f} | {m['fell']} | "
-                     f"{worst_hold(phases)} |")
+    lines += ["", "The forward crawl, 20 s, started along a helix (`pipe:heading_deg=...`):", ""]
+    lines += hold_table("start", "distance_mm", "distance mm", CRAWLS, crawls)
+    lines += ["", "The turn on larger pipes (the 0.31 m pipe's is the defaults' row above):", ""]
+    lines += hold_table("pipe", "heading_change_deg", "heading change deg", RADII, radii)
     lines += ["", "The defaults' turn, while the first swing and re-grip run:", "",
               "| t s | tail on | head on | tail magnets seated | peel moment N m |",
               "|---|---|---|---|---|"]

@@ -251,8 +251,6 @@ def cmd_bench(args: argparse.Namespace) -> None:
         raise ParamError(f"--report {args.report}: expected a .md file")
     if args.workers is not None and args.workers < 1:
         raise ParamError(f"--workers {args.workers}: must be >= 1")
-    if args.seeds < 1:
-        raise ParamError(f"--seeds {args.seeds}: must be >= 1")
     if args.perf:
         from springworm_sim import perf
 

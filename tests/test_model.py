@@ -256,13 +256,8 @@ def _gaps_on_cylinder(params: Params, force_law: bool = False) -> np.ndarray:
             for claw in names.CLAWS:
                 data.ctrl[plant.magnets[claw]] = 1.0
         mujoco.mj_step(model, data)
-    gaps = np.full((len(names.CLAWS), names.MAGNETS_PER_CLAW), np.inf)
-    for con in data.contact[: data.ncon]:
-        for g in (con.geom1, con.geom2):
-            if plant.pad_claw[g] >= 0:
-                k, j = plant.pad_claw[g], plant.pad_magnet[g]
-                gaps[k, j] = min(gaps[k, j], con.dist)
-    return gaps.ravel()
+    plant.sense(data)
+    return plant.gap.ravel()
 
 
 def test_claw_bends_onto_a_300_mm_cylinder(params):

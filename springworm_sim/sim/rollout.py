@@ -71,6 +71,7 @@ class Plant:
                           else np.zeros(model.ngeom))
         self.claws = params.claws
         self.pull = np.zeros((len(names.CLAWS), names.MAGNETS_PER_CLAW))
+        self.gap = np.full_like(self.pull, np.inf)  # m, each magnet's nearest pad to steel
         self.on = {claw: True for claw in names.CLAWS}
         self.sites = [model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN,
                                                                names.HEAD_ORIGIN)]
@@ -81,7 +82,7 @@ class Plant:
         within range (a pad within 2 mm, as a Hall sensor in it would tell) and how many are
         seated (within the force law's gap scale, 0.1 mm)."""
         self.pull[:] = 0.0
-        gap = np.full_like(self.pull, np.inf)  # m, each magnet's nearest pad to steel
+        self.gap[:] = np.inf
         if data.ncon:
             g1, g2 = data.contact.geom1, data.contact.geom2
             pad_first = self.pad_claw[g1] >= 0
@@ -91,9 +92,9 @@ class Plant:
             fraction = self.claws.pull_fraction(data.contact.dist[hit], self.curvature[other[hit]])
             which = (self.pad_claw[pad[hit]], self.pad_magnet[pad[hit]])
             np.maximum.at(self.pull, which, fraction)
-            np.minimum.at(gap, which, data.contact.dist[hit])
+            np.minimum.at(self.gap, which, data.contact.dist[hit])
         touching = (self.pull > 0).sum(axis=1)
-        seated = (gap <= self.claws.air_gap_scale).sum(axis=1)
+        seated = (self.gap <= self.claws.air_gap_scale).sum(axis=1)
         return Observation(data.xmat[self.tail].reshape(3, 3).copy(),
                            {c: int(touching[k]) for k, c in enumerate(names.CLAWS)},
                            (data.site_xpos[self.sites[0]].copy(),
