@@ -7,7 +7,8 @@ then the forward crawl (20 s) started at headings of 0 to 45 degrees up the pipe
 (`pipe:heading_deg=...`), and at 45 degrees under changed physics; then the turn on pipes of 0.5
 to 1 m radius; then replays the defaults' recorded turn to show, while the tail holds alone, how
 many of its magnets are seated and the moment that the worm's weight exerts about the tail
-claw's centre in the surface's tangent plane.
+claw's centre in the surface's tangent plane; last, the article's Fig. 1d (the worm along a
+300 mm cylinder) under each force law tried: how far its magnets stay off.
 Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 80 s on 2 cores).
 """
 
@@ -26,10 +27,29 @@ from springworm_sim.params import Params, with_overrides
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
 from springworm_sim.sim.batch import run_batch
+from springworm_sim.sim.claw_rig import gaps_on_cylinder
 from springworm_sim.sim.rollout import Plant, Trajectory, rollout
 
 TURN, TURN_S, CRAWL_S = "turn:angle_deg=45", 30.0, 20.0
 GENTLE_LAW = ("claws.air_gap_scale=0.0005", "claws.contact_gap=0.004")
+SPHERE_PULL_N, SPHERE_RADIUS_M = 16.0, 0.25  # the article's claw on its 500 mm sphere
+
+
+def sphere_calibrated(*overrides: str) -> tuple[str, ...]:
+    """``overrides`` with the magnet force that gives the article's 16 N a claw on its 500 mm
+    sphere under the force law they set (every magnet at zero gap, as the calibration assumes)."""
+    claws = with_overrides(Params(), list(overrides)).claws
+    fraction = float(claws.pull_fraction(0.0, 1 / SPHERE_RADIUS_M))
+    force = SPHERE_PULL_N / (names.MAGNETS_PER_CLAW * fraction)
+    return (*overrides, f"claws.magnet_force={force:.4g}")
+
+
+def fringe_law(share: float) -> tuple[str, ...]:
+    """A two-term law: ``share`` of the pull falls off over 2 mm, the rest over 0.1 mm."""
+    return sphere_calibrated(f"claws.fringe_share={share}", "claws.fringe_gap_scale=0.002",
+                             "claws.contact_gap=0.004")
+
+
 # (label, scene, gait, seconds, parameter overrides, gravity on, factor on the twist stiffness)
 Variant = tuple[str, str, str, float, tuple[str, ...], bool, float]
 TURNS: tuple[Variant, ...] = tuple((label, "pipe", TURN, TURN_S, sets, gravity, twist)
@@ -51,9 +71,22 @@ CRAWLS: tuple[Variant, ...] = tuple(
         (45, "cantilevers 5x softer (1 mm wide)", ("claws.cantilever_width=0.001",), 1.0),
         (45, "magnet_force x2 (25.6 N)", ("claws.magnet_force=25.6",), 1.0),
         (45, "g0 0.5 mm, same seated pull (44 N a claw on the 500 mm sphere, not 16)",
-         GENTLE_LAW, 1.0)))
+         GENTLE_LAW, 1.0),
+        (45, "two-term law, 30 % of the pull over g1 = 2 mm (16 N a claw on the sphere)",
+         fringe_law(0.3), 1.0),
+        (45, "two-term law, 50 % over g1 = 2 mm (16 N on the sphere)", fringe_law(0.5), 1.0),
+        (45, "the 30 % two-term law, cantilevers 5x softer",
+         (*fringe_law(0.3), "claws.cantilever_width=0.001"), 1.0)))
 RADII: tuple[Variant, ...] = tuple((f"radius {r} m", f"pipe:radius={r}", TURN, TURN_S, (),
                                     True, 1.0) for r in (0.5, 0.6, 0.68, 0.75, 1.0))
+LAWS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("defaults: g0 0.1 mm (16 N on the sphere)", ()),
+    ("g0 0.5 mm, same seated pull (44 N on the sphere)", GENTLE_LAW),
+    ("g0 0.5 mm (16 N on the sphere)", sphere_calibrated(*GENTLE_LAW)),
+    ("two-term, 30 % over 2 mm (16 N on the sphere)", fringe_law(0.3)),
+    ("two-term, 50 % over 2 mm (16 N on the sphere)", fringe_law(0.5)),
+)
+SEATED_M = 2.5e-4  # a magnet within 0.25 mm of the cylinder counts as on it (the Fig. 1d test)
 TIMELINE_S = (1.5, 3.6)  # s of the defaults' timeline shown: the first swing and re-grip
 TIMELINE_EVERY = 10  # recorded samples (10 ms each) between timeline rows
 
@@ -140,6 +173,14 @@ def main() -> None:
               "|---|---|---|---|---|"]
     lines += [f"| {t:.2f} | {tail} | {head} | {seated} | {peel:.3f} |"
               for t, tail, head, seated, peel in timeline(turns[0][2])]
+    lines += ["", "Fig. 1d, the worm along a 300 mm cylinder for 1 s, magnets on under each "
+              "force law:", "", "| force law | magnet force N | magnets on (of 10) | "
+              "furthest off mm |", "|---|---|---|---|"]
+    for label, overrides in LAWS:
+        params = with_overrides(Params(), list(overrides))
+        gaps = gaps_on_cylinder(params, force_law=True)
+        lines.append(f"| {label} | {params.claws.magnet_force:.2f} | "
+                     f"{int((gaps <= SEATED_M).sum())} | {gaps.max() * 1e3:.2f} |")
     text = "\n".join(lines) + "\n"
     emit(text, args.out)
 

@@ -231,6 +231,13 @@ class Claws:
                               "air gap g0 at which a magnet's pull falls to a quarter: "
                               "F = magnet_force / (1 + g / g0)^2, typical of small DC holding "
                               "magnets", 1e-6, 0.01)
+    fringe_share: float = _p(0.0, "1", "assumed",
+                             "share of the seated pull that falls off with the longer gap scale "
+                             "below (the magnet's fringe field); 0 gives the one-term law",
+                             0.0, 1.0)
+    fringe_gap_scale: float = _p(0.001, "m", "assumed",
+                                 "air gap g1 at which the fringe share falls to a quarter",
+                                 1e-6, 0.01)
     pads_per_magnet: int = _p(3, "1", "assumed",
                               "contact pads on each magnet's face: 3 seat the face flat on "
                               "steel; 1 (at the centre) is the cheaper trade-off", 1, 3)
@@ -253,7 +260,9 @@ class Claws:
         radius r stands off r^2 curvature / 4 on average, which adds to the air gap."""
         face = (self.magnet_diameter / 2) ** 2 * np.asarray(curvature) / 4
         air = np.maximum(np.asarray(gap, float), 0.0) + face
-        return 1.0 / (1.0 + air / self.air_gap_scale) ** 2
+        near = 1.0 / (1.0 + air / self.air_gap_scale) ** 2
+        fringe = 1.0 / (1.0 + air / self.fringe_gap_scale) ** 2
+        return (1.0 - self.fringe_share) * near + self.fringe_share * fringe
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ from springworm_sim.robot.backbone import cable_runs
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.scenes import SCENES, build_scene
 from springworm_sim.scenes.base import add_surface, attach_worm, new_world
-from springworm_sim.sim.rollout import Plant
+from springworm_sim.sim.claw_rig import gaps_on_cylinder
 
 MODELS = Path(__file__).resolve().parents[1] / "models" / "springworm"
 
@@ -235,41 +235,16 @@ def test_weak_magnets_cannot_hold(params):
     assert _hang(weak, ferromagnetic=True, on=1.0) > 0.05
 
 
-def _gaps_on_cylinder(params: Params, force_law: bool = False) -> np.ndarray:
-    """Closest distance (m) of each magnet's pads to a 300 mm steel cylinder the worm lies along,
-    after 1 s with the magnets on: each pulling its seated force whatever its gap, or, with
-    ``force_law``, what the rollouts' plant sets from the gap (the force-gap law)."""
-    world = new_world("cylinder", params)
-    radius = 0.150
-    add_surface(world.worldbody, params, True, 1 / (2 * radius), name="cylinder",
-                pos=[0.1, 0, -radius], type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                quat=[0.7071068, 0, 0.7071068, 0], size=[radius, 0.3, 0])
-    attach_worm(world, params, 0.0, np.array([0.0, 0.0, standing_height(params) + 0.001]))
-    model = world.compile()
-    data = mujoco.MjData(model)
-    plant = Plant(model, params)
-    for _ in range(1000):
-        if force_law:
-            plant.sense(data)
-            plant.apply(data, np.zeros(names.N_CABLES), True, True)
-        else:
-            for claw in names.CLAWS:
-                data.ctrl[plant.magnets[claw]] = 1.0
-        mujoco.mj_step(model, data)
-    plant.sense(data)
-    return plant.gap.ravel()
-
-
 def test_claw_bends_onto_a_300_mm_cylinder(params):
     """The sheet is compliant enough for the article's Fig. 1d: with every magnet pulling its
     seated force, every magnet reaches a 300 mm steel cylinder ..."""
-    assert np.all(_gaps_on_cylinder(params) < 2.5e-4)  # every magnet within 0.25 mm
+    assert np.all(gaps_on_cylinder(params) < 2.5e-4)  # every magnet within 0.25 mm
 
 
 def test_a_stiff_claw_does_not_conform(params):
     """... because the cantilevers bend: a 3 mm sheet leaves the side magnets off the surface."""
     stiff = with_overrides(params, ["claws.sheet_thickness=0.003"])
-    assert np.max(_gaps_on_cylinder(stiff)) > 6e-4
+    assert np.max(gaps_on_cylinder(stiff)) > 6e-4
 
 
 @pytest.mark.xfail(strict=True, reason=(
@@ -278,7 +253,7 @@ def test_a_stiff_claw_does_not_conform(params):
     "bend its cantilever down; three magnets of the ten stay off (README: the pipe turn)"))
 def test_claw_seats_every_magnet_on_a_300_mm_cylinder_under_the_force_law(params):
     """Article Fig. 1d with the magnets the rollouts simulate: every magnet within 0.25 mm."""
-    assert np.all(_gaps_on_cylinder(params, force_law=True) < 2.5e-4)
+    assert np.all(gaps_on_cylinder(params, force_law=True) < 2.5e-4)
 
 
 def test_committed_models_are_current(params):

@@ -46,6 +46,17 @@ def test_magnet_pull_falls_with_the_air_gap_and_the_curvature():
     assert c.pull_fraction(c.contact_gap, 0.0) < 0.003  # nothing worth simulating beyond
 
 
+def test_the_fringe_share_falls_off_over_its_own_gap_scale():
+    """A two-term law: at the fringe's gap scale its share pulls a quarter, the near term
+    almost nothing; a share of 0 is the one-term law."""
+    c = with_overrides(Params(), ["claws.fringe_share=0.3", "claws.fringe_gap_scale=0.002"]).claws
+    assert c.pull_fraction(0.0, 0.0) == pytest.approx(1.0)
+    near = 0.7 / (1 + 0.002 / c.air_gap_scale) ** 2
+    assert c.pull_fraction(0.002, 0.0) == pytest.approx(near + 0.3 * 0.25)
+    one_term = Params().claws
+    assert one_term.pull_fraction(5e-4, 0.0) == pytest.approx(1 / (1 + 5.0) ** 2)
+
+
 def test_every_parameter_has_a_unit_a_source_and_a_reason():
     rows = list(describe())
     n_fields = sum(len(dataclasses.fields(getattr(Params(), g.name)))
