@@ -21,6 +21,7 @@ from springworm_sim.outputs import write_json
 from springworm_sim.params import GRAVITY, Params, SimulationError
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.backbone import cable_runs, spring_stiffness
+from springworm_sim.sim.claw_rig import pull_off_force
 from springworm_sim.sim.stability import check_stable
 
 MIN_ANGLE_DEG = 5.0  # errors are taken over bending angles of 5 degrees and more (article)
@@ -224,6 +225,7 @@ def write_curves(records: dict[str, BenchRecord], path: Path) -> None:
 
 PITCH = next(t for t in TESTS if t.name == "pitch")
 ARTICLE_PRECOMPRESSION = 0.0173  # m, the article's precompression under the 283 g head
+ARTICLE_ADSORPTION = 16.0  # N, one claw on the article's 500 mm sphere at 32 V
 
 
 def calibrate_active_coils(params: Params, target: float = ARTICLE_PRECOMPRESSION,
@@ -291,15 +293,28 @@ def checks(summary: dict) -> list[Check]:
     return out
 
 
+def adsorption_check(params: Params) -> Check:
+    """The claw's simulated pull-off force on the article's 500 mm sphere, against its 16 N
+    (within 10 %, our tolerance: the article gives no error): the force law's calibration
+    assumes every magnet seated, and this is where the claw, its contacts and the law are
+    checked together."""
+    force = pull_off_force(params)
+    return Check("claw adsorption on the 500 mm sphere (N)", force,
+                 f"{ARTICLE_ADSORPTION:g} +- 10 %",
+                 abs(force - ARTICLE_ADSORPTION) <= 0.1 * ARTICLE_ADSORPTION,
+                 "adsorption test: 16 N at 32 V")
+
+
 def suite_checks(params: Params, progress: bool = False) -> list[Check]:
     """The validation figures for the benchmark suite: every check of ``checks`` (the loaded
-    pitch head position marked as the physical limit it is) and the bare-head pitch position,
-    which constant curvature must get within the article's 2 mm."""
+    pitch head position marked as the physical limit it is), the bare-head pitch position,
+    which constant curvature must get within the article's 2 mm, and the claw's adsorption."""
     records = run_all(params, progress)
     unloaded = bending_figures(records["pitch_unloaded"])["max_top_position_error_mm"]
     return [*checks(summarise(records)),
             Check("pitch (bare head) max head position error (mm)", unloaded, "<= 2",
-                  unloaded <= 2.0, "Fig. 7: theory vs exp 1.899 mm")]
+                  unloaded <= 2.0, "Fig. 7: theory vs exp 1.899 mm"),
+            adsorption_check(params)]
 
 
 def load_shape_error(params: Params) -> float:
@@ -318,7 +333,7 @@ def load_shape_error(params: Params) -> float:
 SEGMENT_COUNTS = (10, 20)  # the default and a finer chain: the evidence for the default
 
 
-def report(summary: dict, params: Params, study: dict[int, dict]) -> str:
+def report(summary: dict, params: Params, study: dict[int, dict], adsorption: Check) -> str:
     """Markdown report: every check, the segment-count study and what the figures mean."""
     lines = ["# Validation against the article's bench test", "",
              "Tail plate clamped, driving cables pulled at 5 mm/s, passive cables held at "
@@ -326,7 +341,7 @@ def report(summary: dict, params: Params, study: dict[int, dict]) -> str:
              "forward kinematics of the four measured cable length changes. Errors are over "
              f"bending angles of {MIN_ANGLE_DEG:g} degrees and more.", "",
              "| figure | simulation | threshold | pass | article |", "|---|---|---|---|---|"]
-    for c in checks(summary):
+    for c in [*checks(summary), adsorption]:
         lines.append(f"| {c.figure} | {c.value:.4g} | {c.threshold} | "
                      f"{'yes' if c.passed else '**no**'} | {c.source} |")
     lines += ["", f"Axial stiffness: {summary['axial']['stiffness_n_per_m']:.1f} N/m "
@@ -389,5 +404,6 @@ def run_validation(params: Params, out: Path, progress: bool = True) -> dict:
               for name in ("yaw", "pitch", "pitch_unloaded")}
     plots.top_position(records, errors, out / "top_position.png")
     plots.driving_forces(records, out / "driving_force.png")
-    (out / "validation_report.md").write_text(report(summary, params, study))
+    adsorption = adsorption_check(params)
+    (out / "validation_report.md").write_text(report(summary, params, study, adsorption))
     return summary

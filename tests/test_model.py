@@ -14,7 +14,7 @@ from springworm_sim.robot.backbone import cable_runs
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.scenes import SCENES, build_scene
 from springworm_sim.scenes.base import add_surface, attach_worm, new_world
-from springworm_sim.sim.claw_rig import gaps_on_cylinder
+from springworm_sim.sim.claw_rig import gaps_on_cylinder, pull_off_force
 
 MODELS = Path(__file__).resolve().parents[1] / "models" / "springworm"
 
@@ -254,6 +254,19 @@ def test_a_stiff_claw_does_not_conform(params):
 def test_claw_seats_every_magnet_on_a_300_mm_cylinder_under_the_force_law(params):
     """Article Fig. 1d with the magnets the rollouts simulate: every magnet within 0.25 mm."""
     assert np.all(gaps_on_cylinder(params, force_law=True) < 2.5e-4)
+
+
+def test_the_claw_pulls_the_articles_16_n_off_its_500_mm_sphere(params):
+    """The adsorption test in simulation: the force law's 16 N holds with the real claw."""
+    assert pull_off_force(params) == pytest.approx(16.0, rel=0.1)
+
+
+def test_adsorption_falls_with_the_curvature_and_vanishes_with_the_magnets_off(params):
+    """Flat steel holds more than the RPV head, which holds more than the 500 mm sphere."""
+    forces = [pull_off_force(params, radius) for radius in (None, 2.178, 0.25)]
+    assert forces[0] > forces[1] > 2 * forces[2]
+    off = with_overrides(params, ["claws.magnet_force=0"])
+    assert pull_off_force(off, None) < 0.5
 
 
 def test_committed_models_are_current(params):

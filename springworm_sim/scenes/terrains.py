@@ -37,7 +37,7 @@ def wall(params: Params, payload: float = 0.0, thickness: float = 0.002,
     psi = math.radians(heading_deg)
     below = np.array([0.0, 0.0, start_height - _tail_claw_setback(params)])
     above = below + _claw_span(params) * np.array([0.0, -math.sin(psi), math.cos(psi)])
-    attach_worm(spec, params, payload, *_straddle(params, below, above, np.array([1.0, 0, 0])))
+    attach_worm(spec, params, payload, *straddle_pose(params, below, above, np.array([1.0, 0, 0])))
     surface = Plane(np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     return Scene("wall", spec, surface, params)
 
@@ -60,7 +60,7 @@ def _tail_claw_setback(params: Params) -> float:
     return params.backbone.plate_thickness + params.claws.offset
 
 
-def _straddle(params: Params, below: np.ndarray, above: np.ndarray,
+def straddle_pose(params: Params, below: np.ndarray, above: np.ndarray,
               normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Tail frame pose (position, quaternion) of the straight worm whose tail claw stands on
     the surface point ``below`` and head claw on ``above``, its up (y0) along ``normal``."""
@@ -91,7 +91,7 @@ def pipe(params: Params, payload: float = 0.0, radius: float = 0.31,
     above = np.array([radius * math.cos(turn), radius * math.sin(turn),
                       below[2] + span * math.cos(psi)])
     normal = np.array([math.cos(turn / 2), math.sin(turn / 2), 0.0])
-    attach_worm(spec, params, payload, *_straddle(params, below, above, normal))
+    attach_worm(spec, params, payload, *straddle_pose(params, below, above, normal))
     return Scene("pipe", spec, VerticalCylinder(np.zeros(3), radius), params)
 
 
@@ -119,7 +119,7 @@ def sphere_pose(params: Params, radius: float, polar: float,
     turn = np.array([[ca, -sa, 0.0], [sa, ca, 0.0], [0.0, 0.0, 1.0]])
     below, above = (turn @ (radius * np.array([math.sin(a), 0.0, math.cos(a)]))
                     for a in (polar + half, polar - half))
-    return _straddle(params, below, above, turn @ [math.sin(polar), 0.0, math.cos(polar)])
+    return straddle_pose(params, below, above, turn @ [math.sin(polar), 0.0, math.cos(polar)])
 
 
 def step(params: Params, payload: float = 0.0, height: float = 0.02,

@@ -1,7 +1,10 @@
-"""The article's Fig. 1d in simulation: the worm laid along a steel cylinder, magnets on.
+"""Rigs for one claw on curved steel: the article's Fig. 1d and its adsorption test.
 
-Tells how far each magnet's face ends up from the steel, which says whether the flexible claw
-conforms to a curve and, under the force-gap law, whether the magnets pull it there themselves.
+``gaps_on_cylinder``: the worm laid along a steel cylinder, magnets on; how far each magnet's face
+ends up from the steel says whether the flexible claw conforms to a curve and, under the
+force-gap law, whether the magnets pull it there themselves. ``pull_off_force``: the tail claw on
+the top of a steel sphere (or a plate), pulled off along the normal by a slowly rising force; the
+peak is the claw's adsorption force, which the article gives as 16 N on a 500 mm sphere.
 """
 
 from __future__ import annotations
@@ -10,13 +13,18 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
-from springworm_sim.params import Params
+from springworm_sim.params import Params, SimulationError
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.scenes.base import add_surface, attach_worm, new_world
+from springworm_sim.scenes.terrains import straddle_pose
 from springworm_sim.sim.rollout import Plant
 
 FIG_1D_RADIUS = 0.150  # m: the article's cylinder of 300 mm diameter
-SETTLE_S = 1.0  # s with the magnets on before the gaps are read
+SETTLE_S = 1.0  # s with the magnets on before the gaps are read, or the pull starts
+ADSORPTION_SPHERE_RADIUS = 0.25  # m: the article's adsorption test, a 500 mm sphere
+PULL_RATE = 10.0  # N/s: slow against the claw's dynamics, so the pull-off is quasi-static
+PULL_MAX = 200.0  # N: the rig gives up beyond this
+DETACHED = 1e-3  # m: the claw's centre this far off its seated place has come off
 
 
 def gaps_on_cylinder(params: Params, force_law: bool = False,
@@ -42,3 +50,44 @@ def gaps_on_cylinder(params: Params, force_law: bool = False,
         mujoco.mj_step(model, data)
     plant.sense(data)
     return plant.gap.copy()
+
+
+def pull_off_force(params: Params, radius: float | None = ADSORPTION_SPHERE_RADIUS) -> float:
+    """Peak normal force (N) that the tail claw holds, under the force-gap law, on the top of a
+    steel sphere of ``radius`` (a plate if None), pulled off through its centre at
+    ``PULL_RATE``, gravity off, the head claw's magnets off and clear of the steel."""
+    world = new_world("pull_off", params, lit=False)
+    world.option.gravity = [0.0, 0.0, 0.0]
+    top, ahead = np.zeros(3), np.array([1.0, 0.0, 0.0])
+    if radius is None:
+        add_surface(world.worldbody, params, True, name="plate",
+                    type=mujoco.mjtGeom.mjGEOM_PLANE, size=[1.0, 1.0, 0.05])
+    else:
+        add_surface(world.worldbody, params, True, 1 / radius, name="sphere",
+                    type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=[0.0, 0.0, -radius],
+                    size=[radius, 0, 0])
+    normal = np.array([0.0, 0.0, 1.0])
+    attach_worm(world, params, 0.0, *straddle_pose(params, top, ahead, normal))
+    model = world.compile()
+    data = mujoco.MjData(model)
+    plant = Plant(model, params)
+    tail = model.body(names.scoped(names.TAIL)).id
+    magnets = plant.magnet_bodies["tail"]
+    dt = model.opt.timestep
+    peak, seated_at = 0.0, None
+    for k in range(round((SETTLE_S + PULL_MAX / PULL_RATE) / dt)):
+        plant.sense(data)
+        plant.apply(data, np.zeros(names.N_CABLES), False, True)
+        mujoco.mj_step1(model, data)
+        centre = data.xpos[magnets].mean(axis=0)
+        force = max(0.0, k * dt - SETTLE_S) * PULL_RATE
+        if seated_at is None and k * dt >= SETTLE_S:
+            seated_at = centre.copy()
+        if seated_at is not None and (centre - seated_at) @ normal > DETACHED:
+            return peak
+        # Through the claw's centre: the force with the moment that moves it there from the COM.
+        data.xfrc_applied[tail, :3] = force * normal
+        data.xfrc_applied[tail, 3:] = np.cross(centre - data.xipos[tail], force * normal)
+        peak = force
+        mujoco.mj_step2(model, data)
+    raise SimulationError(f"pull-off: the claw still held at {PULL_MAX:.0f} N")
