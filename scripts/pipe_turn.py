@@ -1,15 +1,17 @@
 """Why the 45-degree turn on the 0.31 m pipe falls: the same turn under changed physics, the
-plain crawl started along a helix, the turn on larger pipes, and the tail's load as it re-grips.
+plain crawl started along a helix, the turn on larger pipes, and the loads on the holding claw.
 
 Runs the benchmark's rollout (`pipe`, `turn:angle_deg=45`, 30 s) with the defaults, without
 gravity, with a spring 10x and 1000x softer or 10x stiffer in torsion and with stronger magnets;
 then the forward crawl (20 s) started at headings of 0 to 45 degrees up the pipe
-(`pipe:heading_deg=...`), and at 45 degrees under changed physics; then the turn on pipes of 0.5
-to 1 m radius; then replays the defaults' recorded turn to show, while the tail holds alone, how
-many of its magnets are seated and the moment that the worm's weight exerts about the tail
-claw's centre in the surface's tangent plane; last, the article's Fig. 1d (the worm along a
-300 mm cylinder) under each force law tried: how far its magnets stay off.
-Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 80 s on 2 cores).
+(`pipe:heading_deg=...`), and at 45 degrees under changed physics and force laws; then the turn
+on pipes of 0.5 to 1 m radius, and the wall's 90-degree turn. For each, replayed from the
+recorded states while one claw holds alone: the worm's weight's moment about that claw's
+centre, split into peel (in the surface's tangent plane) and twist (about its normal), against
+the claw's grip (the most twist friction at its magnets resists); for the defaults' turn, a
+timeline of them. Last, the article's Fig. 1d (the worm along a 300 mm cylinder) under each
+force law tried: how far its magnets stay off.
+Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 100 s on 2 cores).
 """
 
 from __future__ import annotations
@@ -79,6 +81,8 @@ CRAWLS: tuple[Variant, ...] = tuple(
          (*fringe_law(0.3), "claws.cantilever_width=0.001"), 1.0)))
 RADII: tuple[Variant, ...] = tuple((f"radius {r} m", f"pipe:radius={r}", TURN, TURN_S, (),
                                     True, 1.0) for r in (0.5, 0.6, 0.68, 0.75, 1.0))
+WALL: tuple[Variant, ...] = (("wall, turn 90 deg", "wall", "turn:angle_deg=90", 30.0, (), True,
+                               1.0),)
 LAWS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("defaults: g0 0.1 mm (16 N on the sphere)", ()),
     ("g0 0.5 mm, same seated pull (44 N on the sphere)", GENTLE_LAW),
@@ -88,6 +92,7 @@ LAWS: tuple[tuple[str, tuple[str, ...]], ...] = (
 )
 SEATED_M = 2.5e-4  # a magnet within 0.25 mm of the cylinder counts as on it (the Fig. 1d test)
 TIMELINE_S = (1.5, 3.6)  # s of the defaults' timeline shown: the first swing and re-grip
+HOLDING_MAGNETS = 3  # seated magnets of a claw that still holds (the gaits' seek target)
 TIMELINE_EVERY = 10  # recorded samples (10 ms each) between timeline rows
 
 
@@ -118,61 +123,92 @@ def worst_hold(phases: list[dict]) -> str:
 
 def hold_table(first: str, metric: str, heading: str, variants: tuple[Variant, ...],
                results: list[tuple[dict, list[dict], Trajectory]]) -> list[str]:
-    """Markdown rows: each variant's ``metric``, whether it fell, and its worst one-claw phase."""
-    lines = [f"| {first} | {heading} | fell | worst one-claw phase: claw, seated magnets, slide |",
-             "|---|---|---|---|"]
-    for (label, *_), (m, phases, _) in zip(variants, results, strict=True):
-        lines.append(f"| {label} | {m[metric]:.1f} | {m['fell']} | {worst_hold(phases)} |")
+    """Markdown rows: each variant's ``metric``, whether it fell, its worst one-claw phase and
+    the one-claw moment when the weight's twist most nears the grip."""
+    lines = [f"| {first} | {heading} | fell | worst one-claw phase: claw, seated magnets, slide "
+             "| twist nearest the grip, on 3+ seated: when, claw on seated, twist / grip N m |",
+             "|---|---|---|---|---|"]
+    for variant, (m, phases, traj) in zip(variants, results, strict=True):
+        lines.append(f"| {variant[0]} | {m[metric]:.1f} | {m['fell']} | {worst_hold(phases)} | "
+                     f"{worst_twist(one_claw_loads(traj, variant))} |")
     return lines
 
 
-def timeline(traj: Trajectory) -> list[tuple[float, bool, bool, int, float]]:
-    """(time, tail on, head on, tail magnets seated, peel moment N m) while the shown window
-    runs, from the recorded states (collision and kinematics only)."""
-    scene = build_scene("pipe", Params())
+Load = tuple[float, str, int, float, float, float]
+
+
+def one_claw_loads(traj: Trajectory, variant: Variant) -> list[Load]:
+    """(time, holding claw, its seated magnets, peel moment, twist moment, grip) for every
+    recorded sample in which one claw holds alone, from the recorded states (kinematics and
+    collision only). The weight's moment about the claw's centre splits into the peel (in the
+    surface's tangent plane) and the twist (about its normal); the grip is the most twist
+    that friction at the magnets can resist, friction times each magnet's pull times its
+    distance from the centre (N m)."""
+    _, scene_spec, *_ = variant
+    params = with_overrides(Params(), list(variant[4]))
+    scene = build_scene(scene_spec, params)
     model = scene.spec.compile()
     data = mujoco.MjData(model)
-    plant = Plant(model, scene.params)
+    plant = Plant(model, params)
     tail = model.body(names.scoped(names.TAIL)).id
     weight = model.body_subtreemass[tail] * model.opt.gravity
     rows = []
-    for k in range(0, len(traj.time), TIMELINE_EVERY):
-        t = traj.time[k]
-        if not TIMELINE_S[0] <= t <= TIMELINE_S[1]:
+    for k, t in enumerate(traj.time):
+        on = [c for c in names.CLAWS if traj.magnets_on[c][k]]
+        if len(on) != 1:
             continue
+        claw = on[0]
         data.qpos[:] = traj.qpos[k]
         mujoco.mj_forward(model, data)
-        seated = plant.sense(data).magnets_seated["tail"]
-        centre = data.xpos[plant.magnet_bodies["tail"]].mean(axis=0)
+        seated = plant.sense(data).magnets_seated[claw]
+        magnets = data.xpos[plant.magnet_bodies[claw]]
+        centre = magnets.mean(axis=0)
         normal = scene.surface.normal(centre)
         moment = np.cross(data.subtree_com[tail] - centre, weight)
+        twist = abs(moment @ normal)
         peel = np.linalg.norm(moment - moment @ normal * normal)
-        rows.append((float(t), bool(traj.magnets_on["tail"][k]), bool(traj.magnets_on["head"][k]),
-                     int(seated), float(peel)))
+        arms = magnets - centre
+        arms -= np.outer(arms @ normal, normal)
+        pulls = plant.pull[names.CLAWS.index(claw)] * params.claws.magnet_force
+        grip = params.contact.friction * float(pulls @ np.linalg.norm(arms, axis=1))
+        rows.append((float(t), claw, int(seated), float(peel), twist, grip))
     return rows
+
+
+def worst_twist(loads: list[Load]) -> str:
+    """The sample, of those in which one claw holds alone on 3 or more seated magnets (it has
+    not yet come off), whose twist most exceeds (or least falls short of) its grip."""
+    holding = [r for r in loads if r[2] >= HOLDING_MAGNETS]
+    if not holding:
+        return "-"
+    t, claw, seated, _, twist, grip = max(holding, key=lambda r: r[4] - r[5])
+    return f"{t:.2f} s, {claw} on {seated}: {twist:.2f} / {grip:.2f}"
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
-    results = run_batch([*TURNS, *CRAWLS, *RADII], processes=True, fn=run)
-    n_turns, n_crawls = len(TURNS), len(CRAWLS)
+    results = run_batch([*TURNS, *CRAWLS, *RADII, *WALL], processes=True, fn=run)
+    n_turns, n_crawls, n_radii = len(TURNS), len(CRAWLS), len(RADII)
     turns = results[:n_turns]
-    crawls, radii = results[n_turns:n_turns + n_crawls], results[n_turns + n_crawls:]
-    lines = ["The turn (`pipe`, `turn:angle_deg=45`, 30 s):", "",
-             "| variant | heading change deg | fell |", "|---|---|---|"]
-    for (label, *_), (m, _, _) in zip(TURNS, turns, strict=True):
-        lines.append(f"| {label} | {m['heading_change_deg']:.1f} | {m['fell']} |")
+    crawls = results[n_turns:n_turns + n_crawls]
+    radii = results[n_turns + n_crawls:n_turns + n_crawls + n_radii]
+    wall = results[n_turns + n_crawls + n_radii:]
+    lines = ["The turn (`pipe`, `turn:angle_deg=45`, 30 s):", ""]
+    lines += hold_table("variant", "heading_change_deg", "heading change deg", TURNS, turns)
     lines += ["", "The forward crawl, 20 s, started along a helix (`pipe:heading_deg=...`):", ""]
     lines += hold_table("start", "distance_mm", "distance mm", CRAWLS, crawls)
     lines += ["", "The turn on larger pipes (the 0.31 m pipe's is the defaults' row above):", ""]
     lines += hold_table("pipe", "heading_change_deg", "heading change deg", RADII, radii)
-    lines += ["", "The defaults' turn, while the first swing and re-grip run:", "",
-              "| t s | tail on | head on | tail magnets seated | peel moment N m |",
-              "|---|---|---|---|---|"]
-    lines += [f"| {t:.2f} | {tail} | {head} | {seated} | {peel:.3f} |"
-              for t, tail, head, seated, peel in timeline(turns[0][2])]
+    lines += ["", "The same twist on the flat wall:", ""]
+    lines += hold_table("turn", "heading_change_deg", "heading change deg", WALL, wall)
+    lines += ["", "The defaults' turn, one claw holding, while the first swing and re-grip run:",
+              "", "| t s | holding claw | seated magnets | peel N m | twist N m | grip N m |",
+              "|---|---|---|---|---|---|"]
+    lines += [f"| {t:.2f} | {claw} | {seated} | {peel:.3f} | {twist:.3f} | {grip:.3f} |"
+              for t, claw, seated, peel, twist, grip in one_claw_loads(turns[0][2], TURNS[0])
+              [::TIMELINE_EVERY] if TIMELINE_S[0] <= t <= TIMELINE_S[1]]
     lines += ["", "Fig. 1d, the worm along a 300 mm cylinder for 1 s, magnets on under each "
               "force law:", "", "| force law | magnet force N | magnets on (of 10) | "
               "furthest off mm |", "|---|---|---|---|"]
