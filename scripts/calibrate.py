@@ -1,7 +1,8 @@
 """Fit the spring's effective active coils to the article's 17.3 mm precompression.
 
 Run: python scripts/calibrate.py [--params FILE]. Prints the value for backbone.active_coils;
-params.py holds the result as the default (source "calibrated").
+params.py holds the fit made under the earlier servo cables (source "calibrated"; README:
+Validation says why it is not refitted).
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from springworm_sim.validate import ARTICLE_PRECOMPRESSION, calibrate_active_coi
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--params", help="TOML parameter file (defaults otherwise)")
     args = parser.parse_args()
     params = load_params(args.params) if args.params else Params()

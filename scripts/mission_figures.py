@@ -47,7 +47,7 @@ def _raised(points: np.ndarray, height: float) -> np.ndarray:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scene", default="rpv:start_deg=17")
     parser.add_argument("--out", type=Path, default=Path("docs"))
     args = parser.parse_args()

@@ -186,7 +186,7 @@ def worst_twist(loads: list[Load]) -> str:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     results = run_batch([*TURNS, *CRAWLS, *RADII, *WALL], processes=True, fn=run)

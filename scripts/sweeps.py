@@ -39,7 +39,7 @@ VARIANTS: tuple[tuple[str, str | None, int, tuple[str, ...]], ...] = (
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--workers", type=int)
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()

@@ -127,7 +127,7 @@ def markdown(rows: list[dict]) -> str:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--duration", type=float, default=25.0)
     parser.add_argument("--workers", type=int, default=1,
                         help="processes for the crawls and the validation (the timed replays "

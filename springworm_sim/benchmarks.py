@@ -16,7 +16,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from springworm_sim.params import ParamError, Params, SimulationError
+from springworm_sim.params import ParamError, Params, SimulationError, to_dict
 from springworm_sim.sim.batch import RolloutJob, run_batch, run_job
 from springworm_sim.validate import Check, suite_checks
 
@@ -259,7 +259,7 @@ def run_suite(scenarios: Sequence[Scenario], quick: bool = False, params: Params
     return {"passed": all(r["passed"] for r in results),
             "regressions": [r["name"] for r in results if r["regression"]],
             "wall_time_s": time.perf_counter() - start, "quick": quick, "seeds": seeds,
-            "scenarios": results}
+            "params": to_dict(params), "scenarios": results}
 
 
 def _merge_seeds(s: Scenario, runs: list[dict]) -> dict:

@@ -348,9 +348,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("rollout", help="run a gait headless, write metrics (and a video)")
     p.add_argument("--scene", default="flat", help="NAME[:key=value,...], e.g. wall")
-    p.add_argument("--gait", default="forward", help="NAME[:key=value,...], e.g. turn:angle_deg=90")
-    p.add_argument("--commands", metavar="FILE", help="remote control: a command stream "
-                   "(one command a line, '-' for stdin) instead of --gait")
+    drive = p.add_mutually_exclusive_group()
+    drive.add_argument("--gait", default="forward",
+                       help="NAME[:key=value,...], e.g. turn:angle_deg=90")
+    drive.add_argument("--commands", metavar="FILE", help="remote control: a command stream "
+                       "(one command a line, '-' for stdin) instead of --gait")
     p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--metrics", required=True, metavar="FILE.json")

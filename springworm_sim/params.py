@@ -76,7 +76,8 @@ def _check_fields(obj: Any, group: str) -> None:
             raise ParamError(f"{name}: must be one of {', '.join(choices)}, got {value!r}")
         lo, hi = meta.get("lo"), meta.get("hi")
         if (lo is not None and value < lo) or (hi is not None and value > hi):
-            raise ParamError(f"{name}: must be in [{_fmt(lo)}, {_fmt(hi)}] {meta['unit']}, "
+            unit = "" if meta["unit"] == "1" else f" {meta['unit']}"  # "1": a pure number
+            raise ParamError(f"{name}: must be in [{_fmt(lo)}, {_fmt(hi)}]{unit}, "
                              f"got {value!r}")
 
 
@@ -98,8 +99,10 @@ class Backbone:
                               "standard 3 mm spring wire: thick enough for the axial stiffness "
                               "that the 17.3 mm precompression implies", 0.0005, 0.008)
     active_coils: float = _p(7.644, "1", "calibrated",
-                             "effective active coils; fitted (scripts/calibrate.py) so that the "
-                             "simulated precompression is the article's 17.3 mm", 1.0, 40.0)
+                             "effective active coils; fitted (scripts/calibrate.py) to the "
+                             "article's 17.3 mm precompression under the earlier servo cables; "
+                             "on the reel cables it gives 17.8 mm (README: Validation)",
+                             1.0, 40.0)
     free_length: float = _p(0.1273, "m", "assumed",
                             "unloaded plate-to-plate length: precompressed by 17.3 mm at rest, "
                             "with plates and claws the robot is the article's 206 mm long",
@@ -396,9 +399,16 @@ def load_params(path: str | Path) -> Params:
     return from_dict(data, origin=str(path))
 
 
+def params_toml(params: Params) -> str:
+    """Every parameter as TOML text, which ``load_params`` reads back identically."""
+    return tomli_w.dumps(to_dict(params))
+
+
 def save_params(params: Params, path: str | Path) -> None:
-    """Write every parameter to a TOML file that ``load_params`` reads back identically."""
-    Path(path).write_text(tomli_w.dumps(to_dict(params)))
+    """Write ``params_toml`` to a file (its folder made if missing)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(params_toml(params))
 
 
 def _parse_value(text: str, kind: Any) -> Any:

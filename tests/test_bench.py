@@ -10,6 +10,7 @@ import pytest
 
 from springworm_sim import benchmarks, perf
 from springworm_sim.benchmarks import REGISTRY, Scenario, at_least, equals, within
+from springworm_sim.params import Params, to_dict
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim.batch import RolloutJob, run_batch, run_job
 from springworm_sim.sim.rollout import rollout
@@ -58,6 +59,7 @@ def test_suite_fails_on_a_missed_threshold_and_reports_it():
     suite = benchmarks.run_suite([REGISTRY["wall_magnets_off"], hold, known_bug, fixed_bug],
                                  workers=2, progress=False)
     json.dumps(suite)  # the JSON file's content
+    assert suite["params"] == to_dict(Params())  # every parameter the suite ran with
     assert not suite["passed"]
     # A failure the registry names is not a regression; a named failure that passes is.
     assert suite["regressions"] == ["hold_goes_nowhere", "fixed_bug"]

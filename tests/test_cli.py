@@ -28,6 +28,10 @@ def run(*args: str) -> subprocess.CompletedProcess:
         (["render", "--out", "picture.jpg"], "expected a .png file"),
         (["rollout", "--metrics", "m.json", "--phases", "p.txt", "NO_OUT"], "expected a .csv"),
         (["model", "--payload", "-1"], "payload: must be a finite mass >= 0 kg"),
+        (["rollout", "--metrics", "m.json", "--commands", "c.txt", "--gait", "turn", "NO_OUT"],
+         "argument --gait: not allowed with argument --commands"),
+        (["params", "--set", "claws.fringe_share=2", "NO_OUT"],
+         "claws.fringe_share: must be in [0, 1], got 2.0"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(tmp_path, args, fragment):
@@ -120,7 +124,7 @@ def test_payload_adds_its_mass(tmp_path):
 
 
 def test_params_round_trip_and_table(tmp_path):
-    path = tmp_path / "p.toml"
+    path = tmp_path / "new" / "p.toml"  # a missing folder is made, as every command does
     assert main(["params", "--out", str(path), "--set", "contact.friction=0.8"]) == 0
     assert load_params(path).contact.friction == 0.8
     table = parameter_table()

@@ -232,7 +232,8 @@ def test_a_start_heading_turns_the_worm_on_the_surface(params, scene, heading):
     ("scene", "message"),
     [("moon", "unknown scene 'moon'"), ("wall:height=1", "unknown option 'height'"),
      ("wall:start_height=-1", "must be > 0"), ("flat:x=1", "allowed: none"),
-     ("pipe:heading_deg=120", r"heading_deg must be in \[-90, 90\]")],
+     ("pipe:heading_deg=120", r"heading_deg must be in \[-90, 90\]"),
+     ("sphere:start_deg=200", "start_deg must be > 0 and <= 90")],
 )
 def test_bad_scenes_are_refused(params, scene, message):
     with pytest.raises(ParamError, match=message):

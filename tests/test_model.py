@@ -8,7 +8,7 @@ import pytest
 
 from springworm_sim import kinematics, names
 from springworm_sim.export import model_files
-from springworm_sim.params import Params, with_overrides
+from springworm_sim.params import Params, params_toml, with_overrides
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.backbone import cable_runs
 from springworm_sim.robot.claws import standing_height
@@ -271,10 +271,11 @@ def test_adsorption_falls_with_the_curvature_and_vanishes_with_the_magnets_off(p
 
 def test_committed_models_are_current(params):
     """models/springworm/ is what `springworm model` writes with the defaults."""
-    for name, xml in model_files(params).items():
+    files = {**model_files(params), "params.toml": params_toml(params)}
+    for name, text in files.items():
         path = MODELS / name
         assert path.exists(), f"{path} missing: run springworm model --out models/springworm"
-        assert path.read_text() == xml, f"{path} is stale: run springworm model --out {MODELS}"
+        assert path.read_text() == text, f"{path} is stale: run springworm model --out {MODELS}"
 
 
 def test_written_models_are_the_built_ones(params):

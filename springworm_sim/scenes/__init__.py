@@ -19,6 +19,10 @@ SIGNED_OPTIONS: dict[str, tuple[float, float]] = {"heading_deg": (-90.0, 90.0)}
 """Options that may be zero or negative, with their allowed ranges (a start heading: up the
 wall or pipe at 0, to the left if positive, no further round than horizontal)."""
 
+UPPER_BOUNDS: dict[str, float] = {"start_deg": 90.0}
+"""Positive options with a ceiling (a start on the sphere no further from its top than the
+equator)."""
+
 
 def scene_options(name: str) -> dict[str, float]:
     """A scene's parameters and their defaults."""
@@ -44,9 +48,11 @@ def build_scene(spec: str, params: Params, payload: float = 0.0) -> Scene:
         lo, hi = SIGNED_OPTIONS.get(key, (0.0, math.inf))
         if key in SIGNED_OPTIONS and not lo <= values[key] <= hi:
             raise ParamError(f"--scene {spec}: {key} must be in [{lo:g}, {hi:g}], got {text}")
-        if key not in SIGNED_OPTIONS and not values[key] > 0:
-            raise ParamError(f"--scene {spec}: {key} must be > 0, got {text}")
+        if key not in SIGNED_OPTIONS and not 0 < values[key] <= UPPER_BOUNDS.get(key, math.inf):
+            ceiling = f" and <= {UPPER_BOUNDS[key]:g}" if key in UPPER_BOUNDS else ""
+            raise ParamError(f"--scene {spec}: {key} must be > 0{ceiling}, got {text}")
     return SCENES[name](params, payload=payload, **values)
 
 
-__all__ = ["SCENES", "SIGNED_OPTIONS", "Scene", "Surface", "build_scene", "scene_options"]
+__all__ = ["SCENES", "SIGNED_OPTIONS", "UPPER_BOUNDS", "Scene", "Surface", "build_scene",
+           "scene_options"]
