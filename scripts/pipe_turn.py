@@ -10,7 +10,7 @@ recorded states while one claw holds alone: the worm's weight's moment about tha
 centre, split into peel (in the surface's tangent plane) and twist (about its normal), against
 the claw's grip (the most twist friction at its magnets resists); for the defaults' turn, a
 timeline of them. Last, the article's Fig. 1d (the worm along a 300 mm cylinder) under each
-force law tried: how far its magnets stay off.
+force law tried, and with softer cantilevers: how far its magnets stay off.
 Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 100 s on 2 cores).
 """
 
@@ -89,6 +89,8 @@ LAWS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("g0 0.5 mm (16 N on the sphere)", sphere_calibrated(*GENTLE_LAW)),
     ("two-term, 30 % over 2 mm (16 N on the sphere)", fringe_law(0.3)),
     ("two-term, 50 % over 2 mm (16 N on the sphere)", fringe_law(0.5)),
+    ("defaults, cantilevers 2 mm wide and 40 mm long (6x softer)",
+     ("claws.cantilever_width=0.002", "claws.cantilever_length=0.04")),
 )
 SEATED_M = 2.5e-4  # a magnet within 0.25 mm of the cylinder counts as on it (the Fig. 1d test)
 TIMELINE_S = (1.5, 3.6)  # s of the defaults' timeline shown: the first swing and re-grip
@@ -210,8 +212,9 @@ def main() -> None:
               for t, claw, seated, peel, twist, grip in one_claw_loads(turns[0][2], TURNS[0])
               [::TIMELINE_EVERY] if TIMELINE_S[0] <= t <= TIMELINE_S[1]]
     lines += ["", "Fig. 1d, the worm along a 300 mm cylinder for 1 s, magnets on under each "
-              "force law:", "", "| force law | magnet force N | magnets on (of 10) | "
-              "furthest off mm |", "|---|---|---|---|"]
+              "force law (and one softer claw):", "",
+              "| force law | magnet force N | magnets on (of 10) | furthest off mm |",
+              "|---|---|---|---|"]
     for label, overrides in LAWS:
         params = with_overrides(Params(), list(overrides))
         gaps = gaps_on_cylinder(params, force_law=True)

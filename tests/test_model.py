@@ -250,7 +250,8 @@ def test_a_stiff_claw_does_not_conform(params):
 @pytest.mark.xfail(strict=True, reason=(
     "known shortfall: under the force-gap law (g0 = 0.1 mm, set by the article's 16 N on the "
     "500 mm sphere) a magnet 0.5-1.2 mm off pulls 1-2 % of its seated force, too little to "
-    "bend its cantilever down; three magnets of the ten stay off (README: the pipe turn)"))
+    "bend its cantilever down; three magnets of the ten stay off. Cantilevers 6x softer seat "
+    "all ten but lose the step, ditch and wall climb (README: the pipe turn)"))
 def test_claw_seats_every_magnet_on_a_300_mm_cylinder_under_the_force_law(params):
     """Article Fig. 1d with the magnets the rollouts simulate: every magnet within 0.25 mm."""
     assert np.all(gaps_on_cylinder(params, force_law=True) < 2.5e-4)
