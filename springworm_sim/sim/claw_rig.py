@@ -55,7 +55,8 @@ def gaps_on_cylinder(params: Params, force_law: bool = False,
 def pull_off_force(params: Params, radius: float | None = ADSORPTION_SPHERE_RADIUS) -> float:
     """Peak normal force (N) that the tail claw holds, under the force-gap law, on the top of a
     steel sphere of ``radius`` (a plate if None), pulled off through its centre at
-    ``PULL_RATE``, gravity off, the head claw's magnets off and clear of the steel."""
+    ``PULL_RATE``, gravity off, the head claw's magnets off (it rests on the plate, without
+    pulling; on a sphere it stands clear)."""
     world = new_world("pull_off", params, lit=False)
     world.option.gravity = [0.0, 0.0, 0.0]
     top, ahead = np.zeros(3), np.array([1.0, 0.0, 0.0])
