@@ -1,6 +1,7 @@
 """Speed, measured side by side: the full pipeline, the bare step loop it drives, the same crawl
 as a fresh `springworm rollout` process timed from outside, batched physics on 1 and 2 threads,
-model compilation and offscreen rendering.
+model compilation and offscreen rendering. The pipeline, its bare loop and the batches are each
+timed in interleaved passes and reported as the median pass: this machine's speed drifts.
 
 The bare loop replays the pipeline's own controls on the same compiled model from the same
 start, so it is the limit for this model and gait (it must end in the same state, bit for bit).
@@ -30,6 +31,8 @@ from springworm_sim.sim.rollout import RECORD_S, Trajectory, rollout
 
 BATCH_ROLLOUTS = 8  # rollouts per batch measurement: 4 per thread with 2 threads
 BATCH_STEPS = 2000  # physics steps per batched rollout
+BATCH_PASSES = 3  # 1 then 2 threads, this many times: the median pass, as the machine drifts
+TIMING_PASSES = 3  # the pipeline and its bare replay, this many times: the medians
 RENDER_FRAMES = 50
 COMPILES = 5
 
@@ -123,14 +126,19 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
     """Every figure of ``springworm bench --perf``."""
     params = params or Params()
     scene = build_scene("flat", params)
-    traj = rollout(scene, build_gait("forward", params), duration, progress=False)
-    start = time.perf_counter()
-    summary = metrics.summarise(traj, scene.surface)
-    metrics_s = time.perf_counter() - start
-    sim_s = float(len(traj.controls) * traj.control_every * scene.params.sim.timestep)
-    pipeline_s = traj.wall_time_s + metrics_s
     model = scene.spec.compile()
-    bare_s, bare_qpos = bare_replay(model, traj)
+    pipeline, bare, identical = [], [], []
+    for _ in range(TIMING_PASSES):  # each pass: the pipeline, then the bare loop on its controls
+        traj = rollout(scene, build_gait("forward", params), duration, progress=False)
+        start = time.perf_counter()
+        summary = metrics.summarise(traj, scene.surface)
+        pipeline.append(traj.wall_time_s + time.perf_counter() - start)
+        bare_pass, bare_qpos = bare_replay(model, traj)
+        bare.append(bare_pass)
+        identical.append(bool(np.array_equal(bare_qpos, traj.qpos_final)))
+    sim_s = float(len(traj.controls) * traj.control_every * scene.params.sim.timestep)
+    pipeline_s, bare_s = float(np.median(pipeline)), float(np.median(bare))
+    ratios = [p / b for p, b in zip(pipeline, bare, strict=True)]
     profile = profile_replay(model, traj)
     compile_s = []
     for _ in range(COMPILES):
@@ -139,7 +147,10 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
         spec.compile()
         compile_s.append(time.perf_counter() - start)
     process_sim_s, process_wall_s = whole_process(params, duration)
-    sps = {n: batch_steps_per_s(model, traj, n) for n in (1, 2)}
+    passes = [{n: batch_steps_per_s(model, traj, n) for n in (1, 2)}
+              for _ in range(BATCH_PASSES)]
+    scalings = [p[2] / p[1] for p in passes]
+    sps = {n: float(np.median([p[n] for p in passes])) for n in (1, 2)}
     start = time.perf_counter()
     frames = sum(1 for _ in render_frames(model, traj.time[:RENDER_FRAMES], traj.qpos,
                                           fps=round(1 / RECORD_S)))
@@ -151,15 +162,16 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
             "whole_process_real_time_factor": process_sim_s / process_wall_s,
             "whole_process_s": process_wall_s,
             "bare_step_real_time_factor": sim_s / bare_s,
-            "overhead_ratio": pipeline_s / bare_s,
-            "bare_replay_identical": bool(np.array_equal(bare_qpos, traj.qpos_final)),
+            "overhead_ratio": float(np.median(ratios)),
+            "overhead_ratio_passes": ratios,
+            "bare_replay_identical": all(identical),
             "us_per_step": bare_s / (sim_s / scene.params.sim.timestep) * 1e6,
             "mean_speed_mm_s": summary["mean_speed_mm_s"],
             "profile": profile,
         },
         "batch": {"rollouts": BATCH_ROLLOUTS, "steps_each": BATCH_STEPS,
                   "steps_per_s": {str(n): v for n, v in sps.items()},
-                  "scaling": sps[2] / sps[1]},
+                  "scaling": float(np.median(scalings)), "scaling_passes": scalings},
         "compile_ms": float(np.median(compile_s) * 1e3),
         "render_fps": frames / render_s,
         "render_size": [640, 480],
@@ -178,11 +190,13 @@ def table(perf: dict) -> str:
         ("flat_forward.real_time_factor", f"{ff['real_time_factor']:.2f}", "the pipeline"),
         ("flat_forward.bare_step_real_time_factor", f"{ff['bare_step_real_time_factor']:.2f}",
          "the limit"),
-        ("flat_forward.overhead_ratio", f"{ff['overhead_ratio']:.3f}", "<= 1.25"),
+        ("flat_forward.overhead_ratio", f"{ff['overhead_ratio']:.3f}",
+         f"<= 1.25 (median of {', '.join(f'{x:.2f}' for x in ff['overhead_ratio_passes'])})"),
         ("flat_forward.us_per_step", f"{ff['us_per_step']:.0f}", ""),
         ("batch.steps_per_s[1]", f"{batch['steps_per_s']['1']:.0f}", ""),
         ("batch.steps_per_s[2]", f"{batch['steps_per_s']['2']:.0f}", ""),
-        ("batch.scaling", f"{batch['scaling']:.2f}", ">= 1.5"),
+        ("batch.scaling", f"{batch['scaling']:.2f}",
+         f">= 1.5 (median of {', '.join(f'{x:.2f}' for x in batch['scaling_passes'])})"),
         ("compile_ms", f"{perf['compile_ms']:.1f}", ""),
         ("render_fps (640x480)", f"{perf['render_fps']:.1f}", ""),
     ]

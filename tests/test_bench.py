@@ -174,6 +174,8 @@ def test_perf_reports_every_figure_and_the_profile(params):
     # A fresh process pays for the interpreter, the imports and the compile on top.
     assert ff["whole_process_real_time_factor"] < ff["real_time_factor"]
     assert set(result["batch"]["steps_per_s"]) == {"1", "2"}
+    passes = result["batch"]["scaling_passes"]
+    assert len(passes) == perf.BATCH_PASSES and result["batch"]["scaling"] == np.median(passes)
     assert result["compile_ms"] > 0 and result["render_fps"] > 0
     text = perf.table(result)
     assert "flat_forward.whole_process_real_time_factor" in text
