@@ -2,7 +2,8 @@
 plain crawl started along a helix, the turn on larger pipes, and the loads on the holding claw.
 
 Runs the benchmark's rollout (`pipe`, `turn:angle_deg=45`, 30 s) with the defaults, without
-gravity, with a spring 10x and 1000x softer or 10x stiffer in torsion and with stronger magnets;
+gravity, with a spring 10x and 1000x softer or 10x stiffer in torsion, with stronger magnets and
+with more friction;
 then the forward crawl (20 s) started at headings of 0 to 45 degrees up the pipe
 (`pipe:heading_deg=...`), and at 45 degrees under changed physics and force laws; then the turn
 on pipes of 0.5 to 1 m radius, and the wall's 90-degree turn. For each, replayed from the
@@ -63,6 +64,7 @@ TURNS: tuple[Variant, ...] = tuple((label, "pipe", TURN, TURN_S, sets, gravity, 
     ("spring twist stiffness x10", (), True, 10.0),
     ("magnet_force x1.5 (19.2 N)", ("claws.magnet_force=19.2",), True, 1.0),
     ("magnet_force x2 (25.6 N)", ("claws.magnet_force=25.6",), True, 1.0),
+    ("friction 0.9 (was 0.6)", ("contact.friction=0.9",), True, 1.0),
 ))
 CRAWLS: tuple[Variant, ...] = tuple(
     (f"heading {heading} deg{', ' + label if label else ''}", f"pipe:heading_deg={heading}",
