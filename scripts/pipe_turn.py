@@ -8,17 +8,21 @@ then the forward crawl (20 s) started at headings of 0 to 45 degrees up the pipe
 (`pipe:heading_deg=...`), and at 45 degrees under changed physics and force laws; then the turn
 on pipes of 0.5 to 1 m radius, and the wall's 90-degree turn. For each, replayed from the
 recorded states while one claw holds alone: the worm's weight's moment about that claw's
-centre, split into peel (in the surface's tangent plane) and twist (about its normal), against
-the claw's grip (the most twist friction at its magnets resists); for the defaults' turn, a
-timeline of them. Last, the article's Fig. 1d (the worm along a 300 mm cylinder) under each
-force law tried, and with softer cantilevers: how far its magnets stay off.
-Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 100 s on 2 cores).
+centre, split into peel (in the surface's tangent plane) and twist (about its normal), the twist
+against the claw's grip (the most twist friction at its magnets resists), and the weight's
+moment about the claw's worst tipping edge against the magnets' hold about it; for the
+defaults' turn, a timeline of them. Last, the article's Fig. 1d (the worm along a 300 mm
+cylinder) under each force law tried, and with softer cantilevers: how far its magnets stay off.
+Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 4 minutes on 2 cores).
 """
 
 from __future__ import annotations
 
 import argparse
+import itertools
+import math
 from pathlib import Path
+from typing import NamedTuple
 
 import mujoco
 import numpy as np
@@ -27,6 +31,7 @@ from springworm_sim import names
 from springworm_sim.control.gaits import build_gait
 from springworm_sim.outputs import emit
 from springworm_sim.params import Params, with_overrides
+from springworm_sim.robot.claws import PAD_RADIUS
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
 from springworm_sim.sim.batch import run_batch
@@ -130,63 +135,114 @@ def hold_table(first: str, metric: str, heading: str, variants: tuple[Variant, .
     """Markdown rows: each variant's ``metric``, whether it fell, its worst one-claw phase and
     the one-claw moment when the weight's twist most nears the grip."""
     lines = [f"| {first} | {heading} | fell | worst one-claw phase: claw, seated magnets, slide "
-             "| twist nearest the grip, on 3+ seated: when, claw on seated, twist / grip N m |",
-             "|---|---|---|---|---|"]
+             "| on 3+ seated, twist nearest the grip: when, claw on seated, twist / grip N m "
+             "| the same for tipping: edge moment / hold N m |", "|---|---|---|---|---|---|"]
     for variant, (m, phases, traj) in zip(variants, results, strict=True):
+        loads = one_claw_loads(traj, variant)
         lines.append(f"| {variant[0]} | {m[metric]:.1f} | {m['fell']} | {worst_hold(phases)} | "
-                     f"{worst_twist(one_claw_loads(traj, variant))} |")
+                     f"{worst(loads, 'twist', 'grip')} | {worst(loads, 'tip', 'hold')} |")
     return lines
 
 
-Load = tuple[float, str, int, float, float, float]
+class Load(NamedTuple):
+    """The holding claw's loads at one recorded sample (moments in N m)."""
+
+    t: float
+    claw: str
+    seated: int
+    peel: float  # the weight's moment about the claw's centre, in the tangent plane
+    twist: float  # ... and about the surface normal
+    grip: float  # the most twist friction at the magnets resists
+    tip: float  # the weight's moment about the claw's worst tipping edge
+    hold: float  # what the magnets' pulls resist about that edge
+
+
+def tipping(pads: np.ndarray, faces: np.ndarray, pulls: np.ndarray, normal: np.ndarray,
+            com: np.ndarray, weight: np.ndarray) -> tuple[float, float]:
+    """(moment, hold) about the edge the claw is nearest to tipping over: a line through two
+    of the seated magnets' pad contacts (``pads``) with none beyond it (that one would be
+    pressed into the steel), the claw lifting the side that holds the rest. The moment is the
+    weight's about that edge; the hold, the magnets' pulls' (each along the normal, at its face
+    centre)."""
+    worst = (math.nan, math.nan)  # under two pads there is no edge: the claw pivots
+    for i, j in itertools.combinations(range(len(pads)), 2):
+        edge = pads[j] - pads[i]
+        edge -= edge @ normal * normal
+        if np.linalg.norm(edge) < 1e-4:  # the pads of one magnet face: no lever
+            continue
+        u = edge / np.linalg.norm(edge)
+        v = np.cross(normal, u)
+        beyond = (pads - pads[i]) @ v  # signed distances from the edge in the tangent plane
+        side = (faces - pads[i]) @ v
+        for sense in (1.0, -1.0):
+            if np.any(beyond * sense < -1e-4):
+                continue
+            moment = float(np.cross(com - pads[i], weight) @ (sense * u))
+            hold = float(pulls @ (side * sense))
+            if not moment - hold <= worst[0] - worst[1]:  # the first, or a worse one
+                worst = (moment, hold)
+    return worst
 
 
 def one_claw_loads(traj: Trajectory, variant: Variant) -> list[Load]:
-    """(time, holding claw, its seated magnets, peel moment, twist moment, grip) for every
-    recorded sample in which one claw holds alone, from the recorded states (kinematics and
-    collision only). The weight's moment about the claw's centre splits into the peel (in the
-    surface's tangent plane) and the twist (about its normal); the grip is the most twist
-    that friction at the magnets can resist, friction times each magnet's pull times its
-    distance from the centre (N m)."""
-    _, scene_spec, *_ = variant
-    params = with_overrides(Params(), list(variant[4]))
+    """The holding claw's loads at every recorded sample in which one claw holds alone, from
+    the recorded states (kinematics and collision only), quasi-static: the worm's weight at its
+    centre of mass against the claw's magnets. The weight's moment about the claw's centre
+    splits into the peel (in the surface's tangent plane) and the twist (about its normal); the
+    grip is the most twist friction can resist (friction times each magnet's pull times its
+    distance from the centre); ``tipping`` gives the worst edge's moment and hold."""
+    _, scene_spec, _, _, overrides, gravity, _ = variant
+    params = with_overrides(Params(), list(overrides))
     scene = build_scene(scene_spec, params)
     model = scene.spec.compile()
     data = mujoco.MjData(model)
     plant = Plant(model, params)
     tail = model.body(names.scoped(names.TAIL)).id
-    weight = model.body_subtreemass[tail] * model.opt.gravity
+    weight = model.body_subtreemass[tail] * model.opt.gravity * gravity
     rows = []
     for k, t in enumerate(traj.time):
         on = [c for c in names.CLAWS if traj.magnets_on[c][k]]
         if len(on) != 1:
             continue
         claw = on[0]
+        index = names.CLAWS.index(claw)
         data.qpos[:] = traj.qpos[k]
         mujoco.mj_forward(model, data)
         seated = plant.sense(data).magnets_seated[claw]
         magnets = data.xpos[plant.magnet_bodies[claw]]
         centre = magnets.mean(axis=0)
         normal = scene.surface.normal(centre)
-        moment = np.cross(data.subtree_com[tail] - centre, weight)
+        faces = magnets - normal * params.claws.magnet_height / 2
+        com = data.subtree_com[tail]
+        moment = np.cross(com - centre, weight)
         twist = abs(moment @ normal)
         peel = np.linalg.norm(moment - moment @ normal * normal)
         arms = magnets - centre
         arms -= np.outer(arms @ normal, normal)
-        pulls = plant.pull[names.CLAWS.index(claw)] * params.claws.magnet_force
+        pulls = plant.pull[index] * params.claws.magnet_force
         grip = params.contact.friction * float(pulls @ np.linalg.norm(arms, axis=1))
-        rows.append((float(t), claw, int(seated), float(peel), twist, grip))
+        seated_pads = np.isin(plant.pad_magnet, np.flatnonzero(
+            plant.gap[index] <= params.claws.air_gap_scale)) & (plant.pad_claw == index)
+        pads = data.geom_xpos[seated_pads] - normal * PAD_RADIUS
+        tip, hold = tipping(pads, faces, pulls, normal, com, weight)
+        rows.append(Load(float(t), claw, int(seated), float(peel), float(twist), grip, tip,
+                         hold))
     return rows
 
 
-def worst_twist(loads: list[Load]) -> str:
+def _n(x: float) -> str:
+    """A moment for a table, '-' where there is none (under two seated magnets)."""
+    return f"{x:.3f}" if math.isfinite(x) else "-"
+
+
+def worst(loads: list[Load], load: str, limit: str) -> str:
     """The sample, of those in which one claw holds alone on 3 or more seated magnets (it has
-    not yet come off), whose twist most exceeds (or least falls short of) its grip."""
-    holding = [r for r in loads if r[2] >= HOLDING_MAGNETS]
+    not yet come off), whose ``load`` most exceeds (or least falls short of) its ``limit``."""
+    holding = [r for r in loads if r.seated >= HOLDING_MAGNETS]
     if not holding:
         return "-"
-    t, claw, seated, _, twist, grip = max(holding, key=lambda r: r[4] - r[5])
-    return f"{t:.2f} s, {claw} on {seated}: {twist:.2f} / {grip:.2f}"
+    r = max(holding, key=lambda r: getattr(r, load) - getattr(r, limit))
+    return f"{r.t:.2f} s, {r.claw} on {r.seated}: {getattr(r, load):.2f} / {getattr(r, limit):.2f}"
 
 
 def main() -> None:
@@ -208,11 +264,12 @@ def main() -> None:
     lines += ["", "The same twist on the flat wall:", ""]
     lines += hold_table("turn", "heading_change_deg", "heading change deg", WALL, wall)
     lines += ["", "The defaults' turn, one claw holding, while the first swing and re-grip run:",
-              "", "| t s | holding claw | seated magnets | peel N m | twist N m | grip N m |",
-              "|---|---|---|---|---|---|"]
-    lines += [f"| {t:.2f} | {claw} | {seated} | {peel:.3f} | {twist:.3f} | {grip:.3f} |"
-              for t, claw, seated, peel, twist, grip in one_claw_loads(turns[0][2], TURNS[0])
-              [::TIMELINE_EVERY] if TIMELINE_S[0] <= t <= TIMELINE_S[1]]
+              "", "| t s | holding claw | seated magnets | peel N m | twist N m | grip N m "
+              "| tip N m | hold N m |", "|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r.t:.2f} | {r.claw} | {r.seated} | {r.peel:.3f} | {r.twist:.3f} | "
+              f"{r.grip:.3f} | {_n(r.tip)} | {_n(r.hold)} |"
+              for r in one_claw_loads(turns[0][2], TURNS[0])[::TIMELINE_EVERY]
+              if TIMELINE_S[0] <= r.t <= TIMELINE_S[1]]
     lines += ["", "Fig. 1d, the worm along a 300 mm cylinder for 1 s, magnets on under each "
               "force law (and one softer claw):", "",
               "| force law | magnet force N | magnets on (of 10) | furthest off mm |",
