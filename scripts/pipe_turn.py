@@ -13,7 +13,7 @@ against the claw's grip (the most twist friction at its magnets resists), and th
 moment about the claw's worst tipping edge against the magnets' hold about it; for the
 defaults' turn, a timeline of them. Last, the article's Fig. 1d (the worm along a 300 mm
 cylinder) under each force law tried, and with softer cantilevers: how far its magnets stay off.
-Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 4 minutes on 2 cores).
+Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 3 minutes on 2 cores).
 """
 
 from __future__ import annotations
@@ -105,8 +105,12 @@ HOLDING_MAGNETS = 3  # seated magnets of a claw that still holds (the gaits' see
 TIMELINE_EVERY = 10  # recorded samples (10 ms each) between timeline rows
 
 
-def run(variant: Variant) -> tuple[dict, list[dict], Trajectory]:
-    """One rollout under a variant: its metrics, phase table and trajectory."""
+Result = tuple[dict, list[dict], "list[Load]"]
+
+
+def run(variant: Variant) -> Result:
+    """One rollout under a variant: its metrics, phase table and the holding claw's loads
+    (worked out in the worker, beside the rollout)."""
     _, scene_spec, gait, seconds, overrides, gravity, twist = variant
     scene = build_scene(scene_spec, with_overrides(Params(), list(overrides)))
     if not gravity:
@@ -117,7 +121,8 @@ def run(variant: Variant) -> tuple[dict, list[dict], Trajectory]:
     controller = build_gait(gait, scene.params)
     traj = rollout(scene, controller, seconds, progress=False)
     return (metrics.summarise(traj, scene.surface, controller.direction),
-            metrics.phases(traj, scene.surface, controller.direction), traj)
+            metrics.phases(traj, scene.surface, controller.direction),
+            one_claw_loads(traj, variant))
 
 
 def worst_hold(phases: list[dict]) -> str:
@@ -131,14 +136,13 @@ def worst_hold(phases: list[dict]) -> str:
 
 
 def hold_table(first: str, metric: str, heading: str, variants: tuple[Variant, ...],
-               results: list[tuple[dict, list[dict], Trajectory]]) -> list[str]:
+               results: list[Result]) -> list[str]:
     """Markdown rows: each variant's ``metric``, whether it fell, its worst one-claw phase and
-    the one-claw moment when the weight's twist most nears the grip."""
+    the one-claw moments when the twist most nears the grip and the tipping its hold."""
     lines = [f"| {first} | {heading} | fell | worst one-claw phase: claw, seated magnets, slide "
              "| on 3+ seated, twist nearest the grip: when, claw on seated, twist / grip N m "
              "| the same for tipping: edge moment / hold N m |", "|---|---|---|---|---|---|"]
-    for variant, (m, phases, traj) in zip(variants, results, strict=True):
-        loads = one_claw_loads(traj, variant)
+    for variant, (m, phases, loads) in zip(variants, results, strict=True):
         lines.append(f"| {variant[0]} | {m[metric]:.1f} | {m['fell']} | {worst_hold(phases)} | "
                      f"{worst(loads, 'twist', 'grip')} | {worst(loads, 'tip', 'hold')} |")
     return lines
@@ -168,9 +172,10 @@ def tipping(pads: np.ndarray, faces: np.ndarray, pulls: np.ndarray, normal: np.n
     for i, j in itertools.combinations(range(len(pads)), 2):
         edge = pads[j] - pads[i]
         edge -= edge @ normal * normal
-        if np.linalg.norm(edge) < 1e-4:  # the pads of one magnet face: no lever
+        length = np.linalg.norm(edge)
+        if length < 1e-4:  # the pads of one magnet face: no lever
             continue
-        u = edge / np.linalg.norm(edge)
+        u = edge / length
         v = np.cross(normal, u)
         beyond = (pads - pads[i]) @ v  # signed distances from the edge in the tangent plane
         side = (faces - pads[i]) @ v
@@ -208,7 +213,8 @@ def one_claw_loads(traj: Trajectory, variant: Variant) -> list[Load]:
         index = names.CLAWS.index(claw)
         data.qpos[:] = traj.qpos[k]
         mujoco.mj_forward(model, data)
-        seated = plant.sense(data).magnets_seated[claw]
+        plant.sense(data)
+        seated = plant.gap[index] <= params.claws.air_gap_scale  # as the plant counts them
         magnets = data.xpos[plant.magnet_bodies[claw]]
         centre = magnets.mean(axis=0)
         normal = scene.surface.normal(centre)
@@ -221,12 +227,11 @@ def one_claw_loads(traj: Trajectory, variant: Variant) -> list[Load]:
         arms -= np.outer(arms @ normal, normal)
         pulls = plant.pull[index] * params.claws.magnet_force
         grip = params.contact.friction * float(pulls @ np.linalg.norm(arms, axis=1))
-        seated_pads = np.isin(plant.pad_magnet, np.flatnonzero(
-            plant.gap[index] <= params.claws.air_gap_scale)) & (plant.pad_claw == index)
+        seated_pads = np.isin(plant.pad_magnet, np.flatnonzero(seated)) & (plant.pad_claw == index)
         pads = data.geom_xpos[seated_pads] - normal * PAD_RADIUS
         tip, hold = tipping(pads, faces, pulls, normal, com, weight)
-        rows.append(Load(float(t), claw, int(seated), float(peel), float(twist), grip, tip,
-                         hold))
+        rows.append(Load(float(t), claw, int(seated.sum()), float(peel), float(twist), grip,
+                         tip, hold))
     return rows
 
 
@@ -268,7 +273,7 @@ def main() -> None:
               "| tip N m | hold N m |", "|---|---|---|---|---|---|---|---|"]
     lines += [f"| {r.t:.2f} | {r.claw} | {r.seated} | {r.peel:.3f} | {r.twist:.3f} | "
               f"{r.grip:.3f} | {_n(r.tip)} | {_n(r.hold)} |"
-              for r in one_claw_loads(turns[0][2], TURNS[0])[::TIMELINE_EVERY]
+              for r in turns[0][2][::TIMELINE_EVERY]
               if TIMELINE_S[0] <= r.t <= TIMELINE_S[1]]
     lines += ["", "Fig. 1d, the worm along a 300 mm cylinder for 1 s, magnets on under each "
               "force law (and one softer claw):", "",

@@ -221,7 +221,7 @@ def _grade(task: _Task, start: float) -> dict:
 
 
 def _record(s: Scenario, results: list[Check], rtf: float | None, metrics: dict,
-            start: float, seed: int = 0) -> dict:
+            start: float, seed: int) -> dict:
     """A scenario's entry in the suite: passed unless a check failed that is not a known
     physical limit; a regression when that disagrees with the registry's known failure."""
     passed = all(c.passed or c.known_limit for c in results)

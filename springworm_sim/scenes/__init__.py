@@ -45,10 +45,11 @@ def build_scene(spec: str, params: Params, payload: float = 0.0) -> Scene:
             values[key] = float(text)
         except ValueError:
             raise ParamError(f"--scene {spec}: {key} must be a number, got {text!r}") from None
-        lo, hi = SIGNED_OPTIONS.get(key, (0.0, math.inf))
-        if key in SIGNED_OPTIONS and not lo <= values[key] <= hi:
-            raise ParamError(f"--scene {spec}: {key} must be in [{lo:g}, {hi:g}], got {text}")
-        if key not in SIGNED_OPTIONS and not 0 < values[key] <= UPPER_BOUNDS.get(key, math.inf):
+        if key in SIGNED_OPTIONS:
+            lo, hi = SIGNED_OPTIONS[key]
+            if not lo <= values[key] <= hi:
+                raise ParamError(f"--scene {spec}: {key} must be in [{lo:g}, {hi:g}], got {text}")
+        elif not 0 < values[key] <= UPPER_BOUNDS.get(key, math.inf):
             ceiling = f" and <= {UPPER_BOUNDS[key]:g}" if key in UPPER_BOUNDS else ""
             raise ParamError(f"--scene {spec}: {key} must be > 0{ceiling}, got {text}")
     return SCENES[name](params, payload=payload, **values)

@@ -61,7 +61,7 @@ def _tail_claw_setback(params: Params) -> float:
 
 
 def straddle_pose(params: Params, below: np.ndarray, above: np.ndarray,
-              normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+                  normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Tail frame pose (position, quaternion) of the straight worm whose tail claw stands on
     the surface point ``below`` and head claw on ``above``, its up (y0) along ``normal``."""
     z0 = (above - below) / np.linalg.norm(above - below)

@@ -40,10 +40,11 @@ def gaps_on_cylinder(params: Params, force_law: bool = False,
     model = world.compile()
     data = mujoco.MjData(model)
     plant = Plant(model, params)
+    rest = np.zeros(names.N_CABLES)  # reels at rest
     for _ in range(round(SETTLE_S / model.opt.timestep)):
         if force_law:
             plant.sense(data)
-            plant.apply(data, np.zeros(names.N_CABLES), True, True)
+            plant.apply(data, rest, True, True)
         else:
             for claw in names.CLAWS:
                 data.ctrl[plant.magnets[claw]] = 1.0
@@ -75,10 +76,10 @@ def pull_off_force(params: Params, radius: float | None = ADSORPTION_SPHERE_RADI
     tail = model.body(names.scoped(names.TAIL)).id
     magnets = plant.magnet_bodies["tail"]
     dt = model.opt.timestep
-    peak, seated_at = 0.0, None
+    peak, seated_at, rest = 0.0, None, np.zeros(names.N_CABLES)
     for k in range(round((SETTLE_S + PULL_MAX / PULL_RATE) / dt)):
         plant.sense(data)
-        plant.apply(data, np.zeros(names.N_CABLES), False, True)
+        plant.apply(data, rest, False, True)
         mujoco.mj_step1(model, data)
         centre = data.xpos[magnets].mean(axis=0)
         force = max(0.0, k * dt - SETTLE_S) * PULL_RATE
