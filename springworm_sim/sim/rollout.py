@@ -109,31 +109,85 @@ class Plant:
         data.ctrl[self.magnets["tail"]] = float(tail_on) * self.pull[1]
 
 
+class Simulation:
+    """A compiled scene stepped under the plant's commands and recorded as it goes: the one
+    stepping loop that rollouts and the environment (``sim.env``) share."""
+
+    def __init__(self, scene: Scene, seed: int = 0, model: mujoco.MjModel | None = None,
+                 label: str = "") -> None:
+        self.label = label or scene.name  # names the run in a divergence error
+        self.model = model if model is not None else scene.spec.compile()
+        self.data = data = mujoco.MjData(self.model)
+        rng = np.random.default_rng(seed)
+        # The seed perturbs the start by what a person placing the robot would: +-0.5 mm,
+        # +-0.5 deg.
+        adr = self.model.joint(names.scoped(names.ROOT_JOINT)).qposadr[0]
+        data.qpos[adr:adr + 2] += rng.uniform(-5e-4, 5e-4, 2) * (seed != 0)
+        yaw = rng.uniform(-1, 1) * np.radians(0.5) * (seed != 0)
+        turn = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
+        quat = data.qpos[adr + 3:adr + 7].copy()
+        mujoco.mju_mulQuat(data.qpos[adr + 3:adr + 7], turn, quat)
+        mujoco.mj_forward(self.model, data)
+        self.qpos0 = data.qpos.copy()
+        self.plant = Plant(self.model, scene.params)
+        dt = self.model.opt.timestep
+        self.record_every = max(1, round(RECORD_S / dt))
+        self.control_every = max(1, round(CONTROL_S / dt))
+        self.steps = 0
+        self.rows: list[tuple] = []
+        self.controls: list[np.ndarray] = []
+        self.obs = self.plant.sense(data)
+
+    def sense(self) -> Observation:
+        """What the robot senses now (and each magnet's pull, for the next command)."""
+        self.obs = self.plant.sense(self.data)
+        return self.obs
+
+    def apply(self, reel_angles: np.ndarray, head_on: bool, tail_on: bool) -> None:
+        """Command the reels and magnets until the next command (one control period)."""
+        self.plant.apply(self.data, reel_angles, head_on, tail_on)
+        self.controls.append(self.data.ctrl.copy())
+
+    def step(self) -> None:
+        """One physics step, recorded at ``RECORD_S``."""
+        model, data, plant = self.model, self.data, self.plant
+        mujoco.mj_step(model, data)
+        if self.steps % self.record_every == 0:
+            check_stable(model, data, f"rollout {self.label}")
+            self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
+                              data.site_xpos[plant.sites[1]].copy(),
+                              {c: data.xpos[b].mean(axis=0)
+                               for c, b in plant.magnet_bodies.items()},
+                              dict(plant.on), self.obs.magnets_seated))
+        self.steps += 1
+
+    def trajectory(self, wall_time_s: float, controller: Controller | None = None) -> Trajectory:
+        """What was recorded, with the controller's phase and cycle logs (none without one)."""
+        rows, data = self.rows, self.data
+        warnings = {int(i): int(w.number) for i, w in enumerate(data.warning) if w.number}
+        return Trajectory(
+            time=np.array([r[0] for r in rows]), qpos=np.array([r[1] for r in rows]),
+            tail=np.array([r[2] for r in rows]), head=np.array([r[3] for r in rows]),
+            claws={c: np.array([r[4][c] for r in rows]) for c in names.CLAWS},
+            magnets_on={c: np.array([r[5][c] for r in rows]) for c in names.CLAWS},
+            seated={c: np.array([r[6][c] for r in rows]) for c in names.CLAWS},
+            phase_log=list(controller.phase_log) if controller else [],
+            cycle_log=list(controller.cycle_log) if controller else [],
+            cycles=controller.cycles if controller else 0, start_time=SETTLE_S,
+            wall_time_s=wall_time_s, qpos0=self.qpos0, qpos_final=data.qpos.copy(),
+            controls=np.array(self.controls), control_every=self.control_every,
+            info={"warnings": warnings, "timestep": self.model.opt.timestep})
+
+
 def rollout(scene: Scene, controller: Controller, duration: float,
             progress: bool = True, seed: int = 0, until_finished: bool = False) -> Trajectory:
     """Simulate ``duration`` seconds of gait (after a settle with both claws on); with
     ``until_finished``, stop ``SETTLE_S`` after a finite controller (a command stream) ends,
     ``duration`` being then the most it may take."""
-    model = scene.spec.compile()
-    data = mujoco.MjData(model)
-    rng = np.random.default_rng(seed)
-    # The seed perturbs the start by what a person placing the robot would: +-0.5 mm, +-0.5 deg.
-    root = model.joint(names.scoped(names.ROOT_JOINT))
-    adr = root.qposadr[0]
-    data.qpos[adr:adr + 2] += rng.uniform(-5e-4, 5e-4, 2) * (seed != 0)
-    yaw = rng.uniform(-1, 1) * np.radians(0.5) * (seed != 0)
-    turn = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
-    quat = data.qpos[adr + 3:adr + 7].copy()
-    mujoco.mju_mulQuat(data.qpos[adr + 3:adr + 7], turn, quat)
-    mujoco.mj_forward(model, data)
-    qpos0 = data.qpos.copy()
-    plant = Plant(model, scene.params)
-    dt = model.opt.timestep
-    every = max(1, round(RECORD_S / dt))
-    control_every = max(1, round(CONTROL_S / dt))
+    sim = Simulation(scene, seed, label=f"{scene.name} {controller.name}")
+    data, every = sim.data, sim.control_every
+    dt = sim.model.opt.timestep
     n_steps = round((SETTLE_S + duration) / dt)
-    rows: list[tuple] = []
-    controls: list[np.ndarray] = []
     start = time.perf_counter()
     bar = tqdm(total=None if until_finished else round(SETTLE_S + duration), unit="sim s",
                disable=not progress, desc=f"{scene.name} {controller.name}", leave=False)
@@ -142,36 +196,18 @@ def rollout(scene: Scene, controller: Controller, duration: float,
     for step in range(n_steps):
         if data.time >= stop_at:
             break
-        if step % control_every == 0:
-            obs = plant.sense(data)
+        if step % every == 0:
+            obs = sim.sense()
             if data.time < SETTLE_S:
-                plant.apply(data, np.zeros(4), True, True)
+                sim.apply(np.zeros(4), True, True)
             else:
-                cmd = controller(data.time, control_every * dt, obs)
-                plant.apply(data, cmd.reel_angles, cmd.head_on, cmd.tail_on)
+                cmd = controller(data.time, every * dt, obs)
+                sim.apply(cmd.reel_angles, cmd.head_on, cmd.tail_on)
                 if until_finished and controller.finished and stop_at == math.inf:
                     stop_at = data.time + SETTLE_S
-            controls.append(data.ctrl.copy())
-        mujoco.mj_step(model, data)
-        if step % every == 0:
-            check_stable(model, data, f"rollout {scene.name} {controller.name}")
-            rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
-                         data.site_xpos[plant.sites[1]].copy(),
-                         {c: data.xpos[b].mean(axis=0) for c, b in plant.magnet_bodies.items()},
-                         dict(plant.on), obs.magnets_seated))
+        sim.step()
         if int(data.time) > shown:
             bar.update(int(data.time) - shown)
             shown = int(data.time)
     bar.close()
-    wall = time.perf_counter() - start
-    warnings = {int(i): int(w.number) for i, w in enumerate(data.warning) if w.number}
-    return Trajectory(
-        time=np.array([r[0] for r in rows]), qpos=np.array([r[1] for r in rows]),
-        tail=np.array([r[2] for r in rows]), head=np.array([r[3] for r in rows]),
-        claws={c: np.array([r[4][c] for r in rows]) for c in names.CLAWS},
-        magnets_on={c: np.array([r[5][c] for r in rows]) for c in names.CLAWS},
-        seated={c: np.array([r[6][c] for r in rows]) for c in names.CLAWS},
-        phase_log=list(controller.phase_log), cycle_log=list(controller.cycle_log),
-        cycles=controller.cycles, start_time=SETTLE_S,
-        wall_time_s=wall, qpos0=qpos0, qpos_final=data.qpos.copy(), controls=np.array(controls),
-        control_every=control_every, info={"warnings": warnings, "timestep": dt})
+    return sim.trajectory(time.perf_counter() - start, controller)

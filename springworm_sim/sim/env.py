@@ -1,0 +1,183 @@
+"""The worm in a scene as a ``dm_env`` environment, for gait search and learning.
+
+An action is what the robot's hardware takes: four reel angles (rad paid out from rest, cables
+1-4, held to the motors' 85 rpm) and the two claws' magnet switches (on at 0.5 and above). An
+observation is what the robot senses, as the gaits see it: its clock, its tail IMU's
+orientation, how many magnets of each claw sense steel and how many are seated, its reel
+encoders and cable tensions. The reward is the body's advance (m) along the chosen direction on
+the surface in the step; an episode ends when the worm falls (both claws 30 mm off the surface,
+discount 0) or at its time limit. The environment steps, senses and records through the same
+``Simulation`` as ``rollout``: a gait driven through it (``GaitPolicy``) gives the rollout's
+trajectory bit for bit, and ``trajectory()`` feeds the metrics and the video as a rollout's does.
+"""
+
+from __future__ import annotations
+
+import time
+
+import dm_env
+import numpy as np
+from dm_env import specs
+
+from springworm_sim import names
+from springworm_sim.control.gaits import Command, Controller, Observation
+from springworm_sim.params import ParamError, Params
+from springworm_sim.scenes import build_scene
+from springworm_sim.sim.metrics import FALL_HEIGHT
+from springworm_sim.sim.rollout import SETTLE_S, Simulation, Trajectory
+
+DIRECTIONS = ("forward", "backward", "left", "right")
+REELS = names.N_CABLES  # action[:4]: reel angles; action[4], action[5]: head, tail magnets
+
+
+class SpringWormEnv(dm_env.Environment):
+    """A scene (``NAME[:key=value,...]`` as on the command line) with the worm in it.
+
+    Episode ``k`` after construction starts from ``seed + k`` (the start perturbation of a
+    rollout with that seed) and settles for 0.5 s with both claws on, as rollouts do.
+    """
+
+    def __init__(self, scene: str = "flat", params: Params | None = None, payload: float = 0.0,
+                 direction: str = "forward", time_limit: float = 60.0, seed: int = 0) -> None:
+        if direction not in DIRECTIONS:
+            raise ParamError(f"direction: {direction!r} is not one of {', '.join(DIRECTIONS)}")
+        if not time_limit > 0:
+            raise ParamError(f"time_limit: must be > 0 s, got {time_limit}")
+        self.params = params or Params()
+        self.scene = build_scene(scene, self.params, payload)
+        self.model = self.scene.spec.compile()
+        self.direction, self.time_limit, self.seed = direction, time_limit, seed
+        cables = self.params.cables
+        self._radius = cables.reel_radius
+        self._episodes = 0
+        self._sim: Simulation | None = None
+        self._last: dm_env.TimeStep | None = None
+        probe = Simulation(self.scene, model=self.model)
+        low, high = self.model.actuator_ctrlrange[probe.plant.reels].T
+        self._action_spec = specs.BoundedArray(
+            (REELS + 2,), np.float64, np.r_[low, 0.0, 0.0], np.r_[high, 1.0, 1.0], "action")
+        self.period = probe.control_every * self.model.opt.timestep  # s, the control loop's
+        # The most a reel may turn in a control period, with a hair of slack so that a gait
+        # that already keeps to 85 rpm passes unchanged, bit for bit.
+        self._max_turn = cables.max_cable_speed / self._radius * self.period * (1 + 1e-9)
+        self.info: dict[str, float | bool] = {}
+
+    def reset(self) -> dm_env.TimeStep:
+        """A new episode: the perturbed start, settled with both claws on."""
+        self._sim = sim = Simulation(self.scene, self.seed + self._episodes, model=self.model,
+                                     label=f"{self.scene.name} environment")
+        self._episodes += 1
+        while sim.data.time < SETTLE_S:
+            sim.sense()
+            sim.apply(np.zeros(REELS), True, True)
+            for _ in range(sim.control_every):
+                sim.step()
+        sim.sense()
+        self._reels = np.zeros(REELS)
+        self._centre = self._body_centre()
+        self._start = time.perf_counter()
+        self.info = {"advance_m": 0.0, "fell": False}
+        self._last = dm_env.restart(self._observation())
+        return self._last
+
+    def step(self, action: np.ndarray) -> dm_env.TimeStep:
+        """Command the reels and magnets for one control period (5 ms), then sense."""
+        if self._sim is None or self._last is None or self._last.last():
+            return self.reset()
+        sim, spec = self._sim, self._action_spec
+        action = np.asarray(action, np.float64)
+        if action.shape != spec.shape or not np.all(np.isfinite(action)):
+            raise ValueError(f"action: expected {spec.shape[0]} finite numbers (4 reel angles, "
+                             f"head and tail magnets), got {action!r}")
+        action = np.clip(action, spec.minimum, spec.maximum)
+        self._reels = np.clip(action[:REELS], self._reels - self._max_turn,
+                              self._reels + self._max_turn)
+        sim.apply(self._reels, bool(action[REELS] >= 0.5), bool(action[REELS + 1] >= 0.5))
+        for _ in range(sim.control_every):
+            sim.step()
+        sim.sense()
+        centre = self._body_centre()
+        advance = self.scene.surface.advance(self._centre, centre, self.direction)
+        self._centre = centre
+        claws = np.stack([sim.data.xpos[b].mean(axis=0)
+                          for b in sim.plant.magnet_bodies.values()])
+        fell = bool(np.all(self.scene.surface.height(claws) > FALL_HEIGHT))
+        self.info = {"advance_m": advance, "fell": fell}
+        obs = self._observation()
+        if fell:
+            self._last = dm_env.termination(advance, obs)
+        elif sim.data.time - SETTLE_S >= self.time_limit - 1e-9:
+            self._last = dm_env.truncation(advance, obs)
+        else:
+            self._last = dm_env.transition(advance, obs)
+        return self._last
+
+    def trajectory(self, controller: Controller | None = None) -> Trajectory:
+        """The episode so far, recorded as a rollout records it (for ``metrics`` and video);
+        ``controller`` adds a gait's phase and cycle logs."""
+        if self._sim is None:
+            raise RuntimeError("trajectory: no episode yet (call reset)")
+        return self._sim.trajectory(time.perf_counter() - self._start, controller)
+
+    @property
+    def simulation(self) -> Simulation:
+        """The episode's model, data and plant, for rewards or observations of one's own."""
+        if self._sim is None:
+            raise RuntimeError("simulation: no episode yet (call reset)")
+        return self._sim
+
+    def _body_centre(self) -> np.ndarray:
+        sites = self._sim.plant.sites
+        return (self._sim.data.site_xpos[sites[0]] + self._sim.data.site_xpos[sites[1]]) / 2
+
+    def _observation(self) -> dict[str, np.ndarray]:
+        sim = self._sim
+        obs, reels = sim.obs, sim.plant.reels
+        return {"time": np.float64(sim.data.time),
+                "tail_axes": obs.tail_axes,
+                "magnets_touching": np.array([obs.magnets_touching[c] for c in names.CLAWS]),
+                "magnets_seated": np.array([obs.magnets_seated[c] for c in names.CLAWS]),
+                "reel_angles": sim.data.actuator_length[reels].copy(),
+                "cable_tension": -sim.data.actuator_force[reels] / self._radius}
+
+    def action_spec(self) -> specs.BoundedArray:
+        return self._action_spec
+
+    def observation_spec(self) -> dict[str, specs.Array]:
+        return {"time": specs.Array((), np.float64, "time"),
+                "tail_axes": specs.Array((3, 3), np.float64, "tail_axes"),
+                "magnets_touching": specs.BoundedArray((2,), np.int64, 0,
+                                                       names.MAGNETS_PER_CLAW,
+                                                       "magnets_touching"),
+                "magnets_seated": specs.BoundedArray((2,), np.int64, 0, names.MAGNETS_PER_CLAW,
+                                                     "magnets_seated"),
+                "reel_angles": specs.Array((REELS,), np.float64, "reel_angles"),
+                "cable_tension": specs.Array((REELS,), np.float64, "cable_tension")}
+
+
+def gait_observation(observation: dict[str, np.ndarray]) -> Observation:
+    """The environment's observation as the gait controllers take it."""
+    touching, seated = observation["magnets_touching"], observation["magnets_seated"]
+    return Observation(observation["tail_axes"],
+                       {c: int(touching[k]) for k, c in enumerate(names.CLAWS)},
+                       magnets_seated={c: int(seated[k]) for k, c in enumerate(names.CLAWS)})
+
+
+def action(command: Command) -> np.ndarray:
+    """A controller's command as the environment's action."""
+    return np.r_[command.reel_angles, float(command.head_on), float(command.tail_on)]
+
+
+class GaitPolicy:
+    """A gait controller (``build_gait``) as a policy: a time step in, an action out. A start
+    for search or learning, and the check that the environment is the rollout's plant."""
+
+    def __init__(self, controller: Controller, period: float) -> None:
+        self.controller, self.period = controller, period
+
+    def __call__(self, timestep: dm_env.TimeStep) -> np.ndarray:
+        obs = timestep.observation
+        return action(self.controller(float(obs["time"]), self.period, gait_observation(obs)))
+
+
+__all__ = ["GaitPolicy", "SpringWormEnv", "action", "gait_observation"]
