@@ -13,7 +13,8 @@ against the claw's grip (the most twist friction at its magnets resists), and th
 moment about the claw's worst tipping edge against the magnets' hold about it; for the
 defaults' turn, a timeline of them. Last, the article's Fig. 1d (the worm along a 300 mm
 cylinder) under each force law tried, and with softer cantilevers: how far its magnets stay off.
-Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 3 minutes on 2 cores).
+Usage: ``python scripts/pipe_turn.py [--out FILE.md]`` (about 3 minutes on 2 cores); the tables
+it writes, and what they show, are in docs/pipe_turn.md.
 """
 
 from __future__ import annotations
