@@ -7,7 +7,7 @@ from absl.testing import absltest
 from dm_env import test_utils
 
 from springworm_sim.control.gaits import build_gait
-from springworm_sim.params import ParamError
+from springworm_sim.params import ParamError, with_overrides
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
 from springworm_sim.sim.env import GaitPolicy, SpringWormEnv
@@ -21,9 +21,10 @@ class DmEnvConformance(test_utils.EnvironmentTestMixin, absltest.TestCase):
         return SpringWormEnv("flat", time_limit=0.05)
 
 
-def drive(env: SpringWormEnv, gait: str, params) -> tuple[list, GaitPolicy]:
-    """An episode under a gait controller; the time steps after the first."""
-    policy = GaitPolicy(build_gait(gait, params), env.period)
+def drive(env: SpringWormEnv, gait: str, policy: GaitPolicy | None = None
+          ) -> tuple[list, GaitPolicy]:
+    """An episode under a gait; the time steps after the first."""
+    policy = policy or GaitPolicy(env, gait)
     timestep, steps = env.reset(), []
     while not timestep.last():
         timestep = env.step(policy(timestep))
@@ -35,16 +36,31 @@ def test_a_gait_through_the_environment_is_the_rollout_bit_for_bit(params):
     traj = rollout(build_scene("flat", params), build_gait("forward", params), 3.0,
                    progress=False, seed=1)
     env = SpringWormEnv("flat", params, time_limit=3.0, seed=1)
-    _, policy = drive(env, "forward", params)
+    _, policy = drive(env, "forward")
     mirror = env.trajectory(policy.controller)
     assert np.array_equal(mirror.qpos, traj.qpos)
     assert np.array_equal(mirror.controls, traj.controls)
     assert mirror.phase_log == traj.phase_log
 
 
+def test_each_episode_is_the_rollout_of_its_own_seed(params):
+    env = SpringWormEnv("flat", params, time_limit=1.5, seed=1)
+    policy = GaitPolicy(env, "forward")
+    drive(env, "forward", policy)
+    drive(env, "forward", policy)  # a second episode: a fresh controller, a new start
+    assert env.episode_seed not in (0, 1)
+    traj = rollout(build_scene("flat", params), build_gait("forward", params), 1.5,
+                   progress=False, seed=env.episode_seed)
+    assert np.array_equal(env.trajectory(policy.controller).qpos, traj.qpos)
+    other = SpringWormEnv("flat", params, seed=2)
+    other.reset()
+    other.reset()
+    assert other.episode_seed != env.episode_seed  # neighbouring seeds: their own starts
+
+
 def test_the_reward_is_the_advance_along_the_direction(params):
     env = SpringWormEnv("flat", params, time_limit=6.0)
-    steps, _ = drive(env, "forward", params)
+    steps, _ = drive(env, "forward")
     total = sum(s.reward for s in steps)
     traj = env.trajectory()
     centre = metrics.body_centre(traj)
@@ -56,7 +72,7 @@ def test_the_reward_is_the_advance_along_the_direction(params):
     assert total == pytest.approx(overall, abs=5e-4)
     assert steps[-1].discount == 1.0  # the time limit truncates; it is not a failure
     backward = SpringWormEnv("flat", params, direction="backward", time_limit=6.0)
-    assert sum(s.reward for s in drive(backward, "forward", params)[0]) == pytest.approx(-total)
+    assert sum(s.reward for s in drive(backward, "forward")[0]) == pytest.approx(-total)
 
 
 def test_a_worm_that_lets_go_of_the_wall_falls_and_the_episode_ends(params):
@@ -67,8 +83,17 @@ def test_a_worm_that_lets_go_of_the_wall_falls_and_the_episode_ends(params):
     assert env.info["fell"] and timestep.discount == 0.0
     assert timestep.observation["time"] < SETTLE_S + 1.0  # it drops at once
     assert sum(timestep.observation["magnets_touching"]) == 0
+    assert metrics.fell(env.trajectory(), env.scene.surface)  # the fallen state is recorded
+    # Magnets on but pulling nothing (the negative control): the claws slide down the wall,
+    # which the metrics call a fall before they leave it.
+    weak = SpringWormEnv("wall", with_overrides(params, ["claws.magnet_force=0"]), time_limit=3.0)
+    timestep, on = weak.reset(), np.r_[np.zeros(4), 1.0, 1.0]
+    while not timestep.last():
+        timestep = weak.step(on)
+    assert weak.info["fell"] and timestep.discount == 0.0
+    assert metrics.fell(weak.trajectory(), weak.scene.surface)
     held = SpringWormEnv("wall", params, time_limit=1.0)
-    timestep, on = held.reset(), np.r_[np.zeros(4), 1.0, 1.0]
+    timestep = held.reset()
     while not timestep.last():
         timestep = held.step(on)
     assert not held.info["fell"] and timestep.discount == 1.0
@@ -93,3 +118,5 @@ def test_bad_actions_and_options_are_refused(params):
         SpringWormEnv("flat", params, direction="up")
     with pytest.raises(ParamError, match="time_limit"):
         SpringWormEnv("flat", params, time_limit=0)
+    with pytest.raises(ParamError, match="seed"):
+        SpringWormEnv("flat", params, seed=-1)

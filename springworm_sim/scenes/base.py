@@ -71,9 +71,9 @@ class Plane(Surface):
         return (np.asarray(points) - self.origin) @ self.plane_normal
 
     def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
-        axis = {"forward": self.forward, "backward": -self.forward,
-                "left": self.left(p0), "right": -self.left(p0)}[direction]
-        return float((p1 - p0) @ axis)
+        sideways, sign = {"forward": (False, 1.0), "backward": (False, -1.0),
+                          "left": (True, 1.0), "right": (True, -1.0)}[direction]
+        return float(sign * ((p1 - p0) @ (self.left(p0) if sideways else self.forward)))
 
 
 @dataclass(frozen=True)

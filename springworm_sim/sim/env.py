@@ -5,10 +5,12 @@ An action is what the robot's hardware takes: four reel angles (rad paid out fro
 observation is what the robot senses, as the gaits see it: its clock, its tail IMU's
 orientation, how many magnets of each claw sense steel and how many are seated, its reel
 encoders and cable tensions. The reward is the body's advance (m) along the chosen direction on
-the surface in the step; an episode ends when the worm falls (both claws 30 mm off the surface,
-discount 0) or at its time limit. The environment steps, senses and records through the same
-``Simulation`` as ``rollout``: a gait driven through it (``GaitPolicy``) gives the rollout's
-trajectory bit for bit, and ``trajectory()`` feeds the metrics and the video as a rollout's does.
+the surface in the step; an episode ends when the worm falls (discount 0), as the metrics
+define a fall (both claws 30 mm off the surface, or a claw whose magnets are on sliding 30 mm
+since they last switched), or at its time limit. The environment steps, senses and records
+through the same ``Simulation`` as ``rollout``: a gait driven through it (``GaitPolicy``) gives
+the rollout's trajectory bit for bit, and ``trajectory()`` feeds the metrics and the video as a
+rollout's does.
 """
 
 from __future__ import annotations
@@ -20,10 +22,10 @@ import numpy as np
 from dm_env import specs
 
 from springworm_sim import names
-from springworm_sim.control.gaits import Command, Controller, Observation
+from springworm_sim.control.gaits import Command, Controller, Observation, build_gait
 from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes import build_scene
-from springworm_sim.sim.metrics import FALL_HEIGHT
+from springworm_sim.sim.metrics import FALL_HEIGHT, FALL_SLIP
 from springworm_sim.sim.rollout import SETTLE_S, Simulation, Trajectory
 
 DIRECTIONS = ("forward", "backward", "left", "right")
@@ -33,8 +35,12 @@ REELS = names.N_CABLES  # action[:4]: reel angles; action[4], action[5]: head, t
 class SpringWormEnv(dm_env.Environment):
     """A scene (``NAME[:key=value,...]`` as on the command line) with the worm in it.
 
-    Episode ``k`` after construction starts from ``seed + k`` (the start perturbation of a
-    rollout with that seed) and settles for 0.5 s with both claws on, as rollouts do.
+    Every episode settles for 0.5 s with both claws on, as rollouts do, from a start perturbed
+    as a rollout's seed perturbs it: the first episode's seed is ``seed``, so that it is the
+    rollout with that seed; later episodes draw theirs from ``(seed, episode)``, so that
+    environments with different seeds do not replay each other's starts. ``time_limit`` counts
+    from the end of the settle, in whole 5 ms control steps; the ``time`` observation is the
+    simulation's clock, the settle included.
     """
 
     def __init__(self, scene: str = "flat", params: Params | None = None, payload: float = 0.0,
@@ -43,6 +49,8 @@ class SpringWormEnv(dm_env.Environment):
             raise ParamError(f"direction: {direction!r} is not one of {', '.join(DIRECTIONS)}")
         if not time_limit > 0:
             raise ParamError(f"time_limit: must be > 0 s, got {time_limit}")
+        if not (isinstance(seed, int | np.integer) and seed >= 0):
+            raise ParamError(f"seed: must be an integer >= 0, got {seed!r}")
         self.params = params or Params()
         self.scene = build_scene(scene, self.params, payload)
         self.model = self.scene.spec.compile()
@@ -57,14 +65,21 @@ class SpringWormEnv(dm_env.Environment):
         self._action_spec = specs.BoundedArray(
             (REELS + 2,), np.float64, np.r_[low, 0.0, 0.0], np.r_[high, 1.0, 1.0], "action")
         self.period = probe.control_every * self.model.opt.timestep  # s, the control loop's
+        self._limit = max(1, round(time_limit / self.period))  # control steps an episode
         # The most a reel may turn in a control period, with a hair of slack so that a gait
         # that already keeps to 85 rpm passes unchanged, bit for bit.
         self._max_turn = cables.max_cable_speed / self._radius * self.period * (1 + 1e-9)
+        self.episode_seed = seed  # the current episode's start perturbation (rollout's seed)
+        # The last step's reward terms and fall, overwritten by every step and reset.
         self.info: dict[str, float | bool] = {}
 
     def reset(self) -> dm_env.TimeStep:
         """A new episode: the perturbed start, settled with both claws on."""
-        self._sim = sim = Simulation(self.scene, self.seed + self._episodes, model=self.model,
+        self._start = time.perf_counter()
+        k = self._episodes
+        self.episode_seed = self.seed if k == 0 else int(
+            np.random.SeedSequence([self.seed, k]).generate_state(1)[0])
+        self._sim = sim = Simulation(self.scene, self.episode_seed, model=self.model,
                                      label=f"{self.scene.name} environment")
         self._episodes += 1
         while sim.data.time < SETTLE_S:
@@ -75,7 +90,9 @@ class SpringWormEnv(dm_env.Environment):
         sim.sense()
         self._reels = np.zeros(REELS)
         self._centre = self._body_centre()
-        self._start = time.perf_counter()
+        self._steps = 0
+        self._phases: list[tuple[float, int, str, str]] = []
+        self._anchor: tuple[str, dict[str, np.ndarray]] | None = None
         self.info = {"advance_m": 0.0, "fell": False}
         self._last = dm_env.restart(self._observation())
         return self._last
@@ -92,32 +109,61 @@ class SpringWormEnv(dm_env.Environment):
         action = np.clip(action, spec.minimum, spec.maximum)
         self._reels = np.clip(action[:REELS], self._reels - self._max_turn,
                               self._reels + self._max_turn)
-        sim.apply(self._reels, bool(action[REELS] >= 0.5), bool(action[REELS + 1] >= 0.5))
+        head_on, tail_on = bool(action[REELS] >= 0.5), bool(action[REELS + 1] >= 0.5)
+        self._log_phase(head_on, tail_on)
+        sim.apply(self._reels, head_on, tail_on)
         for _ in range(sim.control_every):
             sim.step()
         sim.sense()
+        self._steps += 1
         centre = self._body_centre()
         advance = self.scene.surface.advance(self._centre, centre, self.direction)
         self._centre = centre
-        claws = np.stack([sim.data.xpos[b].mean(axis=0)
-                          for b in sim.plant.magnet_bodies.values()])
-        fell = bool(np.all(self.scene.surface.height(claws) > FALL_HEIGHT))
+        fell = self._fell()
         self.info = {"advance_m": advance, "fell": fell}
         obs = self._observation()
         if fell:
+            sim.record()  # the fallen state, which may fall between two recorded samples
             self._last = dm_env.termination(advance, obs)
-        elif sim.data.time - SETTLE_S >= self.time_limit - 1e-9:
+        elif self._steps >= self._limit:
             self._last = dm_env.truncation(advance, obs)
         else:
             self._last = dm_env.transition(advance, obs)
         return self._last
 
     def trajectory(self, controller: Controller | None = None) -> Trajectory:
-        """The episode so far, recorded as a rollout records it (for ``metrics`` and video);
-        ``controller`` adds a gait's phase and cycle logs."""
+        """The episode so far, recorded as a rollout records it (for ``metrics`` and video):
+        its phases are the magnets' on/off spans, or ``controller``'s phases and cycles."""
         if self._sim is None:
             raise RuntimeError("trajectory: no episode yet (call reset)")
-        return self._sim.trajectory(time.perf_counter() - self._start, controller)
+        return self._sim.trajectory(time.perf_counter() - self._start, controller, self._phases)
+
+    def _claws(self) -> dict[str, np.ndarray]:
+        """Each claw's position (mean of its magnets), as the metrics take it."""
+        sim = self._sim
+        return {c: sim.data.xpos[b].mean(axis=0) for c, b in sim.plant.magnet_bodies.items()}
+
+    def _log_phase(self, head_on: bool, tail_on: bool) -> None:
+        """A new phase whenever the magnets switch: which claws hold, and where they were."""
+        anchor = {(True, True): "both", (True, False): "head", (False, True): "tail",
+                  (False, False): "none"}[head_on, tail_on]
+        if self._anchor is None or self._anchor[0] != anchor:
+            self._phases.append((self._sim.data.time, len(self._phases), anchor, "policy"))
+            self._anchor = (anchor, self._claws())
+
+    def _fell(self) -> bool:
+        """The metrics' fall, step by step: both claws off the surface, or a claw whose
+        magnets are on sliding ``FALL_SLIP`` along it since the magnets last switched."""
+        surface, claws = self.scene.surface, self._claws()
+        if np.all(surface.height(np.stack(list(claws.values()))) > FALL_HEIGHT):
+            return True
+        anchor, start = self._anchor
+        for claw in (c for c in claws if anchor in (c, "both")):
+            drift = claws[claw] - start[claw]
+            normal = surface.normal(start[claw])
+            if np.linalg.norm(drift - (drift @ normal) * normal) > FALL_SLIP:
+                return True
+        return False
 
     @property
     def simulation(self) -> Simulation:
@@ -127,6 +173,7 @@ class SpringWormEnv(dm_env.Environment):
         return self._sim
 
     def _body_centre(self) -> np.ndarray:
+        """Midpoint of the tail and head plates, where the metrics measure the advance."""
         sites = self._sim.plant.sites
         return (self._sim.data.site_xpos[sites[0]] + self._sim.data.site_xpos[sites[1]]) / 2
 
@@ -165,17 +212,22 @@ def gait_observation(observation: dict[str, np.ndarray]) -> Observation:
 
 def action(command: Command) -> np.ndarray:
     """A controller's command as the environment's action."""
-    return np.r_[command.reel_angles, float(command.head_on), float(command.tail_on)]
+    return np.array([*command.reel_angles, float(command.head_on), float(command.tail_on)])
 
 
 class GaitPolicy:
-    """A gait controller (``build_gait``) as a policy: a time step in, an action out. A start
-    for search or learning, and the check that the environment is the rollout's plant."""
+    """A gait (``NAME[:key=value,...]``, as ``--gait``) as a policy for ``env``: a time step in,
+    an action out, with a fresh controller each episode. A start for search or learning, and
+    the check that the environment is the rollout's plant. (The mission's pilot steers by an
+    outside camera's view, which the environment does not observe.)"""
 
-    def __init__(self, controller: Controller, period: float) -> None:
-        self.controller, self.period = controller, period
+    def __init__(self, env: SpringWormEnv, gait: str) -> None:
+        self.gait, self.params, self.period = gait, env.params, env.period
+        self.controller: Controller = build_gait(gait, self.params)  # the episode's
 
     def __call__(self, timestep: dm_env.TimeStep) -> np.ndarray:
+        if timestep.first():
+            self.controller = build_gait(self.gait, self.params)
         obs = timestep.observation
         return action(self.controller(float(obs["time"]), self.period, gait_observation(obs)))
 

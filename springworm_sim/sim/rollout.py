@@ -150,19 +150,25 @@ class Simulation:
 
     def step(self) -> None:
         """One physics step, recorded at ``RECORD_S``."""
-        model, data, plant = self.model, self.data, self.plant
-        mujoco.mj_step(model, data)
+        mujoco.mj_step(self.model, self.data)
         if self.steps % self.record_every == 0:
-            check_stable(model, data, f"rollout {self.label}")
-            self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
-                              data.site_xpos[plant.sites[1]].copy(),
-                              {c: data.xpos[b].mean(axis=0)
-                               for c, b in plant.magnet_bodies.items()},
-                              dict(plant.on), self.obs.magnets_seated))
+            self.record()
         self.steps += 1
 
-    def trajectory(self, wall_time_s: float, controller: Controller | None = None) -> Trajectory:
-        """What was recorded, with the controller's phase and cycle logs (none without one)."""
+    def record(self) -> None:
+        """Record the state now (``step`` does at ``RECORD_S``; an episode that ends between
+        samples records its last state too)."""
+        data, plant = self.data, self.plant
+        check_stable(self.model, data, f"rollout {self.label}")
+        self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
+                          data.site_xpos[plant.sites[1]].copy(),
+                          {c: data.xpos[b].mean(axis=0) for c, b in plant.magnet_bodies.items()},
+                          dict(plant.on), self.obs.magnets_seated))
+
+    def trajectory(self, wall_time_s: float, controller: Controller | None = None,
+                   phase_log: list[tuple[float, int, str, str]] | None = None) -> Trajectory:
+        """What was recorded, with the controller's phase and cycle logs (without one, the
+        ``phase_log`` given, if any)."""
         rows, data = self.rows, self.data
         warnings = {int(i): int(w.number) for i, w in enumerate(data.warning) if w.number}
         return Trajectory(
@@ -171,7 +177,7 @@ class Simulation:
             claws={c: np.array([r[4][c] for r in rows]) for c in names.CLAWS},
             magnets_on={c: np.array([r[5][c] for r in rows]) for c in names.CLAWS},
             seated={c: np.array([r[6][c] for r in rows]) for c in names.CLAWS},
-            phase_log=list(controller.phase_log) if controller else [],
+            phase_log=list(controller.phase_log) if controller else list(phase_log or []),
             cycle_log=list(controller.cycle_log) if controller else [],
             cycles=controller.cycles if controller else 0, start_time=SETTLE_S,
             wall_time_s=wall_time_s, qpos0=self.qpos0, qpos_final=data.qpos.copy(),
