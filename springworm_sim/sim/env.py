@@ -26,7 +26,7 @@ from springworm_sim.control.gaits import Command, Controller, Observation, build
 from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim.metrics import FALL_HEIGHT, FALL_SLIP
-from springworm_sim.sim.rollout import SETTLE_S, Simulation, Trajectory
+from springworm_sim.sim.rollout import Simulation, Trajectory
 
 DIRECTIONS = ("forward", "backward", "left", "right")
 REELS = names.N_CABLES  # action[:4]: reel angles; action[4], action[5]: head, tail magnets
@@ -82,11 +82,7 @@ class SpringWormEnv(dm_env.Environment):
         self._sim = sim = Simulation(self.scene, self.episode_seed, model=self.model,
                                      label=f"{self.scene.name} environment")
         self._episodes += 1
-        while sim.data.time < SETTLE_S:
-            sim.sense()
-            sim.apply(np.zeros(REELS), True, True)
-            for _ in range(sim.control_every):
-                sim.step()
+        sim.settle()
         sim.sense()
         self._reels = np.zeros(REELS)
         self._centre = self._body_centre()

@@ -138,6 +138,15 @@ class Simulation:
         self.controls: list[np.ndarray] = []
         self.obs = self.plant.sense(data)
 
+    def settle(self) -> None:
+        """Both claws on and the reels at rest for ``SETTLE_S``, as a person sets the robot
+        down: how every rollout and episode starts."""
+        while self.data.time < SETTLE_S:
+            self.sense()
+            self.apply(np.zeros(names.N_CABLES), True, True)
+            for _ in range(self.control_every):
+                self.step()
+
     def sense(self) -> Observation:
         """What the robot senses now (and each magnet's pull, for the next command)."""
         self.obs = self.plant.sense(self.data)
@@ -197,20 +206,17 @@ def rollout(scene: Scene, controller: Controller, duration: float,
     start = time.perf_counter()
     bar = tqdm(total=None if until_finished else round(SETTLE_S + duration), unit="sim s",
                disable=not progress, desc=f"{scene.name} {controller.name}", leave=False)
+    sim.settle()
     shown = 0
     stop_at = math.inf
-    for step in range(n_steps):
+    for step in range(sim.steps, n_steps):
         if data.time >= stop_at:
             break
         if step % every == 0:
-            obs = sim.sense()
-            if data.time < SETTLE_S:
-                sim.apply(np.zeros(4), True, True)
-            else:
-                cmd = controller(data.time, every * dt, obs)
-                sim.apply(cmd.reel_angles, cmd.head_on, cmd.tail_on)
-                if until_finished and controller.finished and stop_at == math.inf:
-                    stop_at = data.time + SETTLE_S
+            cmd = controller(data.time, every * dt, sim.sense())
+            sim.apply(cmd.reel_angles, cmd.head_on, cmd.tail_on)
+            if until_finished and controller.finished and stop_at == math.inf:
+                stop_at = data.time + SETTLE_S
         sim.step()
         if int(data.time) > shown:
             bar.update(int(data.time) - shown)
