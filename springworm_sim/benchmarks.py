@@ -174,9 +174,11 @@ def mission_metrics(scene_spec: str, params: Params, seed: int = 0) -> dict:
 
 def select(only: str | None) -> list[Scenario]:
     """The scenarios named in a comma-separated list (all when ``only`` is None)."""
-    if not only:
+    if only is None:
         return list(SCENARIOS)
     names = [n.strip() for n in only.split(",") if n.strip()]
+    if not names:
+        raise ParamError(f"--only {only!r}: names no scenario; allowed: {', '.join(REGISTRY)}")
     unknown = [n for n in names if n not in REGISTRY]
     if unknown:
         raise ParamError(f"--only: unknown scenario {unknown[0]!r}; allowed: "

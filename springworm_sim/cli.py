@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from collections.abc import Callable
@@ -19,6 +20,9 @@ from springworm_sim.params import (
 )
 
 EXIT_BAD_INPUT = 2
+MIN_DURATION, MAX_DURATION = 0.01, 1e5  # s: one recorded sample; a day and more
+MAX_SETTLE = 10.0  # s a picture's scene settles, at most
+MIN_PIXELS = 16
 
 
 class _Parser(argparse.ArgumentParser):
@@ -48,31 +52,75 @@ def _add_trajectory_outputs(parser: argparse.ArgumentParser) -> None:
                         "holding claw, each claw's advance, slip, heading and seated magnets")
 
 
-def _check_trajectory_outputs(args: argparse.Namespace) -> None:
-    if args.video and Path(args.video).suffix.lower() not in (".mp4", ".gif"):
-        raise ParamError(f"--video {args.video}: expected an .mp4 or .gif file")
-    if args.phases and Path(args.phases).suffix.lower() != ".csv":
-        raise ParamError(f"--phases {args.phases}: expected a .csv file")
+def _output(value: str | None, option: str, suffixes: tuple[str, ...]) -> Path | None:
+    """An output file named on the command line, checked before any work: its suffix, and
+    that it can be written (``None`` when the option was not given)."""
+    from springworm_sim.outputs import check_writable
+
+    if value is None:
+        return None
+    path = Path(value)
+    if path.suffix.lower() not in suffixes:
+        article = "an" if suffixes[0][1] in "aefhilmnorsx" else "a"  # as the letter is said
+        raise ParamError(f"{option} {value}: expected {article} {' or '.join(suffixes)} file")
+    check_writable(option, path)
+    return path
 
 
-def _trajectory_outputs(args: argparse.Namespace, video: Callable[[], None],
-                        phases: Callable[[], list[dict]]) -> Callable[[], None]:
-    """What is written before the metrics JSON appears: the video and the phase table, as
-    asked for on the command line."""
-    from springworm_sim.outputs import write_csv
+def _distinct(paths: dict[str, Path | None]) -> None:
+    """Refuse two outputs that name the same file (one would overwrite the other)."""
+    seen: dict[Path, str] = {}
+    for option, path in paths.items():
+        if path is None:
+            continue
+        key = path.absolute()
+        if key in seen:
+            raise ParamError(f"{seen[key]} and {option}: the same file {path}")
+        seen[key] = option
+
+
+def _trajectory_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
+    """The metrics JSON, the video and the phase table named on the command line, checked."""
+    paths = {"--metrics": _output(args.metrics, "--metrics", (".json",)),
+             "--video": _output(args.video, "--video", (".mp4", ".gif")),
+             "--phases": _output(args.phases, "--phases", (".csv",))}
+    _distinct(paths)
+    return paths
+
+
+def _write_trajectory_outputs(paths: dict[str, Path | None], result: dict,
+                              video: Callable[[Path], None],
+                              phases: Callable[[], list[dict]]) -> None:
+    """The metrics JSON, with the video and the phase table where asked for: all of them or,
+    if any fails, none."""
+    from springworm_sim.outputs import write_csv, write_json, write_together
     from springworm_sim.sim.metrics import PHASE_COLUMNS
 
-    def write() -> None:
-        if args.video:
-            video()
-        if args.phases:
-            write_csv(Path(args.phases), phases(), PHASE_COLUMNS)
+    writers: dict[str, Callable[[Path], None]] = {
+        "--metrics": lambda tmp: write_json(tmp, result), "--video": video,
+        "--phases": lambda tmp: write_csv(tmp, phases(), PHASE_COLUMNS)}
+    write_together([(path, writers[option]) for option, path in paths.items() if path])
 
-    return write
+
+def _check_run(args: argparse.Namespace) -> None:
+    """The seed and, for a rollout, the duration: before anything is built."""
+    if args.seed < 0:
+        raise ParamError(f"--seed {args.seed}: must be an integer >= 0")
+    duration = getattr(args, "duration", None)
+    if duration is not None and not MIN_DURATION <= duration <= MAX_DURATION:
+        raise ParamError(f"--duration {duration:g}: must be in [{MIN_DURATION:g}, "
+                         f"{MAX_DURATION:g}] s")
 
 
 def _params(args: argparse.Namespace) -> Params:
-    """Parameters from the defaults, the file, then each override, in that order."""
+    """Parameters from the defaults, the file, then each override, in that order (and the
+    payload, where the command takes one, checked with them: before any work)."""
+    if getattr(args, "payload", None) is not None:
+        from springworm_sim.robot.worm import check_payload
+
+        check_payload(args.payload)
+    if args.params == "":
+        raise ParamError("--params: needs a file name")
     params = load_params(args.params) if args.params else Params()
     overrides = list(args.overrides)
     if args.segments is not None:
@@ -81,9 +129,15 @@ def _params(args: argparse.Namespace) -> Params:
 
 
 def _out_dir(path: str) -> Path:
+    """An output folder named on the command line, checked before any work."""
+    from springworm_sim.outputs import PARAMS_FILE, check_writable
+
+    if not path:
+        raise ParamError("--out: needs a folder name")
     out = Path(path)
     if out.exists() and not out.is_dir():
         raise ParamError(f"--out {path}: exists and is not a folder")
+    check_writable("--out", out / PARAMS_FILE, shown=path)
     return out
 
 
@@ -129,32 +183,36 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     from springworm_sim.sim.rollout import rollout
 
     params = _params(args)
-    if not args.duration > 0:
-        raise ParamError(f"--duration {args.duration:g}: must be > 0 s")
-    _check_trajectory_outputs(args)
+    _check_run(args)
+    if args.camera not in ("track", "head"):
+        raise ParamError(f"--camera {args.camera}: expected track or head")
+    outputs = _trajectory_outputs(args)
     scene = build_scene(args.scene, params, args.payload)
-    if args.commands:
+    if args.commands is not None:
         from springworm_sim.control.remote import parse_commands
 
+        if not args.commands:
+            raise ParamError("--commands: needs a file name, or - for stdin")
         stream = sys.stdin if args.commands == "-" else _read_lines(args.commands)
-        controller = parse_commands(stream, params)
+        try:
+            controller = parse_commands(stream, params)
+        except ParamError as exc:
+            raise ParamError(f"--commands {args.commands}: {exc}") from None
         args.gait = f"remote:{args.commands}"
     else:
         controller = build_gait(args.gait, params)
-    if args.camera not in ("track", "head"):
-        raise ParamError(f"--camera {args.camera}: expected track or head")
     traj = rollout(scene, controller, args.duration, progress=not args.quiet, seed=args.seed)
     result = {"scene": args.scene, "gait": args.gait, "seed": args.seed,
               **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
               "payload_kg": args.payload, "mujoco_version": mujoco.__version__,
               "params": to_dict(params)}
-    def video() -> None:
+    def video(path: Path) -> None:
         camera = "track" if args.camera == "track" else "worm/head_camera"
-        render_video(scene.spec.compile(), traj.time, traj.qpos, args.video, camera,
+        render_video(scene.spec.compile(), traj.time, traj.qpos, path, camera,
                      progress=not args.quiet)
 
-    _write_atomic(Path(args.metrics), result, _trajectory_outputs(
-        args, video, lambda: metrics.phases(traj, scene.surface, controller.direction)))
+    _write_trajectory_outputs(outputs, result, video, lambda: metrics.phases(
+        traj, scene.surface, controller.direction))
     print(f"{args.scene} {args.gait}: {result['distance_mm']:.1f} mm, "
           f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
           f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}")
@@ -171,16 +229,24 @@ def cmd_mission(args: argparse.Namespace) -> None:
     from springworm_sim.sim.render import render_video
 
     params = _params(args)
-    _check_trajectory_outputs(args)
+    _check_run(args)
     if args.camera not in ("overview", "head"):
         raise ParamError(f"--camera {args.camera}: expected overview or head")
     if not 1 <= args.fps <= 60:
         raise ParamError(f"--fps {args.fps}: must be in [1, 60]")
+    outputs = _trajectory_outputs(args)
     scene = build_scene(args.scene, params)
     if scene.vessel is None:
         raise ParamError(f"--scene {args.scene}: the mission runs on the rpv scene")
-    route = (read_route(_read_lines(args.route, "--route"), scene.vessel) if args.route
-             else plan_route(scene.vessel))
+    if args.route == "":
+        raise ParamError("--route: needs a file name")
+    try:
+        route = (read_route(_read_lines(args.route, "--route"), scene.vessel) if args.route
+                 else plan_route(scene.vessel))
+    except ParamError as exc:
+        if not args.route or str(exc).startswith("--route"):
+            raise
+        raise ParamError(f"--route {args.route}: {exc}") from None
     traj, views = run_mission(scene, route, progress=not args.quiet, seed=args.seed)
     result, _ = grade(scene, route, traj, views)
     result = {"scene": args.scene, "route": args.route or "planned",
@@ -188,18 +254,18 @@ def cmd_mission(args: argparse.Namespace) -> None:
               "commands": traj.info["commands"], **result,
               "mujoco_version": mujoco.__version__, "params": to_dict(params)}
 
-    def video() -> None:
+    def video(path: Path) -> None:
         model = scene.spec.compile()
         camera = HEAD_CAMERA if args.camera == "head" else "overview"
         if args.camera == "overview":
             # The vessel is dark; the overview is a viewer's aid, lit by a render-only headlight.
             model.vis.headlight.ambient[:] = 0.35
             model.vis.headlight.diffuse[:] = 0.6
-        render_video(model, traj.time, traj.qpos, args.video, camera, fps=args.fps,
+        render_video(model, traj.time, traj.qpos, path, camera, fps=args.fps,
                      progress=not args.quiet, decorate=weld_marker(scene, views))
 
-    _write_atomic(Path(args.metrics), result, _trajectory_outputs(
-        args, video, lambda: metrics.phases(traj, scene.surface)))
+    _write_trajectory_outputs(outputs, result, video,
+                              lambda: metrics.phases(traj, scene.surface))
     print(f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
           f"{result['returned']} ({result['return_error_mm']:.0f} mm), fell {result['fell']}, "
           f"welds {result['welds_inspected']}/{result['welds_total']}, collisions "
@@ -212,22 +278,35 @@ def _read_lines(path: str, option: str = "--commands") -> list[str]:
         return Path(path).read_text().splitlines()
     except FileNotFoundError:
         raise ParamError(f"{option} {path}: file not found") from None
+    except UnicodeDecodeError:
+        raise ParamError(f"{option} {path}: not a text file (UTF-8)") from None
+    except OSError as exc:
+        raise ParamError(f"{option} {path}: cannot be read ({exc.strerror or exc})") from None
 
 
 def cmd_render(args: argparse.Namespace) -> None:
     import mujoco
     import numpy as np
 
+    from springworm_sim.outputs import write_together
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim.render import render_frame, save_png, tracking_camera
     from springworm_sim.sim.rollout import Plant
+    from springworm_sim.sim.stability import check_stable
 
     params = _params(args)
-    out = Path(args.out)
-    if out.suffix.lower() != ".png":
-        raise ParamError(f"--out {args.out}: expected a .png file")
+    out = _output(args.out, "--out", (".png",))
+    if not 0.0 <= args.settle <= MAX_SETTLE:
+        raise ParamError(f"--settle {args.settle:g}: must be in [0, {MAX_SETTLE:g}] s")
+    if not (math.isfinite(args.distance) and args.distance > 0):
+        raise ParamError(f"--distance {args.distance:g}: must be > 0 m")
     scene = build_scene(args.scene, params, args.payload)
     model = scene.spec.compile()
+    size = model.vis.global_.offwidth, model.vis.global_.offheight
+    for option, value, most in (("--width", args.width, size[0]),
+                                ("--height", args.height, size[1])):
+        if not MIN_PIXELS <= value <= most:
+            raise ParamError(f"{option} {value}: must be in [{MIN_PIXELS}, {most}] pixels")
     data = mujoco.MjData(model)
     plant = Plant(model, params)
     mujoco.mj_forward(model, data)
@@ -235,43 +314,44 @@ def cmd_render(args: argparse.Namespace) -> None:
         plant.sense(data)
         plant.apply(data, np.zeros(4), True, True)
         mujoco.mj_step(model, data)
+        check_stable(model, data, f"render {args.scene}")
     camera = tracking_camera(model, data, args.distance, args.azimuth, args.elevation)
     image = render_frame(model, data, args.width, args.height, camera)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    save_png(image, out)
+    write_together([(out, lambda tmp: save_png(image, tmp))])
     print(out)
 
 
 def cmd_bench(args: argparse.Namespace) -> None:
     from springworm_sim import benchmarks
+    from springworm_sim.outputs import write_json, write_together
 
     params = _params(args)
-    json_path = Path(args.json)
-    if args.report and Path(args.report).suffix.lower() != ".md":
-        raise ParamError(f"--report {args.report}: expected a .md file")
     if args.workers is not None and args.workers < 1:
         raise ParamError(f"--workers {args.workers}: must be >= 1")
+    if args.perf and (args.only is not None or args.report or args.seeds != 1):
+        raise ParamError("--perf: measures the flat crawl; --only, --report and --seeds do "
+                         "not apply")
+    json_path = _output(args.json, "--json", (".json",))
+    report = _output(args.report, "--report", (".md",))
+    plot = report.with_suffix(".png") if report else None
+    _distinct({"--json": json_path, "--report": report, "--report's plot": plot})
     if args.perf:
         from springworm_sim import perf
 
-        if args.only or args.report or args.seeds != 1:
-            raise ParamError("--perf: measures the flat crawl; --only, --report and --seeds do "
-                             "not apply")
         result = {"perf": perf.measure(params, 25.0 if args.quick else 45.0)}
-        _write_atomic(json_path, result)
+        write_together([(json_path, lambda tmp: write_json(tmp, result))])
         print(perf.table(result["perf"]))
         return
     scenarios = benchmarks.select(args.only)
     suite = benchmarks.run_suite(scenarios, args.quick, params, args.workers,
                                  progress=not args.quiet, seeds=args.seeds)
-    _write_atomic(json_path, suite)
-    if args.report:
+    outputs = [(json_path, lambda tmp: write_json(tmp, suite))]
+    if report:
         from springworm_sim.plots import benchmark_figures
 
-        report = Path(args.report)
-        plot = report.with_suffix(".png")
-        benchmark_figures(suite, plot)
-        report.write_text(benchmarks.report(suite, plot.name))
+        outputs += [(plot, lambda tmp: benchmark_figures(suite, tmp)),
+                    (report, lambda tmp: tmp.write_text(benchmarks.report(suite, plot.name)))]
+    write_together(outputs)
     print(benchmarks.table(suite))
     failed = [r["name"] for r in suite["scenarios"] if not r["passed"]]
     known = [r["name"] for r in suite["scenarios"] if "known_failure" in r and not r["passed"]]
@@ -288,31 +368,20 @@ class BenchmarkFailed(Exception):
     passed: exit status 1, after the table is printed."""
 
 
-def _write_atomic(path: Path, data: object, then: Callable[[], None] | None = None) -> None:
-    """Write JSON through a temporary file, and ``then`` (a video, a phase table) before the
-    JSON appears: a failed run leaves no half-written output."""
-    from springworm_sim.outputs import write_json
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    write_json(tmp, data)
-    try:
-        if then is not None:
-            then()
-        tmp.replace(path)
-    finally:
-        tmp.unlink(missing_ok=True)
-
-
 def cmd_params(args: argparse.Namespace) -> None:
+    from springworm_sim.outputs import write_together
     from springworm_sim.params import save_params
 
+    if args.markdown and (args.params is not None or args.overrides or args.segments):
+        raise ParamError("--markdown: the table of the defaults; --params, --set and "
+                         "--segments do not apply")
     params = _params(args)
     if args.markdown:
         print(parameter_table())
-    elif args.out:
-        save_params(params, args.out)
-        print(args.out)
+    elif args.out is not None:
+        out = _output(args.out, "--out", (".toml",))
+        write_together([(out, lambda tmp: save_params(params, tmp))])
+        print(out)
     else:
         import tomli_w
 
@@ -405,8 +474,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_bench)
 
     p = sub.add_parser("params", help="print or save the parameters (TOML), or their table")
-    p.add_argument("--out", metavar="FILE.toml")
-    p.add_argument("--markdown", action="store_true", help="the README's parameter table")
+    shown = p.add_mutually_exclusive_group()
+    shown.add_argument("--out", metavar="FILE.toml")
+    shown.add_argument("--markdown", action="store_true", help="the README's parameter table")
     _add_param_options(p)
     p.set_defaults(func=cmd_params)
     return parser

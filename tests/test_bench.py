@@ -147,7 +147,7 @@ def test_bare_replay_of_the_recorded_controls_ends_in_the_same_state(params):
 
 @pytest.mark.parametrize(("args", "fragment"), [
     (["--only", "moonwalk"], "unknown scenario 'moonwalk'"),
-    (["--report", "r.txt"], "expected a .md file"),
+    (["--report", "r.txt"], "expected an .md file"),
     (["--perf", "--only", "flat_forward"], "--only, --report and --seeds do not apply"),
     (["--workers", "0"], "--workers 0: must be >= 1"),
     (["--seeds", "0"], "--seeds 0: must be >= 1"),

@@ -27,11 +27,33 @@ def run(*args: str) -> subprocess.CompletedProcess:
         (["fly", "--out", "x"], "invalid choice: 'fly'"),
         (["render", "--out", "picture.jpg"], "expected a .png file"),
         (["rollout", "--metrics", "m.json", "--phases", "p.txt", "NO_OUT"], "expected a .csv"),
-        (["model", "--payload", "-1"], "payload: must be a finite mass >= 0 kg"),
+        (["model", "--payload", "-1"], "payload: must be a mass in [0, 20] kg"),
         (["rollout", "--metrics", "m.json", "--commands", "c.txt", "--gait", "turn", "NO_OUT"],
          "argument --gait: not allowed with argument --commands"),
         (["params", "--set", "claws.fringe_share=2", "NO_OUT"],
          "claws.fringe_share: must be in [0, 1], got 2.0"),
+        (["model", "--payload", "1e9"], "payload: must be a mass in [0, 20] kg"),
+        (["rollout", "--metrics", "m.json", "--seed", "-1", "NO_OUT"],
+         "--seed -1: must be an integer >= 0"),
+        (["rollout", "--metrics", "m.json", "--duration", "inf", "NO_OUT"],
+         "--duration inf: must be in [0.01, 100000] s"),
+        (["rollout", "--metrics", "", "NO_OUT"], "--metrics : expected a .json file"),
+        (["rollout", "--metrics", "/proc/m.json", "NO_OUT"],
+         "--metrics /proc/m.json: cannot be written"),
+        (["rollout", "--metrics", "m.json", "--video", "/proc/v.mp4", "NO_OUT"],
+         "--video /proc/v.mp4: cannot be written"),
+        (["rollout", "--metrics", "m.json", "--commands", "", "NO_OUT"],
+         "--commands: needs a file name, or - for stdin"),
+        (["rollout", "--metrics", "m.json", "--scene", "ditch:width=1e300", "NO_OUT"],
+         "width must be > 0 and <= 100, got 1e300"),
+        (["render", "--out", "x.png", "--width", "0", "NO_OUT"],
+         "--width 0: must be in [16, 1280] pixels"),
+        (["render", "--out", "x.png", "--settle", "inf", "NO_OUT"], "--settle inf: must be in"),
+        (["bench", "--json", "b.json", "--only", ",", "NO_OUT"], "names no scenario"),
+        (["params", "--markdown", "--set", "backbone.segments=5", "NO_OUT"],
+         "--markdown: the table of the defaults"),
+        (["model", "--out", "/proc/springworm", "NO_OUT"],
+         "--out /proc/springworm: cannot be written"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(tmp_path, args, fragment):
@@ -47,6 +69,32 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, args, fragment):
     assert "Traceback" not in result.stderr
     assert not out.exists()
     assert not any(tmp_path.iterdir())  # no half-finished output, no scratch folder
+
+
+def test_a_command_stream_that_is_not_text_is_refused(tmp_path):
+    stream = tmp_path / "c.txt"
+    stream.write_bytes(b"forward 1\n\xff\xfe\n")
+    result = run("rollout", "--commands", str(stream), "--metrics", str(tmp_path / "m.json"))
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"springworm: error: --commands {stream}: not a text file " \
+                                    "(UTF-8)"
+    assert sorted(tmp_path.iterdir()) == [stream]
+
+
+def test_outputs_appear_together_or_not_at_all(tmp_path):
+    from springworm_sim.outputs import check_writable, write_together
+
+    def fail(path):
+        path.write_text("half")
+        raise OSError("disk full")
+
+    first, second = tmp_path / "a" / "m.json", tmp_path / "v.gif"
+    with pytest.raises(OSError, match="disk full"):
+        write_together([(first, lambda p: p.write_text("{}")), (second, fail)])
+    assert not first.exists() and not second.exists()
+    assert list(tmp_path.iterdir()) == []  # no temporary left, nor the folder made for it
+    check_writable("--metrics", tmp_path / "new" / "deeper" / "m.json")  # can be written...
+    assert not (tmp_path / "new").exists()  # ...and the probe's folders are gone again
 
 
 def test_diverging_physics_is_one_line_and_no_output(tmp_path):

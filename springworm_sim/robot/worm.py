@@ -63,11 +63,19 @@ def box_inertia(mass: float, size: tuple[float, float, float]) -> list[float]:
 LYING_QUAT = (0.5, 0.5, 0.5, 0.5)
 
 
+MAX_PAYLOAD = 20.0  # kg: 30 times the robot's mass; far beyond what it can carry anywhere
+
+
+def check_payload(payload: float) -> None:
+    """Refuse a payload that is not a mass the model can be built with."""
+    if not 0.0 <= payload <= MAX_PAYLOAD:
+        raise ParamError(f"payload: must be a mass in [0, {MAX_PAYLOAD:g}] kg, got {payload!r}")
+
+
 def build_worm(params: Params, payload: float = 0.0, bench: bool = False,
                head_load: bool = True) -> mujoco.MjSpec:
     """MjSpec of the robot alone, its tail plate frame at the world origin, lying forward."""
-    if payload < 0 or not math.isfinite(payload):
-        raise ParamError(f"payload: must be a finite mass >= 0 kg, got {payload!r}")
+    check_payload(payload)
     bb = params.backbone
     spec = mujoco.MjSpec()
     spec.modelname = "springworm_bench" if bench else "springworm"

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import inspect
-import math
 
 from springworm_sim.params import ParamError, Params, parse_spec
 from springworm_sim.scenes.base import Scene, SceneBuilder, Surface, flat
@@ -20,8 +19,10 @@ SIGNED_OPTIONS: dict[str, tuple[float, float]] = {"heading_deg": (-90.0, 90.0)}
 wall or pipe at 0, to the left if positive, no further round than horizontal)."""
 
 UPPER_BOUNDS: dict[str, float] = {"start_deg": 90.0}
-"""Positive options with a ceiling (a start on the sphere no further from its top than the
-equator)."""
+"""Positive options with a ceiling of their own (a start on the sphere no further from its top
+than the equator); the others are lengths of at most ``MAX_LENGTH``."""
+
+MAX_LENGTH = 100.0  # m: a scene's lengths (heights, depths, radii) are finite and at most this
 
 
 def scene_options(name: str) -> dict[str, float]:
@@ -49,9 +50,9 @@ def build_scene(spec: str, params: Params, payload: float = 0.0) -> Scene:
             lo, hi = SIGNED_OPTIONS[key]
             if not lo <= values[key] <= hi:
                 raise ParamError(f"--scene {spec}: {key} must be in [{lo:g}, {hi:g}], got {text}")
-        elif not 0 < values[key] <= UPPER_BOUNDS.get(key, math.inf):
-            ceiling = f" and <= {UPPER_BOUNDS[key]:g}" if key in UPPER_BOUNDS else ""
-            raise ParamError(f"--scene {spec}: {key} must be > 0{ceiling}, got {text}")
+        elif not 0 < values[key] <= UPPER_BOUNDS.get(key, MAX_LENGTH):
+            ceiling = UPPER_BOUNDS.get(key, MAX_LENGTH)
+            raise ParamError(f"--scene {spec}: {key} must be > 0 and <= {ceiling:g}, got {text}")
     return SCENES[name](params, payload=payload, **values)
 
 

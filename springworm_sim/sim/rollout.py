@@ -15,7 +15,7 @@ from tqdm import tqdm
 
 from springworm_sim import names
 from springworm_sim.control.gaits import Controller, Observation
-from springworm_sim.params import Params
+from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes import Scene
 from springworm_sim.sim.stability import check_stable
 
@@ -115,6 +115,8 @@ class Simulation:
 
     def __init__(self, scene: Scene, seed: int = 0, model: mujoco.MjModel | None = None,
                  label: str = "") -> None:
+        if seed < 0:
+            raise ParamError(f"seed: must be an integer >= 0, got {seed}")
         self.label = label or scene.name  # names the run in a divergence error
         self.model = model if model is not None else scene.spec.compile()
         self.data = data = mujoco.MjData(self.model)
