@@ -381,7 +381,10 @@ def from_dict(data: dict[str, Any], base: Params | None = None, origin: str = ""
             if key not in allowed:
                 raise ParamError(f"{where}unknown parameter {group}.{key}; "
                                  f"allowed: {', '.join(sorted(allowed))}")
-        groups[group] = dataclasses.replace(getattr(base, group), **values)
+        try:
+            groups[group] = dataclasses.replace(getattr(base, group), **values)
+        except ParamError as exc:  # a value's own check: say which file it came from
+            raise ParamError(f"{where}{exc}") from None
     return dataclasses.replace(base, **groups)
 
 
