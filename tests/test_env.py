@@ -97,6 +97,8 @@ def test_a_worm_that_lets_go_of_the_wall_falls_and_the_episode_ends(params):
     while not timestep.last():
         timestep = held.step(on)
     assert not held.info["fell"] and timestep.discount == 1.0
+    tail = held.trajectory().tail
+    assert np.linalg.norm(tail[-1] - tail[0]) < 0.002  # held where it was set down
 
 
 def test_the_reels_keep_to_the_motors_85_rpm(params):

@@ -46,11 +46,21 @@ def test_lateral_moves_sideways(params):
 
 
 def test_pitch_lifts_the_head(params):
-    traj, m = run(params, "flat", "pitch:angle_deg=20", 3.0)
-    rise = traj.claws["head"][:, 2].max() - traj.claws["head"][0, 2]
-    # 20 degrees would lift a weightless head claw 26 mm; the 283 g head sags it to about 9.
-    assert rise > 0.005 and not m["fell"]
-    assert abs(m["distance_mm"]) < 5
+    rises = {}
+    for angle in (10, 20):
+        traj, m = run(params, "flat", f"pitch:angle_deg={angle}", 3.0)
+        rises[angle] = traj.claws["head"][:, 2].max() - traj.claws["head"][0, 2]
+        assert not m["fell"] and abs(m["distance_mm"]) < 5
+    # 20 degrees would lift a weightless head claw 26 mm; the 283 g head sags it to about 9
+    # (10 degrees: about 6).
+    assert rises[20] > 0.005 and rises[20] > rises[10] + 0.002
+
+
+def test_climb_step_lifts_the_moving_claw(params):
+    """Lift-and-reach: the tail, moving first, pitches up 45 degrees before it travels (46 mm
+    up within 4 s); the plain crawl's claws stay on the floor."""
+    traj, _ = run(params, "flat", "climb-step", 4.0)
+    assert traj.claws["tail"][:, 2].max() - traj.claws["tail"][0, 2] > 0.03
 
 
 @pytest.mark.parametrize(("gait", "seconds", "metric", "at_least"), [
@@ -94,8 +104,17 @@ def test_turn_stops_when_a_small_correction_brings_it_no_closer(params, headings
 
 
 def test_wall_hold_keeps_the_worm(params):
-    _, m = run(params, "wall", "hold", 2.0)
+    traj, m = run(params, "wall", "hold", 2.0)
     assert not m["fell"] and m["max_slip_mm"] < 1.0
+    assert np.linalg.norm(traj.tail[-1] - traj.tail[0]) < 0.002  # settle included
+
+
+def test_a_wall_without_friction_lets_the_worm_slide_down(params):
+    """Negative control: the magnets pull the claws onto the steel, but friction holds the worm
+    up; at 0.02 it slides down the wall in the settle and is counted as fallen."""
+    traj, m = run(with_overrides(params, ["contact.friction=0.02"]), "wall", "hold", 2.0)
+    assert traj.tail[0, 2] - traj.tail[:, 2].min() > 0.05
+    assert m["fell"]
 
 
 def test_wall_forward_climbs_by_pressing_the_free_claw_on(params):
@@ -112,6 +131,7 @@ def test_wall_climb_with_payload_draws_the_landed_head_in(params):
     _, m = run(params, "wall", "forward", 8.5, payload=0.5)
     assert m["cycles"] >= 1 and not m["fell"]
     assert m["max_slip_mm"] < 4.0
+    assert m["distance_mm"] > 25  # and it climbs (38 mm): a stride, less what sags
 
 
 def test_wall_with_three_kilograms_makes_no_headway(params):
@@ -151,7 +171,7 @@ def test_reels_respect_the_motor_speed_and_angle_resolution(params):
         peak = max(peak, float(np.max(np.abs(reels - previous))) / dt)
         previous = reels
     limit = params.cables.motor_speed_rpm * 2 * math.pi / 60
-    assert peak <= limit * (1 + 1e-9)
+    assert peak == pytest.approx(limit, rel=1e-6)  # the swing runs the fastest reel at 85 rpm
     phase = controller.phases[0]
     targets = controller.reel_targets(phase)
     quantised = round(phase.theta / ANGLE_RESOLUTION) * ANGLE_RESOLUTION

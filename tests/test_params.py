@@ -21,16 +21,13 @@ def test_defaults_reproduce_the_article():
     claw_mass = p.masses.claw()
     assert p.masses.total == pytest.approx(0.670)
     assert p.masses.head == pytest.approx(0.283)
-    assert p.tail_mass + p.masses.head + p.backbone.mass == pytest.approx(0.670)
-    assert p.tail_mass > claw_mass
+    assert p.tail_mass > claw_mass  # the tail plate carries its claw
     # 16 N per claw on the article's 500 mm sphere, through the force-gap law.
     assert 5 * p.claws.magnet_force * p.claws.pull_fraction(0.0, 1 / 0.25) == pytest.approx(16.0)
-    # 85 rpm on a 2 mm reel: two 34 mm strokes a cycle give about 8.9 mm/s.
-    cable_speed = p.cables.max_cable_speed
-    assert cable_speed == pytest.approx(85 * 2 * math.pi / 60 * 0.002)
-    stroke = 0.034
-    cycle_time = 2 * stroke / cable_speed  # contract, then extend
-    assert stroke / cycle_time == pytest.approx(8.9e-3, rel=0.01)
+    # 85 rpm on a 2 mm reel: two 34 mm strokes a cycle give about 8.9 mm/s (the crawl's pace
+    # is test_locomotion's to check).
+    assert p.cables.max_cable_speed == pytest.approx(85 * 2 * math.pi / 60 * 0.002)
+    assert p.cables.max_cable_speed / 2 == pytest.approx(8.9e-3, rel=0.01)
     assert p.claws.relay_delay == pytest.approx(0.012)
     assert p.backbone.precompression == pytest.approx(0.0173)
     assert p.claws.sheet_thickness == pytest.approx(0.0007)

@@ -44,10 +44,14 @@ def _gait_start(traj: Trajectory) -> int:
 
 def fell(traj: Trajectory, surface: Surface) -> bool:
     """True when the worm lost its hold: both claws off the surface at once, or a holding claw
-    sliding away (``FALL_SLIP``), as a worm with its magnets off does down a wall."""
+    sliding away (``FALL_SLIP``), as a worm with its magnets off does down a wall; in a gait
+    phase, or in the settle before the gait, when both claws hold."""
     heights = np.stack([surface.height(traj.claws[c]) for c in traj.claws])
     off = bool(np.any(np.all(heights > FALL_HEIGHT, axis=0)))
-    return off or max_slip(traj, surface) > FALL_SLIP
+    settle = traj.time < traj.start_time
+    settle_slip = max((_slip(traj, surface, c, settle) for c in traj.claws),
+                      default=0.0) if settle.sum() >= 2 else 0.0
+    return off or max(max_slip(traj, surface), settle_slip) > FALL_SLIP
 
 
 def _phase_spans(traj: Trajectory) -> list[tuple[str, int, str, np.ndarray]]:
