@@ -67,25 +67,12 @@ def _output(value: str | None, option: str, suffixes: tuple[str, ...]) -> Path |
     return path
 
 
-def _distinct(paths: dict[str, Path | None]) -> None:
-    """Refuse two outputs that name the same file (one would overwrite the other)."""
-    seen: dict[Path, str] = {}
-    for option, path in paths.items():
-        if path is None:
-            continue
-        key = path.absolute()
-        if key in seen:
-            raise ParamError(f"{seen[key]} and {option}: the same file {path}")
-        seen[key] = option
-
-
 def _trajectory_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
-    """The metrics JSON, the video and the phase table named on the command line, checked."""
-    paths = {"--metrics": _output(args.metrics, "--metrics", (".json",)),
-             "--video": _output(args.video, "--video", (".mp4", ".gif")),
-             "--phases": _output(args.phases, "--phases", (".csv",))}
-    _distinct(paths)
-    return paths
+    """The metrics JSON, the video and the phase table named on the command line, checked (their
+    suffixes differ, so no two can name one file)."""
+    return {"--metrics": _output(args.metrics, "--metrics", (".json",)),
+            "--video": _output(args.video, "--video", (".mp4", ".gif")),
+            "--phases": _output(args.phases, "--phases", (".csv",))}
 
 
 def _write_trajectory_outputs(paths: dict[str, Path | None], result: dict,
@@ -333,8 +320,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
                          "not apply")
     json_path = _output(args.json, "--json", (".json",))
     report = _output(args.report, "--report", (".md",))
-    plot = report.with_suffix(".png") if report else None
-    _distinct({"--json": json_path, "--report": report, "--report's plot": plot})
+    plot = report.with_suffix(".png") if report else None  # .json, .md, .png: three files
     if args.perf:
         from springworm_sim import perf
 
