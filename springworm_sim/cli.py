@@ -225,15 +225,16 @@ def cmd_mission(args: argparse.Namespace) -> None:
     scene = build_scene(args.scene, params)
     if scene.vessel is None:
         raise ParamError(f"--scene {args.scene}: the mission runs on the rpv scene")
-    if args.route == "":
+    if args.route is None:
+        route = plan_route(scene.vessel)
+    elif not args.route:
         raise ParamError("--route: needs a file name")
-    try:
-        route = (read_route(_read_lines(args.route, "--route"), scene.vessel) if args.route
-                 else plan_route(scene.vessel))
-    except ParamError as exc:
-        if not args.route or str(exc).startswith("--route"):
-            raise
-        raise ParamError(f"--route {args.route}: {exc}") from None
+    else:
+        lines = _read_lines(args.route, "--route")
+        try:
+            route = read_route(lines, scene.vessel)
+        except ParamError as exc:
+            raise ParamError(f"--route {args.route}: {exc}") from None
     traj, views = run_mission(scene, route, progress=not args.quiet, seed=args.seed)
     result, _ = grade(scene, route, traj, views)
     result = {"scene": args.scene, "route": args.route or "planned",

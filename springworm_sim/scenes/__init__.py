@@ -50,8 +50,9 @@ def build_scene(spec: str, params: Params, payload: float = 0.0) -> Scene:
             lo, hi = SIGNED_OPTIONS[key]
             if not lo <= values[key] <= hi:
                 raise ParamError(f"--scene {spec}: {key} must be in [{lo:g}, {hi:g}], got {text}")
-        elif not 0 < values[key] <= UPPER_BOUNDS.get(key, MAX_LENGTH):
-            ceiling = UPPER_BOUNDS.get(key, MAX_LENGTH)
+            continue
+        ceiling = UPPER_BOUNDS.get(key, MAX_LENGTH)
+        if not 0 < values[key] <= ceiling:
             raise ParamError(f"--scene {spec}: {key} must be > 0 and <= {ceiling:g}, got {text}")
     return SCENES[name](params, payload=payload, **values)
 

@@ -25,7 +25,7 @@ from springworm_sim import names
 from springworm_sim.control.gaits import Command, Controller, Observation, build_gait
 from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes import build_scene
-from springworm_sim.sim.metrics import FALL_HEIGHT, FALL_SLIP
+from springworm_sim.sim.metrics import FALL_SLIP, both_off, drift_along, holding
 from springworm_sim.sim.rollout import Simulation, Trajectory
 
 DIRECTIONS = ("forward", "backward", "left", "right")
@@ -134,32 +134,22 @@ class SpringWormEnv(dm_env.Environment):
             raise RuntimeError("trajectory: no episode yet (call reset)")
         return self._sim.trajectory(time.perf_counter() - self._start, controller, self._phases)
 
-    def _claws(self) -> dict[str, np.ndarray]:
-        """Each claw's position (mean of its magnets), as the metrics take it."""
-        sim = self._sim
-        return {c: sim.data.xpos[b].mean(axis=0) for c, b in sim.plant.magnet_bodies.items()}
-
     def _log_phase(self, head_on: bool, tail_on: bool) -> None:
         """A new phase whenever the magnets switch: which claws hold, and where they were."""
         anchor = {(True, True): "both", (True, False): "head", (False, True): "tail",
                   (False, False): "none"}[head_on, tail_on]
         if self._anchor is None or self._anchor[0] != anchor:
             self._phases.append((self._sim.data.time, len(self._phases), anchor, "policy"))
-            self._anchor = (anchor, self._claws())
+            self._anchor = (anchor, self._sim.plant.claw_positions(self._sim.data))
 
     def _fell(self) -> bool:
         """The metrics' fall, step by step: both claws off the surface, or a claw whose
         magnets are on sliding ``FALL_SLIP`` along it since the magnets last switched."""
-        surface, claws = self.scene.surface, self._claws()
-        if np.all(surface.height(np.stack(list(claws.values()))) > FALL_HEIGHT):
-            return True
+        surface, claws = self.scene.surface, self._sim.plant.claw_positions(self._sim.data)
         anchor, start = self._anchor
-        for claw in (c for c in claws if anchor in (c, "both")):
-            drift = claws[claw] - start[claw]
-            normal = surface.normal(start[claw])
-            if np.linalg.norm(drift - (drift @ normal) * normal) > FALL_SLIP:
-                return True
-        return False
+        return bool(both_off(surface, claws.values())) or any(
+            drift_along(surface, start[c], claws[c]) > FALL_SLIP
+            for c in holding(anchor, claws))
 
     @property
     def simulation(self) -> Simulation:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -46,8 +47,7 @@ def fell(traj: Trajectory, surface: Surface) -> bool:
     """True when the worm lost its hold: both claws off the surface at once, or a holding claw
     sliding away (``FALL_SLIP``), as a worm with its magnets off does down a wall; in a gait
     phase, or in the settle before the gait, when both claws hold."""
-    heights = np.stack([surface.height(traj.claws[c]) for c in traj.claws])
-    off = bool(np.any(np.all(heights > FALL_HEIGHT, axis=0)))
+    off = bool(np.any(both_off(surface, traj.claws.values())))
     settle = traj.time < traj.start_time
     settle_slip = max((_slip(traj, surface, c, settle) for c in traj.claws),
                       default=0.0) if settle.sum() >= 2 else 0.0
@@ -66,24 +66,35 @@ def _phase_spans(traj: Trajectory) -> list[tuple[str, int, str, np.ndarray]]:
     return spans
 
 
-def _holding(traj: Trajectory, anchor: str) -> list[str]:
+def both_off(surface: Surface, claws: Iterable[np.ndarray]) -> np.ndarray:
+    """Whether both claws (positions (..., 3) each) are ``FALL_HEIGHT`` off the surface."""
+    heights = np.stack([surface.height(pos) for pos in claws])
+    return np.all(heights > FALL_HEIGHT, axis=0)
+
+
+def holding(anchor: str, claws: Iterable[str]) -> list[str]:
     """The claws that hold in a phase anchored by ``anchor`` (none when both are off)."""
-    return [c for c in traj.claws if anchor in (c, "both")]
+    return [c for c in claws if anchor in (c, "both")]
+
+
+def drift_along(surface: Surface, start: np.ndarray, pos: np.ndarray) -> np.ndarray:
+    """Distance (m) along the surface (the normal part at ``start`` taken out) from ``start``
+    to each of ``pos`` (..., 3)."""
+    drift = pos - start
+    normal = surface.normal(start)
+    return np.linalg.norm(drift - np.multiply.outer(drift @ normal, normal), axis=-1)
 
 
 def _slip(traj: Trajectory, surface: Surface, claw: str, mask: np.ndarray) -> float:
     """Largest drift (m) of ``claw`` along the surface from where it was at the span's start."""
     pos = traj.claws[claw][mask]
-    drift = pos - pos[0]
-    normal = surface.normal(pos[0])
-    drift -= np.outer(drift @ normal, normal)
-    return float(np.max(np.linalg.norm(drift, axis=1)))
+    return float(np.max(drift_along(surface, pos[0], pos)))
 
 
 def max_slip(traj: Trajectory, surface: Surface) -> float:
     """Largest drift (m) of a holding claw, along the surface, over one phase it held alone."""
     return max((_slip(traj, surface, claw, mask) for _, _, anchor, mask in _phase_spans(traj)
-                for claw in _holding(traj, anchor)), default=0.0)
+                for claw in holding(anchor, traj.claws)), default=0.0)
 
 
 def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> list[dict]:
@@ -103,7 +114,8 @@ def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> li
         for claw, pos in traj.claws.items():
             row[f"{claw}_advance_mm"] = round(
                 surface.advance(pos[k0], pos[k1], direction) * 1e3, 2)
-        slip = max((_slip(traj, surface, c, mask) for c in _holding(traj, anchor)), default=0.0)
+        slip = max((_slip(traj, surface, c, mask) for c in holding(anchor, traj.claws)),
+                   default=0.0)
         row["slip_mm"] = round(slip * 1e3, 2)
         row["heading_deg"] = round(float(np.degrees(head[k1] - head[_gait_start(traj)])), 2)
         for claw, seated in traj.seated.items():

@@ -101,6 +101,10 @@ class Plant:
                             data.site_xpos[self.sites[1]].copy()),
                            {c: int(seated[k]) for k, c in enumerate(names.CLAWS)})
 
+    def claw_positions(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
+        """Each claw's position (world, m): the mean of its magnets, as the metrics take it."""
+        return {c: data.xpos[b].mean(axis=0) for c, b in self.magnet_bodies.items()}
+
     def apply(self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool,
               tail_on: bool) -> None:
         self.on = {"head": head_on, "tail": tail_on}
@@ -173,7 +177,7 @@ class Simulation:
         check_stable(self.model, data, f"rollout {self.label}")
         self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
                           data.site_xpos[plant.sites[1]].copy(),
-                          {c: data.xpos[b].mean(axis=0) for c, b in plant.magnet_bodies.items()},
+                          plant.claw_positions(data),
                           dict(plant.on), self.obs.magnets_seated))
 
     def trajectory(self, wall_time_s: float, controller: Controller | None = None,
