@@ -5,7 +5,8 @@ Runs the issue's rollout (`pipe:radius=0.31`, `turn:angle_deg=+-45`, 90 s) with 
 then with one thing changed at a time: the landing claw seating three magnets instead of four
 (`min_seated=3`), the spring contracted by half a stride (`contraction=0.017`), the short-reach
 force law (g0 0.1 mm), the 5 mm cantilevers, no gravity; the same changes on the 0.25 m pipe,
-the tightest the turn is asked for (90 s too); then the turn on pipes of 0.25 to 1 m
+the tightest the turn is asked for (90 s too), and its right turn with the 30 mm contraction
+of the model before; then the turn on pipes of 0.25 to 1 m
 radius, the forward crawl (20 s) started at headings of 0 to 45 degrees up the pipe
 (`pipe:heading_deg=...`), and the wall's 90-degree turn. For each, replayed from the recorded
 states while one claw holds alone: the worm's weight's moment about that claw's centre, split
@@ -64,6 +65,9 @@ TURNS: tuple[Variant, ...] = tuple((label, scene, gait, TURN_S, sets, gravity, 1
      (), True),
     ("0.25 m pipe, cantilevers 5 mm wide", SMALL, "turn:angle_deg=45",
      ("claws.cantilever_width=0.005",), True),
+    ("0.25 m pipe, right", SMALL, "turn:angle_deg=-45", (), True),
+    ("0.25 m pipe, right, 30 mm contraction", SMALL, "turn:angle_deg=-45,contraction=0.03", (),
+     True),
 ))
 RADII: tuple[Variant, ...] = tuple(
     (f"radius {r} m, {side}", f"pipe:radius={r}", f"turn:angle_deg={angle}", OTHER_S, (), True,

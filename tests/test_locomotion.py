@@ -65,7 +65,7 @@ def test_climb_step_lifts_the_moving_claw(params):
 
 @pytest.mark.parametrize(("gait", "seconds", "metric", "at_least"), [
     ("climb-step", 14.0, "distance_mm", 35.0),  # lift-and-reach: the claws come down (50 mm)
-    ("cross-ditch", 8.0, "distance_mm", 50.0),  # the plain crawl (67 mm)
+    ("cross-ditch", 10.0, "distance_mm", 40.0),  # the bridging crawl, lifted 15 degrees (57 mm)
     ("spin", 8.0, "heading_change_deg", 90.0),  # the first cycles of the spin (122 degrees)
 ])
 def test_every_other_gait_makes_headway_on_flat_ground(params, gait, seconds, metric, at_least):

@@ -47,7 +47,7 @@ def test_stream_drives_the_worm(params):
     m = metrics.summarise(traj, scene.surface)
     assert program.finished
     # One 34 mm stride, less what the turn gives back: it turns with the spring contracted by
-    # 30 mm, and ends 19 mm ahead.
-    assert m["distance_mm"] > 15
+    # 35 mm, and ends 17 mm ahead.
+    assert m["distance_mm"] > 12
     assert m["heading_change_deg"] == pytest.approx(20, abs=4)
     assert np.all(traj.magnets_on["head"][-10:]) and np.all(traj.magnets_on["tail"][-10:])

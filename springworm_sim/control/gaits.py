@@ -34,10 +34,11 @@ OTHER_CLAW = {"head": "tail", "tail": "head"}  # the free claw when one claw anc
 TURN_STEP = math.radians(20.0)  # at most this much heading per turning cycle
 # Off a pipe's axis a landing claw comes down rolled against the holding one: the spring must
 # twist by d sin(2 psi) / 2R, d the claws' spacing, and the next phase hangs the worm on it at
-# an angle. So a turn contracts the spring by most of a stride (d a tenth shorter than at half a
-# stride, less roll and less twist on the holding claw), and the landing claw seats four magnets
-# before the other lets go: three neighbours grip less than the hanging worm's twist.
-TURN_CONTRACTION = 0.030  # m
+# an angle. So a turn contracts the spring by about a stride (d = 106 mm against 124 at half a
+# stride: less roll and less twist on the holding claw; with 30 mm the right turn on the 0.25 m
+# pipe falls), and the landing claw seats four magnets before the other lets go: the claw that
+# holds next grips the twist better on four than on three (docs/pipe_turn.md).
+TURN_CONTRACTION = 0.035  # m
 TURN_MIN_SEATED = 4
 
 
@@ -466,11 +467,12 @@ def _climb(params: Params, spec: str, opts: dict[str, str],
     return GaitController(params, crawl(stride, lift=lift), name=spec.split(":")[0])
 
 
-# Crossing a ditch no wider than a claw (55 mm), the crawl itself bridges it: each claw comes
-# down across the gap, or short of it, and grips once three magnets sense steel. Lifting
-# (lift_deg > 0) did worse on the article's 40 x 50 mm ditch: a raised claw lands perched on
-# an edge.
-_bridge = partial(_climb, default_lift_deg=0.0)
+# Crossing a ditch no wider than a claw (55 mm), the crawl bridges it with a small lift: the
+# free claw goes up 15 degrees, travels, and comes down until seated. Unlifted, the claw that
+# reaches out over the gap sags, its front dips under the far edge and butts the far wall, and
+# the worm then anchors on one or two magnets (it failed under seeds 3, 4, 5 of 0-11); lifts of
+# 10-20 degrees crossed under all twelve, 5 failed seed 9, 30 was too slow to cross in 60 s.
+_bridge = partial(_climb, default_lift_deg=15.0)
 
 
 def _pitch(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
