@@ -1,7 +1,9 @@
 """Speed, measured side by side: the full pipeline, the bare step loop it drives, the same crawl
 as a fresh `springworm rollout` process timed from outside, batched physics on 1 and 2 threads,
-model compilation and offscreen rendering. The pipeline, its bare loop and the batches are each
-timed in interleaved passes and reported as the median pass: this machine's speed drifts.
+model compilation and offscreen rendering, and a yardstick: the bare step of dm_control's suite
+humanoid in the same run, so that figures from different machines compare as ratios. The
+pipeline, its bare loop and the batches are each timed in interleaved passes and reported as the
+median pass: this machine's speed drifts.
 
 The bare loop replays the pipeline's own controls on the same compiled model from the same
 start, so it is the limit for this model and gait (it must end in the same state, bit for bit).
@@ -34,6 +36,7 @@ BATCH_STEPS = 2000  # physics steps per batched rollout
 BATCH_PASSES = 3  # 1 then 2 threads, this many times: the median pass, as the machine drifts
 TIMING_PASSES = 3  # the pipeline and its bare replay, this many times: the medians
 RENDER_FRAMES = 50
+YARDSTICK_STEPS = 5000  # the humanoid's bare steps (25 s at its 5 ms)
 COMPILES = 5
 
 
@@ -107,6 +110,29 @@ def batch_steps_per_s(model: mujoco.MjModel, traj: Trajectory, threads: int) -> 
     return BATCH_ROLLOUTS * control.shape[1] / wall
 
 
+def yardstick(passes: int = TIMING_PASSES) -> dict:
+    """The bare ``mj_step`` loop of dm_control's suite humanoid (nv 27, 5 ms), falling from its
+    start with zero controls: the median of ``passes`` timings of ``YARDSTICK_STEPS`` steps."""
+    from dm_control import suite
+
+    physics = suite.load("humanoid", "walk", task_kwargs={"random": 0}).physics
+    model, data = physics.model.ptr, physics.data.ptr
+    start_state = (data.qpos.copy(), data.qvel.copy())
+    times, contacts = [], 0
+    for _ in range(passes):
+        mujoco.mj_resetData(model, data)
+        data.qpos[:], data.qvel[:] = start_state
+        start = time.perf_counter()
+        for _ in range(YARDSTICK_STEPS):
+            mujoco.mj_step(model, data)
+            contacts += data.ncon
+        times.append(time.perf_counter() - start)
+    step_s = float(np.median(times)) / YARDSTICK_STEPS
+    return {"humanoid_real_time_factor": model.opt.timestep / step_s,
+            "humanoid_us_per_step": step_s * 1e6, "humanoid_timestep": model.opt.timestep,
+            "humanoid_nv": model.nv, "humanoid_contacts": contacts / (passes * YARDSTICK_STEPS)}
+
+
 def whole_process(params: Params, duration: float) -> tuple[float, float]:
     """(simulated s, wall s) of the flat crawl as a fresh ``springworm rollout`` process, timed
     from outside: interpreter start, imports, compilation, the rollout and the metrics file."""
@@ -151,6 +177,7 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
               for _ in range(BATCH_PASSES)]
     scalings = [p[2] / p[1] for p in passes]
     sps = {n: float(np.median([p[n] for p in passes])) for n in (1, 2)}
+    ruler = yardstick()
     start = time.perf_counter()
     frames = sum(1 for _ in render_frames(model, traj.time[:RENDER_FRAMES], traj.qpos,
                                           fps=round(1 / RECORD_S)))
@@ -172,6 +199,7 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
         "batch": {"rollouts": BATCH_ROLLOUTS, "steps_each": BATCH_STEPS,
                   "steps_per_s": {str(n): v for n, v in sps.items()},
                   "scaling": float(np.median(scalings)), "scaling_passes": scalings},
+        "yardstick": ruler,
         "compile_ms": float(np.median(compile_s) * 1e3),
         "render_fps": frames / render_s,
         "render_size": [640, 480],
@@ -186,17 +214,24 @@ def table(perf: dict) -> str:
     ff, batch = perf["flat_forward"], perf["batch"]
     rows = [
         ("flat_forward.whole_process_real_time_factor",
-         f"{ff['whole_process_real_time_factor']:.2f}", ">= 20 (a fresh process, timed outside)"),
+         f"{ff['whole_process_real_time_factor']:.2f}",
+         ">= 10 on one core (a fresh process, timed outside)"),
         ("flat_forward.real_time_factor", f"{ff['real_time_factor']:.2f}", "the pipeline"),
         ("flat_forward.bare_step_real_time_factor", f"{ff['bare_step_real_time_factor']:.2f}",
          "the limit"),
         ("flat_forward.overhead_ratio", f"{ff['overhead_ratio']:.3f}",
-         f"<= 1.25 (median of {', '.join(f'{x:.2f}' for x in ff['overhead_ratio_passes'])})"),
+         f"<= 1.10 (median of {', '.join(f'{x:.2f}' for x in ff['overhead_ratio_passes'])})"),
         ("flat_forward.us_per_step", f"{ff['us_per_step']:.0f}", ""),
         ("batch.steps_per_s[1]", f"{batch['steps_per_s']['1']:.0f}", ""),
         ("batch.steps_per_s[2]", f"{batch['steps_per_s']['2']:.0f}", ""),
         ("batch.scaling", f"{batch['scaling']:.2f}",
          f">= 1.5 (median of {', '.join(f'{x:.2f}' for x in batch['scaling_passes'])})"),
+        ("yardstick.humanoid_real_time_factor",
+         f"{perf['yardstick']['humanoid_real_time_factor']:.1f}",
+         f"dm_control's humanoid, bare, {perf['yardstick']['humanoid_us_per_step']:.0f} us/step"),
+        ("worm / humanoid, per simulated second",
+         f"{perf['yardstick']['humanoid_real_time_factor'] / ff['bare_step_real_time_factor']:.1f}",
+         "the bare steps' ratio"),
         ("compile_ms", f"{perf['compile_ms']:.1f}", ""),
         ("render_fps (640x480)", f"{perf['render_fps']:.1f}", ""),
     ]

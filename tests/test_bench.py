@@ -177,6 +177,11 @@ def test_perf_reports_every_figure_and_the_profile(params):
     passes = result["batch"]["scaling_passes"]
     assert len(passes) == perf.BATCH_PASSES and result["batch"]["scaling"] == np.median(passes)
     assert result["compile_ms"] > 0 and result["render_fps"] > 0
+    # The yardstick is dm_control's suite humanoid itself, stepped bare in the same run.
+    ruler = result["yardstick"]
+    assert ruler["humanoid_nv"] == 27 and ruler["humanoid_timestep"] == 0.005
+    assert ruler["humanoid_contacts"] > 0 and ruler["humanoid_real_time_factor"] > 0
     text = perf.table(result)
+    assert "yardstick.humanoid_real_time_factor" in text
     assert "flat_forward.whole_process_real_time_factor" in text
     assert "flat_forward.real_time_factor" in text and "profile: constraint solve" in text
