@@ -118,19 +118,18 @@ def yardstick(passes: int = TIMING_PASSES) -> dict:
     physics = suite.load("humanoid", "walk", task_kwargs={"random": 0}).physics
     model, data = physics.model.ptr, physics.data.ptr
     start_state = (data.qpos.copy(), data.qvel.copy())
-    times, contacts = [], 0
+    times = []
     for _ in range(passes):
         mujoco.mj_resetData(model, data)
         data.qpos[:], data.qvel[:] = start_state
         start = time.perf_counter()
         for _ in range(YARDSTICK_STEPS):
             mujoco.mj_step(model, data)
-            contacts += data.ncon
         times.append(time.perf_counter() - start)
     step_s = float(np.median(times)) / YARDSTICK_STEPS
     return {"humanoid_real_time_factor": model.opt.timestep / step_s,
             "humanoid_us_per_step": step_s * 1e6, "humanoid_timestep": model.opt.timestep,
-            "humanoid_nv": model.nv, "humanoid_contacts": contacts / (passes * YARDSTICK_STEPS)}
+            "humanoid_nv": model.nv, "humanoid_contacts_at_end": int(data.ncon)}
 
 
 def whole_process(params: Params, duration: float) -> tuple[float, float]:

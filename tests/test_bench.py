@@ -180,7 +180,7 @@ def test_perf_reports_every_figure_and_the_profile(params):
     # The yardstick is dm_control's suite humanoid itself, stepped bare in the same run.
     ruler = result["yardstick"]
     assert ruler["humanoid_nv"] == 27 and ruler["humanoid_timestep"] == 0.005
-    assert ruler["humanoid_contacts"] > 0 and ruler["humanoid_real_time_factor"] > 0
+    assert ruler["humanoid_contacts_at_end"] > 0 and ruler["humanoid_real_time_factor"] > 0
     text = perf.table(result)
     assert "yardstick.humanoid_real_time_factor" in text
     assert "flat_forward.whole_process_real_time_factor" in text

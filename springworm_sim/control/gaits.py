@@ -469,9 +469,8 @@ def _climb(params: Params, spec: str, opts: dict[str, str],
 
 # Crossing a ditch no wider than a claw (55 mm), the crawl bridges it with a small lift: the
 # free claw goes up 15 degrees, travels, and comes down until seated. Unlifted, the claw that
-# reaches out over the gap sags, its front dips under the far edge and butts the far wall, and
-# the worm then anchors on one or two magnets (it failed under seeds 3, 4, 5 of 0-11); lifts of
-# 10-20 degrees crossed under all twelve, 5 failed seed 9, 30 was too slow to cross in 60 s.
+# reaches out over the gap sags, its front butts the far wall and the worm anchors on one or two
+# magnets; the lifts that cross under every seed are in docs/ditch.md.
 _bridge = partial(_climb, default_lift_deg=15.0)
 
 
