@@ -213,7 +213,8 @@ def one_claw_loads(traj: Trajectory, variant: Variant) -> list[Load]:
         arms -= np.outer(arms @ normal, normal)
         pulls = plant.pull[index] * params.claws.magnet_force
         grip = params.contact.friction * float(pulls @ np.linalg.norm(arms, axis=1))
-        seated_pads = np.isin(plant.pad_magnet, np.flatnonzero(seated)) & (plant.pad_claw == index)
+        seated_pads = np.isin(plant.pad_slot,
+                              index * names.MAGNETS_PER_CLAW + np.flatnonzero(seated))
         pads = data.geom_xpos[seated_pads] - normal * PAD_RADIUS
         tip, hold = tipping(pads, faces, pulls, normal, com, weight)
         rows.append(Load(float(t), claw, int(seated.sum()), float(peel), float(twist), grip,

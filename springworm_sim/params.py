@@ -258,11 +258,17 @@ class Claws:
 
     def pull_fraction(self, gap: ArrayLike, curvature: ArrayLike) -> np.ndarray:
         """Fraction of ``magnet_force`` a magnet pulls ``gap`` m off a surface of mean-gap
-        curvature ``curvature`` (1/m; 0 flat, 1/R a sphere, 1/(2R) a cylinder): a flat face of
-        radius r stands off r^2 curvature / 4 on average, which adds to the air gap."""
-        face = (self.magnet_diameter / 2) ** 2 * np.asarray(curvature) / 4
-        air = np.maximum(np.asarray(gap, float), 0.0) + face
-        return 1.0 / (1.0 + air / self.air_gap_scale) ** 2
+        curvature ``curvature`` (1/m; 0 flat, 1/R a sphere, 1/(2R) a cylinder)."""
+        return self.pull_at(np.maximum(np.asarray(gap, float), 0.0) + self.face_gap(curvature))
+
+    def face_gap(self, curvature: ArrayLike) -> np.ndarray:
+        """Mean air gap (m) a flat face of radius r adds on a surface of mean-gap curvature
+        ``curvature``: r^2 curvature / 4."""
+        return (self.magnet_diameter / 2) ** 2 * np.asarray(curvature, float) / 4
+
+    def pull_at(self, air: ArrayLike) -> np.ndarray:
+        """Fraction of ``magnet_force`` across a total air gap ``air`` (m, >= 0; inf: none)."""
+        return 1.0 / (1.0 + np.asarray(air, float) / self.air_gap_scale) ** 2
 
 
 @dataclass(frozen=True)

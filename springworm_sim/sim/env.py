@@ -108,8 +108,7 @@ class SpringWormEnv(dm_env.Environment):
         head_on, tail_on = bool(action[REELS] >= 0.5), bool(action[REELS + 1] >= 0.5)
         self._log_phase(head_on, tail_on)
         sim.apply(self._reels, head_on, tail_on)
-        for _ in range(sim.control_every):
-            sim.step()
+        sim.advance(sim.control_every)
         sim.sense()
         self._steps += 1
         centre = self._body_centre()

@@ -5,7 +5,6 @@ Rendering never happens here: ``render.render_video`` replays a recorded traject
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -22,6 +21,7 @@ from springworm_sim.sim.stability import check_stable
 RECORD_S = 0.01  # s between recorded samples (100 Hz)
 SEATED_GAP = 1e-4  # m: a magnet this close to the steel is seated (flat on it, as a gauge tells)
 SENSE_RANGE = 0.002  # m: a Hall sensor in a magnet senses steel this close
+SENSED = np.array([SENSE_RANGE, SEATED_GAP])  # the gaps under which a magnet counts as each
 CONTROL_S = 0.005  # s between controller updates (200 Hz, a microcontroller's loop)
 SETTLE_S = 0.5  # s with both claws on before the gait starts
 
@@ -61,51 +61,56 @@ class Plant:
         self.magnet_bodies = {c: np.array([model.body(names.scoped(names.magnet(c, j))).id
                                            for j in range(names.MAGNETS_PER_CLAW)])
                               for c in names.CLAWS}
+        self.magnet_ids = np.concatenate([self.magnet_bodies[c] for c in names.CLAWS])
         self.tail = model.body(names.scoped(names.TAIL)).id
-        # Which claw and magnet each pad geom belongs to (-1: not a magnet pad).
-        self.pad_claw = np.full(model.ngeom, -1)
-        self.pad_magnet = np.full(model.ngeom, -1)
+        # Each geom's magnet slot, claw index * 5 + magnet index (-1: not a magnet's pad).
+        self.pad_slot = pad_slot = np.full(model.ngeom, -1)
         for k, claw in enumerate(names.CLAWS):
             for j, body in enumerate(self.magnet_bodies[claw]):
-                pads = model.geom_bodyid == body
-                self.pad_claw[pads], self.pad_magnet[pads] = k, j
-        self.curvature = (model.geom_user[:, names.CURVATURE_USER] if model.nuser_geom
-                          else np.zeros(model.ngeom))
+                pad_slot[model.geom_bodyid == body] = k * names.MAGNETS_PER_CLAW + j
+        curvature = (model.geom_user[:, names.CURVATURE_USER] if model.nuser_geom
+                     else np.zeros(model.ngeom))
+        # The air gap (m) a flat magnet face adds on each geom, from its curvature (see
+        # pull_fraction); none on a pad, so that a contact's sum over its two geoms gives it.
+        self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(curvature))
         self.claws = params.claws
         self.pull = np.zeros((len(names.CLAWS), names.MAGNETS_PER_CLAW))
         self.gap = np.full_like(self.pull, np.inf)  # m, each magnet's nearest pad to steel
         self.on = {claw: True for claw in names.CLAWS}
-        self.sites = [model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN,
-                                                               names.HEAD_ORIGIN)]
+        self.sites = np.array([model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN,
+                                                                         names.HEAD_ORIGIN)])
 
     def sense(self, data: mujoco.MjData) -> Observation:
         """Update each magnet's pull from its air gap (the force-gap law), and return what the
         robot senses: the tail IMU's orientation and how many magnets of each claw sense steel
         within range (a pad within ``SENSE_RANGE``, as a Hall sensor in it would tell) and how many
         are seated (within ``SEATED_GAP``)."""
-        self.pull[:] = 0.0
-        self.gap[:] = np.inf
+        gap = np.full(self.pull.size, np.inf)  # each magnet's nearest pad to steel (m)
+        air = gap.copy()  # ... and the air gap its pull sees (m)
         if data.ncon:
-            g1, g2 = data.contact.geom1, data.contact.geom2
-            pad_first = self.pad_claw[g1] >= 0
-            pad = np.where(pad_first, g1, g2)
-            other = np.where(pad_first, g2, g1)
-            hit = self.pad_claw[pad] >= 0
-            fraction = self.claws.pull_fraction(data.contact.dist[hit], self.curvature[other[hit]])
-            which = (self.pad_claw[pad[hit]], self.pad_magnet[pad[hit]])
-            np.maximum.at(self.pull, which, fraction)
-            np.minimum.at(self.gap, which, data.contact.dist[hit])
-        touching = (self.gap <= SENSE_RANGE).sum(axis=1)
-        seated = (self.gap <= SEATED_GAP).sum(axis=1)
+            geoms = data.contact.geom
+            slot = self.pad_slot[geoms].max(axis=1)  # a contact touches at most one pad
+            hit = slot >= 0
+            slot, dist, geoms = slot[hit], data.contact.dist[hit], geoms[hit]
+            np.minimum.at(gap, slot, dist)
+            np.minimum.at(air, slot, np.maximum(dist, 0.0) + self.face_gap[geoms].sum(axis=1))
+        self.gap = gap = gap.reshape(self.pull.shape)
+        self.pull = self.claws.pull_at(air).reshape(self.pull.shape)
+        touching, seated = (gap[:, :, None] <= SENSED).sum(axis=1).T.tolist()
         return Observation(data.xmat[self.tail].reshape(3, 3).copy(),
-                           {c: int(touching[k]) for k, c in enumerate(names.CLAWS)},
-                           (data.site_xpos[self.sites[0]].copy(),
-                            data.site_xpos[self.sites[1]].copy()),
-                           {c: int(seated[k]) for k, c in enumerate(names.CLAWS)})
+                           dict(zip(names.CLAWS, touching, strict=True)),
+                           tuple(data.site_xpos[self.sites]),  # a copy: rows of fancy indexing
+                           dict(zip(names.CLAWS, seated, strict=True)))
 
     def claw_positions(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """Each claw's position (world, m): the mean of its magnets, as the metrics take it."""
-        return {c: data.xpos[b].mean(axis=0) for c, b in self.magnet_bodies.items()}
+        return dict(zip(names.CLAWS, self.claw_means(data.xpos[self.magnet_ids]), strict=True))
+
+    @staticmethod
+    def claw_means(magnets: np.ndarray) -> np.ndarray:
+        """(..., 2, 3) claw positions from (..., 10, 3) magnet positions, claw by claw."""
+        return magnets.reshape(*magnets.shape[:-2], len(names.CLAWS), names.MAGNETS_PER_CLAW,
+                               3).mean(axis=-2)
 
     def apply(self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool,
               tail_on: bool) -> None:
@@ -152,8 +157,7 @@ class Simulation:
         while self.data.time < SETTLE_S:
             self.sense()
             self.apply(np.zeros(names.N_CABLES), True, True)
-            for _ in range(self.control_every):
-                self.step()
+            self.advance(self.control_every)
 
     def sense(self) -> Observation:
         """What the robot senses now (and each magnet's pull, for the next command)."""
@@ -165,35 +169,43 @@ class Simulation:
         self.plant.apply(self.data, reel_angles, head_on, tail_on)
         self.controls.append(self.data.ctrl.copy())
 
-    def step(self) -> None:
-        """One physics step, recorded at ``RECORD_S``."""
-        mujoco.mj_step(self.model, self.data)
-        if self.steps % self.record_every == 0:
-            self.record()
-        self.steps += 1
+    def advance(self, n: int) -> None:
+        """``n`` physics steps, the state recorded after every ``record_every``-th: the steps
+        between two records go to MuJoCo in one call, out of Python's way."""
+        end = self.steps + n
+        while self.steps < end:
+            since = self.steps % self.record_every  # steps since the last recorded one
+            due = since == 0
+            k = 1 if due else min(end - self.steps, self.record_every - since)
+            mujoco.mj_step(self.model, self.data, nstep=k)
+            if due:
+                self.record()
+            self.steps += k
 
     def record(self) -> None:
         """Record the state now (``step`` does at ``RECORD_S``; an episode that ends between
         samples records its last state too)."""
         data, plant = self.data, self.plant
         check_stable(self.model, data, f"rollout {self.label}")
-        self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites[0]].copy(),
-                          data.site_xpos[plant.sites[1]].copy(),
-                          plant.claw_positions(data),
-                          dict(plant.on), self.obs.magnets_seated))
+        self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites],
+                          data.xpos[plant.magnet_ids], tuple(plant.on.values()),
+                          tuple(self.obs.magnets_seated.values())))
 
     def trajectory(self, wall_time_s: float, controller: Controller | None = None,
                    phase_log: list[tuple[float, int, str, str]] | None = None) -> Trajectory:
         """What was recorded, with the controller's phase and cycle logs (without one, the
         ``phase_log`` given, if any)."""
         rows, data = self.rows, self.data
+        plates = np.array([r[2] for r in rows])  # (n, 2, 3): O0 and O1
+        claws = self.plant.claw_means(np.array([r[3] for r in rows]))  # (n, 2, 3)
+        on, seated = np.array([r[4] for r in rows]), np.array([r[5] for r in rows])
         warnings = {int(i): int(w.number) for i, w in enumerate(data.warning) if w.number}
         return Trajectory(
             time=np.array([r[0] for r in rows]), qpos=np.array([r[1] for r in rows]),
-            tail=np.array([r[2] for r in rows]), head=np.array([r[3] for r in rows]),
-            claws={c: np.array([r[4][c] for r in rows]) for c in names.CLAWS},
-            magnets_on={c: np.array([r[5][c] for r in rows]) for c in names.CLAWS},
-            seated={c: np.array([r[6][c] for r in rows]) for c in names.CLAWS},
+            tail=plates[:, 0], head=plates[:, 1],
+            claws=dict(zip(names.CLAWS, claws.transpose(1, 0, 2), strict=True)),
+            magnets_on=dict(zip(names.CLAWS, on.T, strict=True)),
+            seated=dict(zip(names.CLAWS, seated.T, strict=True)),
             phase_log=list(controller.phase_log) if controller else list(phase_log or []),
             cycle_log=list(controller.cycle_log) if controller else [],
             cycles=controller.cycles if controller else 0, start_time=SETTLE_S,
@@ -216,16 +228,13 @@ def rollout(scene: Scene, controller: Controller, duration: float,
                disable=not progress, desc=f"{scene.name} {controller.name}", leave=False)
     sim.settle()
     shown = 0
-    stop_at = math.inf
-    for step in range(sim.steps, n_steps):
-        if data.time >= stop_at:
-            break
-        if step % every == 0:
-            cmd = controller(data.time, every * dt, sim.sense())
-            sim.apply(cmd.reel_angles, cmd.head_on, cmd.tail_on)
-            if until_finished and controller.finished and stop_at == math.inf:
-                stop_at = data.time + SETTLE_S
-        sim.step()
+    stop_at = n_steps
+    while sim.steps < stop_at:
+        cmd = controller(data.time, every * dt, sim.sense())
+        sim.apply(cmd.reel_angles, cmd.head_on, cmd.tail_on)
+        if until_finished and controller.finished and stop_at == n_steps:
+            stop_at = min(n_steps, sim.steps + round(SETTLE_S / dt))
+        sim.advance(min(every, stop_at - sim.steps))
         if int(data.time) > shown:
             bar.update(int(data.time) - shown)
             shown = int(data.time)
