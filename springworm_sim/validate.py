@@ -16,11 +16,11 @@ import mujoco
 import numpy as np
 from tqdm import tqdm
 
-from springworm_sim import kinematics, plots
+from springworm_sim import kinematics, names, plots
 from springworm_sim.outputs import write_json
 from springworm_sim.params import GRAVITY, Params, SimulationError
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.backbone import cable_runs, spring_stiffness
+from springworm_sim.robot.backbone import cable_runs, cable_tensions, spring_stiffness
 from springworm_sim.sim.claw_rig import pull_off_force
 from springworm_sim.sim.stability import check_stable
 
@@ -102,17 +102,22 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     n_drive = round(test.max_displacement / SPEED / dt)
     every = max(1, round(SAMPLE_S / dt))
     servo = model.actuator_gainprm[:4].copy(), model.actuator_biasprm[:4].copy()
+    reels = np.array([model.joint(names.reel_joint(i)).dofadr[0]
+                      for i in range(1, names.N_CABLES + 1)])
+    motor = model.dof_damping[reels].copy()
     # The rig hangs a weight on every cable while the spring settles, and on the passive ones
     # while the others are driven: a constant reel torque, open loop (a servo chasing the
-    # measured length would be a feedback loop as fast as the reel, unstable at 2 ms); the
-    # servo's damping stays.
+    # measured length would be a feedback loop as fast as the reel, unstable at 2 ms), on a
+    # cable end free of its motor (no motor damping); the servo's damping stays.
     model.actuator_gainprm[:4, 0], model.actuator_biasprm[:4, :2] = 1.0, 0.0
+    model.dof_damping[reels] = 0.0
     data.ctrl[:4] = -cb.passive_tension * r
     for _ in range(n_settle):
         mujoco.mj_step(model, data)
     model.actuator_gainprm[drive], model.actuator_biasprm[drive] = (servo[0][drive],
                                                                     servo[1][drive])
-    runs = cable_runs(model)
+    model.dof_damping[reels[drive]] = motor[drive]
+    runs, tensions = cable_runs(model), cable_tensions(model)
     start = runs(data)[drive]
     rows = []
     for step in range(n_drive + 1):
@@ -120,7 +125,7 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
         data.ctrl[drive] = (start - s - bb.rest_length) / r
         mujoco.mj_step(model, data)
         if step % every == 0:
-            rows.append((data.time, runs(data), -data.actuator_force / r,
+            rows.append((data.time, runs(data), tensions(data),
                          data.sensor("head_pos").data.copy(),
                          data.sensor("head_quat").data.copy()))
             check_stable(model, data, f"bench test {test.name}, {bb.segments} segments")

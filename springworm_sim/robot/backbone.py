@@ -242,7 +242,7 @@ def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
         drum = head.add_body(name=names.reel_body(i), pos=[x, y, cb.reel_travel])
         set_inertial(drum, REEL_END_MASS, [1e-12] * 3)
         drum.add_joint(name=names.reel_joint(i), type=mujoco.mjtJoint.mjJNT_SLIDE,
-                       axis=[0, 0, 1], armature=cb.reel_armature)
+                       axis=[0, 0, 1], armature=cb.reel_armature, damping=cb.reel_damping)
         drum.add_site(name=names.reel_site(i), size=[0.001, 0, 0], group=names.GROUP_COLLISION)
         # Drawn in the hidden collision group: the leg out to the reel slide is a model
         # artefact (it pokes out of the head as the reel winds), not where the cable goes.
@@ -278,3 +278,20 @@ def cable_runs(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarray]:
     wound = np.array([reel.qposadr[0] for reel in reels])
     travel = np.array([model.body_pos[reel.bodyid[0], 2] for reel in reels])
     return lambda data: data.ten_length[tendons] - travel - data.qpos[wound]
+
+
+def cable_tensions(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarray]:
+    """A reader of each cable's tension (N), cables 1..4, as a gauge on the line reads it: the
+    force in its taut-length row, 0 when slack. Not the reel servo's force, which the motor's
+    damping (``cables.reel_damping``) shares while the reel turns."""
+    cable = np.full(model.ntendon, -1)
+    cable[[model.tendon(names.cable(i)).id for i in range(1, names.N_CABLES + 1)]] = np.arange(
+        names.N_CABLES)
+
+    def read(data: mujoco.MjData) -> np.ndarray:
+        rows = np.flatnonzero(data.efc_type == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
+        out = np.zeros(names.N_CABLES)
+        out[cable[data.efc_id[rows]]] = data.efc_force[rows]
+        return out
+
+    return read

@@ -216,25 +216,25 @@ class Simulation:
 
 def rollout(scene: Scene, controller: Controller, duration: float,
             progress: bool = True, seed: int = 0, until_finished: bool = False) -> Trajectory:
-    """Simulate ``duration`` seconds of gait (after a settle with both claws on); with
-    ``until_finished``, stop ``SETTLE_S`` after a finite controller (a command stream) ends,
-    ``duration`` being then the most it may take."""
+    """Simulate ``duration`` seconds of gait (after a settle with both claws on), in whole
+    control periods, as the environment does; with ``until_finished``, stop ``SETTLE_S`` after
+    a finite controller (a command stream) ends, ``duration`` being then the most it may take."""
     sim = Simulation(scene, seed, label=f"{scene.name} {controller.name}")
     data, every = sim.data, sim.control_every
-    dt = sim.model.opt.timestep
-    n_steps = round((SETTLE_S + duration) / dt)
+    period = every * sim.model.opt.timestep
     start = time.perf_counter()
     bar = tqdm(total=None if until_finished else round(SETTLE_S + duration), unit="sim s",
                disable=not progress, desc=f"{scene.name} {controller.name}", leave=False)
     sim.settle()
     shown = 0
-    stop_at = n_steps
-    while sim.steps < stop_at:
-        cmd = controller(data.time, every * dt, sim.sense())
+    k, periods = 0, max(1, round(duration / period))
+    while k < periods:
+        cmd = controller(data.time, period, sim.sense())
         sim.apply(cmd.reel_angles, cmd.head_on, cmd.tail_on)
-        if until_finished and controller.finished and stop_at == n_steps:
-            stop_at = min(n_steps, sim.steps + round(SETTLE_S / dt))
-        sim.advance(min(every, stop_at - sim.steps))
+        if until_finished and controller.finished:
+            periods = min(periods, k + round(SETTLE_S / period))
+        sim.advance(every)
+        k += 1
         if int(data.time) > shown:
             bar.update(int(data.time) - shown)
             shown = int(data.time)
