@@ -29,14 +29,18 @@ from springworm_sim.sim.rollout import Trajectory, rollout
 from springworm_sim.validate import suite_checks
 
 OPTIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("default: 10 segments, 1 ms, discrete, Newton, elliptic", ()),
-    ("timestep 2 ms", ("sim.timestep=0.002",)),
-    ("timestep 5 ms", ("sim.timestep=0.005",)),
+    ("default: 10 segments, 1.5 ms, 4.5 ms contacts, discrete, Newton, elliptic", ()),
+    ("timestep 1 ms, 4 ms contacts", ("sim.timestep=0.001", "contact.timeconst=0.004")),
+    ("timestep 2 ms, 6 ms contacts", ("sim.timestep=0.002", "contact.timeconst=0.006")),
+    ("timestep 3 ms, 9 ms contacts", ("sim.timestep=0.003", "contact.timeconst=0.009")),
+    ("timestep 5 ms, 15 ms contacts", ("sim.timestep=0.005", "contact.timeconst=0.015")),
+    ("the real motor's damping, 1900 N s/m", ("cables.reel_damping=1900",)),
     ("integrator implicitfast", ("sim.integrator=implicitfast",)),
     ("solver CG", ("contact.solver=CG",)),
     ("cone pyramidal", ("contact.cone=pyramidal",)),
     ("1 contact pad per magnet", ("claws.pads_per_magnet=1",)),
-    ("1 pad per magnet, timestep 2 ms", ("claws.pads_per_magnet=1", "sim.timestep=0.002")),
+    ("1 pad per magnet, timestep 2 ms, 6 ms contacts",
+     ("claws.pads_per_magnet=1", "sim.timestep=0.002", "contact.timeconst=0.006")),
     ("5 segments", ("backbone.segments=5",)),
     ("20 segments", ("backbone.segments=20",)),
 )

@@ -192,14 +192,12 @@ class Cables:
                               "small, so the servo's own mode (sqrt(stiffness / armature) = "
                               "1400 rad/s) is far above the gait's, as for the article's "
                               "position-controlled motors", 1e-4, 10.0)
-    reel_damping: float = _p(100.0, "N s/m", "assumed",
-                             "the motor's own damping seen by the cable (back-EMF and gear "
-                             "friction), on the reel, not in its servo's force: it holds when "
-                             "the servo saturates, so a reel the servo drives hard settles "
-                             "at any step (F dt / c = 0.8 mm a 2 ms step, inside the servo's "
-                             "+-2 mm linear range); the real motor's, F_stall / v0, is about "
-                             "1900, which the gaits' servo could not follow (docs/speed.md)",
-                             0.0, 1e4)
+    reel_damping: float = _p(0.0, "N s/m", "assumed",
+                             "the motor's own damping on the reel, outside its servo's force "
+                             "limit: none at the 1 ms step, where a saturated reel settles; "
+                             "from 1.5 ms a saturated reel rings without it, and 100 (F dt / c "
+                             "= 0.8 mm a 2 ms step) settles it (docs/speed.md); the real "
+                             "motor's back-EMF is about 1900", 0.0, 1e4)
     reel_travel: float = _p(0.06, "m", "assumed",
                             "most cable a reel can pay out past rest (its leg above the plate)",
                             0.01, 0.2)
@@ -303,10 +301,10 @@ class Contact:
     """Contact, friction and constraint-solver settings, the same in every scene."""
 
     friction: float = _p(0.6, "1", "assumed", "dry steel on steel, static", 0.0, 3.0)
-    timeconst: float = _p(0.0045, "s", "assumed",
+    timeconst: float = _p(0.004, "s", "assumed",
                           "contact stiffness (solref): stiff enough that 1.5 mm pads sink "
-                          "well under their own size, and three steps: at two, a magnet on its "
-                          "light tab chatters on the steel (docs/speed.md)", 0.0005, 0.1)
+                          "well under their own size, resolved by the 1 ms step; a longer "
+                          "step needs three steps of it (docs/speed.md)", 0.0005, 0.1)
     solimp_width: float = _p(0.0002, "m", "assumed",
                              "penetration over which the contact impedance builds (solimp)",
                              1e-6, 0.01)
@@ -327,10 +325,10 @@ class Contact:
 class Sim:
     """Time stepping."""
 
-    timestep: float = _p(0.0015, "s", "assumed",
-                         "1.5 ms: the longest step that keeps every figure; at 2 ms the 3 kg "
-                         "negative control hangs on the wall, which at 0.5, 1 and 1.5 ms slides "
-                         "off (docs/speed.md); the 12 ms relay is resolved", 1e-5, 0.01)
+    timestep: float = _p(0.001, "s", "assumed",
+                         "1 ms: every figure holds under 12 seeds; at 1.5 ms the step and the 3 kg "
+                         "control fail under 3 of 12, at 2 ms the 3 kg control hangs on "
+                         "(docs/speed.md)", 1e-5, 0.01)
     integrator: str = _p("discrete", "-", "assumed",
                          "MuJoCo 4's position-implicit integrator: the stiff spring joints and "
                          "reel servos are stable at any segment count",

@@ -1,7 +1,7 @@
 <mujoco model="springworm_sphere">
   <compiler angle="radian"/>
 
-  <option timestep="0.0015" impratio="10" integrator="discrete" cone="elliptic" iterations="50"/>
+  <option timestep="0.001" impratio="10" integrator="discrete" cone="elliptic" iterations="50"/>
 
   <size nuser_geom="1"/>
 
@@ -22,14 +22,14 @@
   </asset>
 
   <worldbody>
-    <geom name="sphere" size="2.178" contype="0" conaffinity="3" group="2" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" material="steel" user="0.459137"/>
+    <geom name="sphere" size="2.178" contype="0" conaffinity="3" group="2" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" material="steel" user="0.459137"/>
     <light name="sun" castshadow="false" pos="0 0 3" dir="0.0993808 0.0496904 -0.993808" ambient="0.3 0.3 0.3" diffuse="0.55 0.55 0.55" type="directional"/>
     <light name="key" pos="0.4 -0.6 1.2" dir="-0.26388 0.39582 -0.879599" cutoff="35" diffuse="0.45 0.45 0.45"/>
     <frame pos="1.15623 0 1.89267" quat="0.612372 0.353553 -0.353553 -0.612372">
       <body name="worm/tail">
         <inertial pos="0 0 -0.013" mass="0.236185" diaginertia="7.09341e-05 7.94368e-05 0.000114943"/>
         <joint name="worm/root" type="free"/>
-        <geom size="0.028 0.026 0.0015" pos="0 0 -0.0015" type="box" conaffinity="0" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.78 0.78 0.8 1" mass="0"/>
+        <geom size="0.028 0.026 0.0015" pos="0 0 -0.0015" type="box" conaffinity="0" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.78 0.78 0.8 1" mass="0"/>
         <geom size="0.0015 0.0220462" pos="0 0.02 0.00142576" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
         <geom size="0.0015 0.0151073" pos="-0.022 0.00493091 0.00392576" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
         <geom size="0.01 0.00035" pos="0 -0.03 -0.0153" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
@@ -46,7 +46,7 @@
           <joint name="worm/j1_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
           <joint name="worm/j1_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
           <joint name="worm/j1_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-          <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+          <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
           <geom size="0.0015 0.00494342" pos="-0.022 -0.0150691 -0.00464849" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
           <geom size="0.0015 0.0220462" pos="0 -0.02 -0.00287122" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
           <geom size="0.0015 0.0200508" pos="0.022 0 -1.97014e-05" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -62,7 +62,7 @@
             <joint name="worm/j2_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
             <joint name="worm/j2_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
             <joint name="worm/j2_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-            <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+            <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
             <geom size="0.0015 0.0148303" pos="-0.022 -0.00520727 -0.00394546" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
             <geom size="0.0015 0.0220462" pos="0 -0.02 -0.00146516" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
             <geom size="0.0015 0.0200508" pos="0.022 0 0.00138635" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -77,7 +77,7 @@
               <joint name="worm/j3_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
               <joint name="worm/j3_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
               <joint name="worm/j3_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-              <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+              <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
               <geom size="0.0015 0.00513074" pos="-0.01688 0.02 -0.00466819" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
               <geom size="0.0015 0.0200508" pos="-0.022 0 -0.00291062" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
               <geom size="0.0015 0.0220462" pos="0 -0.02 -5.91041e-05" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -93,7 +93,7 @@
                 <joint name="worm/j4_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
                 <joint name="worm/j4_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
                 <joint name="worm/j4_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-                <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
                 <geom size="0.0015 0.0160015" pos="-0.006032 0.02 -0.00396516" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                 <geom size="0.0015 0.0200508" pos="-0.022 0 -0.00150456" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                 <geom size="0.0015 0.0220462" pos="0 -0.02 0.00134695" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -108,7 +108,7 @@
                   <joint name="worm/j5_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
                   <joint name="worm/j5_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
                   <joint name="worm/j5_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-                  <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                  <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
                   <geom size="0.0015 0.00438929" pos="0.022 0.0156218 -0.00468789" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                   <geom size="0.0015 0.0220462" pos="0 0.02 -0.00295002" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                   <geom size="0.0015 0.0200508" pos="-0.022 0 -9.85068e-05" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -124,7 +124,7 @@
                     <joint name="worm/j6_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
                     <joint name="worm/j6_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
                     <joint name="worm/j6_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-                    <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                    <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
                     <geom size="0.0015 0.0142761" pos="0.022 0.00576 -0.00398486" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                     <geom size="0.0015 0.0220462" pos="0 0.02 -0.00154397" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                     <geom size="0.0015 0.0200508" pos="-0.022 0 0.00130755" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -139,7 +139,7 @@
                       <joint name="worm/j7_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
                       <joint name="worm/j7_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
                       <joint name="worm/j7_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-                      <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                      <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
                       <geom size="0.0015 0.00452147" pos="0.017488 -0.02 -0.00470759" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                       <geom size="0.0015 0.0200508" pos="0.022 0 -0.00298942" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                       <geom size="0.0015 0.0220462" pos="0 0.02 -0.00013791" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -155,7 +155,7 @@
                         <joint name="worm/j8_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
                         <joint name="worm/j8_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
                         <joint name="worm/j8_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-                        <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                        <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
                         <geom size="0.0015 0.0153922" pos="0.00664 -0.02 -0.00400456" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                         <geom size="0.0015 0.0200508" pos="0.022 0 -0.00158337" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                         <geom size="0.0015 0.0220462" pos="0 0.02 0.00126815" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -170,7 +170,7 @@
                           <joint name="worm/j9_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
                           <joint name="worm/j9_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
                           <joint name="worm/j9_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-                          <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                          <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
                           <geom size="0.0015 0.00383516" pos="-0.022 -0.0161745 -0.00472729" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                           <geom size="0.0015 0.0220462" pos="0 -0.02 -0.00302883" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                           <geom size="0.0015 0.0200508" pos="0.022 0 -0.000177312" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -186,7 +186,7 @@
                             <joint name="worm/j10_yaw" stiffness="6.14184" damping="0.00564001" pos="0 0 -0.005" axis="0 1 0"/>
                             <joint name="worm/j10_twist" stiffness="7.01592" damping="0.00812919" pos="0 0 -0.005"/>
                             <joint name="worm/j10_axial" type="slide" stiffness="9751.1" springref="0.00157273" damping="12.4981"/>
-                            <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
+                            <geom size="0.0235 0.0215 0.0015" type="box" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.5 0.5 0.9 0.3"/>
                             <geom size="0.0015 0.013722" pos="-0.022 -0.00631273 -0.00402426" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                             <geom size="0.0015 0.0220462" pos="0 -0.02 -0.00162277" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                             <geom size="0.0015 0.0200508" pos="0.022 0 0.00122874" quat="0.681503 0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
@@ -204,7 +204,7 @@
                               <geom size="0.0015 0.00391219" pos="-0.018096 0.02 -0.00474699" quat="0.68386 0 0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                               <geom size="0.0015 0.0200508" pos="-0.022 0 -0.00306823" quat="0.681503 -0.731815 0 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
                               <geom size="0.0015 0.0126986" pos="-0.009328 -0.02 -0.000821236" quat="0.68386 0 -0.729613 0" type="capsule" contype="0" conaffinity="0" group="1" rgba="0.62 0.64 0.68 1" mass="0"/>
-                              <geom size="0.028 0.026 0.0015" pos="0 0 0.0015" type="box" conaffinity="0" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" rgba="0.78 0.78 0.8 1" mass="0"/>
+                              <geom size="0.028 0.026 0.0015" pos="0 0 0.0015" type="box" conaffinity="0" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" rgba="0.78 0.78 0.8 1" mass="0"/>
                               <geom size="0.0055 0.0125" pos="-0.0132 0.012 0.0155" type="cylinder" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
                               <geom size="0.004 0.003" pos="-0.0132 0.012 0.031" type="cylinder" contype="0" conaffinity="0" rgba="0.78 0.78 0.8 1" mass="0"/>
                               <geom size="0.0055 0.0125" pos="-0.0132 -0.012 0.0155" type="cylinder" contype="0" conaffinity="0" rgba="0.15 0.15 0.17 1" mass="0"/>
@@ -225,87 +225,87 @@
                               <light name="worm/head_lamp" castshadow="false" pos="0 0.032 0.024" dir="0 -0.34202 0.939693" cutoff="50" exponent="4" diffuse="0.9 0.9 0.85"/>
                               <body name="worm/reel1_drum" pos="-0.022 0.02 0.06">
                                 <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-                                <joint name="worm/reel1_wind" type="slide" armature="0.01" damping="100"/>
+                                <joint name="worm/reel1_wind" type="slide" armature="0.01"/>
                                 <site name="worm/reel1_end" size="0.001" group="3"/>
                               </body>
                               <body name="worm/reel2_drum" pos="-0.022 -0.02 0.06">
                                 <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-                                <joint name="worm/reel2_wind" type="slide" armature="0.01" damping="100"/>
+                                <joint name="worm/reel2_wind" type="slide" armature="0.01"/>
                                 <site name="worm/reel2_end" size="0.001" group="3"/>
                               </body>
                               <body name="worm/reel3_drum" pos="0.022 -0.02 0.06">
                                 <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-                                <joint name="worm/reel3_wind" type="slide" armature="0.01" damping="100"/>
+                                <joint name="worm/reel3_wind" type="slide" armature="0.01"/>
                                 <site name="worm/reel3_end" size="0.001" group="3"/>
                               </body>
                               <body name="worm/reel4_drum" pos="0.022 0.02 0.06">
                                 <inertial pos="0 0 0" mass="1e-09" diaginertia="1e-12 1e-12 1e-12"/>
-                                <joint name="worm/reel4_wind" type="slide" armature="0.01" damping="100"/>
+                                <joint name="worm/reel4_wind" type="slide" armature="0.01"/>
                                 <site name="worm/reel4_end" size="0.001" group="3"/>
                               </body>
                               <body name="worm/head_tab0" pos="0 -0.03 0.0253">
                                 <inertial pos="0 0 0.00685" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
                                 <joint name="worm/head_tab0_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="1 0 0" limited="true"/>
                                 <geom size="0.00225 0.00035 0.01185" pos="0 0 0.00685" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-                                <geom size="0.01 0.00475" pos="0 -0.0051 0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+                                <geom size="0.01 0.00475" pos="0 -0.0051 0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet0" pos="0 -0.00535 0.0137">
                                   <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-                                  <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="-0.00275 -0.0035 -0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="-0.00275 -0.0035 -0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 </body>
                               </body>
                               <body name="worm/head_tab1" pos="0.00951057 -0.03 0.0183902">
                                 <inertial pos="0.00651474 0 0.00211677" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
                                 <joint name="worm/head_tab1_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="0.309017 0 -0.951057" limited="true"/>
                                 <geom size="0.00225 0.00035 0.01185" pos="0.00651474 0 0.00211677" quat="0.809017 0 0.587785 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-                                <geom size="0.01 0.00475" pos="0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+                                <geom size="0.01 0.00475" pos="0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet1" pos="0.0130295 -0.00535 0.00423353">
                                   <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-                                  <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="0.00368022 -0.0035 -0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="0.00368022 -0.0035 -0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 </body>
                               </body>
                               <body name="worm/head_tab2" pos="0.00587785 -0.03 0.00720983">
                                 <inertial pos="0.00402633 0 -0.00554177" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
                                 <joint name="worm/head_tab2_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="-0.809017 0 -0.587785" limited="true"/>
                                 <geom size="0.00225 0.00035 0.01185" pos="0.00402633 0 -0.00554177" quat="0.309017 0 0.951057 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-                                <geom size="0.01 0.00475" pos="0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+                                <geom size="0.01 0.00475" pos="0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet2" pos="0.00805266 -0.00535 -0.0110835">
                                   <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-                                  <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="0.0050245 -0.0035 0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="0.0050245 -0.0035 0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 </body>
                               </body>
                               <body name="worm/head_tab3" pos="-0.00587785 -0.03 0.00720983">
                                 <inertial pos="-0.00402633 0 -0.00554177" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
                                 <joint name="worm/head_tab3_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="-0.809017 0 0.587785" limited="true"/>
                                 <geom size="0.00225 0.00035 0.01185" pos="-0.00402633 0 -0.00554177" quat="-0.309017 0 0.951057 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-                                <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+                                <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 -0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet3" pos="-0.00805266 -0.00535 -0.0110835">
                                   <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-                                  <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="-0.000574907 -0.0035 0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="-0.000574907 -0.0035 0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 </body>
                               </body>
                               <body name="worm/head_tab4" pos="-0.00951057 -0.03 0.0183902">
                                 <inertial pos="-0.00651474 0 0.00211677" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
                                 <joint name="worm/head_tab4_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="0.309017 0 0.951057" limited="true"/>
                                 <geom size="0.00225 0.00035 0.01185" pos="-0.00651474 0 0.00211677" quat="-0.809017 0 0.587785 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-                                <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+                                <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
                                 <body name="worm/head_magnet4" pos="-0.0130295 -0.00535 0.00423353">
                                   <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
                                   <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-                                  <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-                                  <geom size="0.0015" pos="-0.00537981 -0.0035 0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+                                  <geom size="0.0015" pos="-0.00537981 -0.0035 0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
                                 </body>
                               </body>
                             </body>
@@ -323,65 +323,65 @@
           <inertial pos="0 0 -0.00685" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
           <joint name="worm/tail_tab0_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="-1 0 0" limited="true"/>
           <geom size="0.00225 0.00035 0.01185" pos="0 0 -0.00685" quat="0 0 1 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-          <geom size="0.01 0.00475" pos="0 -0.0051 -0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+          <geom size="0.01 0.00475" pos="0 -0.0051 -0.0137" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet0" pos="0 -0.00535 -0.0137">
             <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-            <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="-0.00275 -0.0035 -0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="0.0055 -0.0035 0" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="-0.00275 -0.0035 0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="-0.00275 -0.0035 -0.00476314" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
           </body>
         </body>
         <body name="worm/tail_tab1" pos="0.00951057 -0.03 -0.0183902">
           <inertial pos="0.00651474 0 -0.00211677" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
           <joint name="worm/tail_tab1_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="-0.309017 0 -0.951057" limited="true"/>
           <geom size="0.00225 0.00035 0.01185" pos="0.00651474 0 -0.00211677" quat="0.587785 0 0.809017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-          <geom size="0.01 0.00475" pos="0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+          <geom size="0.01 0.00475" pos="0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet1" pos="0.0130295 -0.00535 -0.00423353">
             <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-            <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="0.00368022 -0.0035 -0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="0.00169959 -0.0035 0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="-0.00537981 -0.0035 -0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="0.00368022 -0.0035 -0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
           </body>
         </body>
         <body name="worm/tail_tab2" pos="0.00587785 -0.03 -0.00720983">
           <inertial pos="0.00402633 0 0.00554177" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
           <joint name="worm/tail_tab2_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="0.809017 0 -0.587785" limited="true"/>
           <geom size="0.00225 0.00035 0.01185" pos="0.00402633 0 0.00554177" quat="0.951057 0 0.309017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-          <geom size="0.01 0.00475" pos="0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+          <geom size="0.01 0.00475" pos="0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet2" pos="0.00805266 -0.00535 0.0110835">
             <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-            <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="0.0050245 -0.0035 0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="-0.00444959 -0.0035 0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="-0.000574907 -0.0035 -0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="0.0050245 -0.0035 0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
           </body>
         </body>
         <body name="worm/tail_tab3" pos="-0.00587785 -0.03 -0.00720983">
           <inertial pos="-0.00402633 0 0.00554177" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
           <joint name="worm/tail_tab3_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="0.809017 0 0.587785" limited="true"/>
           <geom size="0.00225 0.00035 0.01185" pos="-0.00402633 0 0.00554177" quat="0.951057 0 -0.309017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-          <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+          <geom size="0.01 0.00475" pos="-0.00805266 -0.0051 0.0110835" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet3" pos="-0.00805266 -0.00535 0.0110835">
             <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-            <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="-0.000574907 -0.0035 0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="-0.00444959 -0.0035 -0.00323282" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="0.0050245 -0.0035 -0.00223705" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="-0.000574907 -0.0035 0.00546987" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
           </body>
         </body>
         <body name="worm/tail_tab4" pos="-0.00951057 -0.03 -0.0183902">
           <inertial pos="-0.00651474 0 -0.00211677" mass="0.001" diaginertia="1.66408e-08 1.66408e-08 1.66408e-08"/>
           <joint name="worm/tail_tab4_bend" stiffness="0.538006" range="-0.610865 0.610865" damping="0.00167237" axis="-0.309017 0 0.951057" limited="true"/>
           <geom size="0.00225 0.00035 0.01185" pos="-0.00651474 0 -0.00211677" quat="0.587785 0 -0.809017 0" type="box" contype="0" conaffinity="0" rgba="0.7 0.72 0.76 1" mass="0"/>
-          <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" mass="0"/>
+          <geom size="0.01 0.00475" pos="-0.0130295 -0.0051 -0.00423353" quat="0.707107 -0.707107 0 0" type="cylinder" contype="4" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" mass="0"/>
           <body name="worm/tail_magnet4" pos="-0.0130295 -0.00535 -0.00423353">
             <inertial pos="0 0 0" mass="0.012" diaginertia="4e-07 6e-07 4e-07"/>
             <geom size="0.01 0.005" quat="0.707107 -0.707107 0 0" type="cylinder" contype="0" conaffinity="0" rgba="0.85 0.45 0.15 1" mass="0"/>
-            <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
-            <geom size="0.0015" pos="-0.00537981 -0.0035 0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.0045" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="0.00169959 -0.0035 -0.00523081" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="0.00368022 -0.0035 0.0040873" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
+            <geom size="0.0015" pos="-0.00537981 -0.0035 0.00114351" contype="2" conaffinity="0" group="3" friction="0.6" solref="0.004" solimp="0.95 0.99 0.0002" gap="0.004" rgba="0.2 0.2 0.2 1" mass="0"/>
           </body>
         </body>
       </body>

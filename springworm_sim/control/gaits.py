@@ -460,11 +460,8 @@ def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController 
                    name="lateral", direction=side)
 
 
-# Climbing a 20 mm step, the free claw goes up 60 degrees so that its front clears the step's
-# edge: at 45 degrees it catches the edge in most attempts, and at a 2 ms step the worm retried
-# for over 120 s under 3 of 4 seeds (docs/speed.md).
 def _climb(params: Params, spec: str, opts: dict[str, str],
-           default_lift_deg: float = 60.0) -> GaitController:
+           default_lift_deg: float = 45.0) -> GaitController:
     lift = math.radians(_number(spec, opts, "lift_deg", default_lift_deg, 0.0, 60.0))
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
     return GaitController(params, crawl(stride, lift=lift), name=spec.split(":")[0])

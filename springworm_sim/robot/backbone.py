@@ -213,8 +213,9 @@ def add_plate(body: mujoco.MjsBody, bb: Backbone, outward: float) -> None:
                   contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_BODY, mass=0)
 
 
-# The taut cable's row: 10x stiffer than the reel servo (200 kN/m against 20 kN/m, measured by
-# tests/test_model.py), so the servo sets the cable's compliance as the parameters say.
+# The taut cable's row: stiffer than the reel servo (200 kN/m against 20 kN/m at a 1 ms step;
+# at longer steps MuJoCo stretches the 2 ms time constant to two steps, about 89 kN/m at 1.5
+# ms; at least 8x, as tests/test_model.py checks), so the servo sets the cable's compliance.
 CABLE_LIMIT_SOLREF = (0.002, 1.0)
 CABLE_LIMIT_SOLIMP = (0.99, 0.999, 1e-4, 0.5, 2.0)
 REEL_END_MASS = 1e-9  # kg: the cable's end on the reel carries no mass of its own (armature)
