@@ -10,7 +10,7 @@ from springworm_sim import kinematics, names
 from springworm_sim.export import model_files
 from springworm_sim.params import Params, params_toml, with_overrides
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.backbone import cable_runs
+from springworm_sim.robot.backbone import cable_runs, cable_tensions
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.scenes import SCENES, build_scene
 from springworm_sim.scenes.base import add_surface, attach_worm, new_world
@@ -100,6 +100,7 @@ def test_reel_angle_pays_out_cable(params):
     assert np.all(tension > 1.0)  # the spring resists: the cables are taut
     limit = data.efc_type == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON
     np.testing.assert_allclose(data.efc_force[limit], tension, rtol=1e-3)  # servo = cable
+    np.testing.assert_allclose(cable_tensions(model)(data), tension, rtol=1e-3)  # the gauge
     stretch = tension / params.cables.stiffness  # the servo's series compliance
     expected = params.backbone.rest_length - 0.010 + stretch
     # The taut cable's own constraint row adds at most an eighth of the servo's stretch.
@@ -110,6 +111,26 @@ def test_reel_angle_pays_out_cable(params):
         mujoco.mj_step(model, data)
     assert not np.any(data.efc_type == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
     np.testing.assert_allclose(data.actuator_force[:4], 0.0, atol=1e-6)
+    np.testing.assert_array_equal(cable_tensions(model)(data), 0.0)
+
+
+@pytest.mark.parametrize("damping, rings", [(0.0, True), (100.0, False)])
+def test_a_reel_driven_into_its_force_limit_settles_with_the_motors_damping(params, damping,
+                                                                            rings):
+    """At a 2 ms step a reel paying out 50 mm at once hits its servo's force limit, where the
+    clamped servo is explicit: on its own it jumps over the servo's +-2 mm linear range every
+    step and rings between the limits for ever; the motor's damping on the reel, outside the
+    clamp, settles it (docs/speed.md)."""
+    p = with_overrides(params, ["sim.timestep=0.002", f"cables.reel_damping={damping}"])
+    model = build_worm(p, bench=True, head_load=False).compile()
+    model.opt.gravity[:] = 0
+    data = mujoco.MjData(model)
+    data.ctrl[:4] = 0.05 / p.cables.reel_radius
+    for _ in range(1000):  # 2 s
+        mujoco.mj_step(model, data)
+    limit = model.actuator_forcerange[:4, 1]
+    assert np.all(np.abs(data.actuator_force[:4]) == limit) == rings
+    assert rings or np.allclose(data.actuator_force[:4], 0.0, atol=1e-6)
 
 
 def _set_arc_pose(model: mujoco.MjModel, data: mujoco.MjData, params: Params, l: float,
