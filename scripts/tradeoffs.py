@@ -29,11 +29,15 @@ from springworm_sim.sim.rollout import Trajectory, rollout
 from springworm_sim.validate import suite_checks
 
 OPTIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("default: 10 segments, 1.5 ms, 4.5 ms contacts, discrete, Newton, elliptic", ()),
-    ("timestep 1 ms, 4 ms contacts", ("sim.timestep=0.001", "contact.timeconst=0.004")),
-    ("timestep 2 ms, 6 ms contacts", ("sim.timestep=0.002", "contact.timeconst=0.006")),
-    ("timestep 3 ms, 9 ms contacts", ("sim.timestep=0.003", "contact.timeconst=0.009")),
-    ("timestep 5 ms, 15 ms contacts", ("sim.timestep=0.005", "contact.timeconst=0.015")),
+    ("default: 10 segments, 1 ms, 4 ms contacts, discrete, Newton, elliptic", ()),
+    ("timestep 1.5 ms, 4.5 ms contacts, reel damping 100 N s/m",
+     ("sim.timestep=0.0015", "contact.timeconst=0.0045", "cables.reel_damping=100")),
+    ("timestep 2 ms, 6 ms contacts, reel damping 100 N s/m",
+     ("sim.timestep=0.002", "contact.timeconst=0.006", "cables.reel_damping=100")),
+    ("timestep 3 ms, 9 ms contacts, reel damping 100 N s/m",
+     ("sim.timestep=0.003", "contact.timeconst=0.009", "cables.reel_damping=100")),
+    ("timestep 5 ms, 15 ms contacts, reel damping 100 N s/m",
+     ("sim.timestep=0.005", "contact.timeconst=0.015", "cables.reel_damping=100")),
     ("the real motor's damping, 1900 N s/m", ("cables.reel_damping=1900",)),
     ("integrator implicitfast", ("sim.integrator=implicitfast",)),
     ("solver CG", ("contact.solver=CG",)),

@@ -183,8 +183,8 @@ class Simulation:
             self.steps += k
 
     def record(self) -> None:
-        """Record the state now (``step`` does at ``RECORD_S``; an episode that ends between
-        samples records its last state too)."""
+        """Record the state now (``advance`` does at ``RECORD_S``; an episode that ends
+        between samples records its last state too)."""
         data, plant = self.data, self.plant
         check_stable(self.model, data, f"rollout {self.label}")
         self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites],
