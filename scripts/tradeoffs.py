@@ -40,6 +40,8 @@ OPTIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
      ("sim.timestep=0.005", "contact.timeconst=0.015", "cables.reel_damping=100")),
     ("the real motor's damping, 1900 N s/m", ("cables.reel_damping=1900",)),
     ("integrator implicitfast", ("sim.integrator=implicitfast",)),
+    ("integrator implicitfast, reel armature 0.1 kg",
+     ("sim.integrator=implicitfast", "cables.reel_armature=0.1")),
     ("solver CG", ("contact.solver=CG",)),
     ("cone pyramidal", ("contact.cone=pyramidal",)),
     ("1 contact pad per magnet", ("claws.pads_per_magnet=1",)),

@@ -109,7 +109,8 @@ def test_diverging_physics_is_one_line_and_no_output(tmp_path):
 
 def test_rollout_writes_metrics_phases_and_video(tmp_path):
     """A short crawl: the issue's metrics keys, one CSV row per logged phase, and a 640x480
-    video at the rollout's pace (25 frames per simulated second, settle included)."""
+    video at the rollout's pace (25 frames per simulated second, settle included, from the
+    first state to the last)."""
     import csv
 
     import imageio.v3 as iio
@@ -129,7 +130,7 @@ def test_rollout_writes_metrics_phases_and_video(tmp_path):
     assert float(rows[1]["tail_advance_mm"]) > 5 and int(rows[1]["head_seated_start"]) >= 3
     assert float(rows[1]["slip_mm"]) < 1.0
     frames = iio.imread(out / "v.gif")
-    assert frames.shape[1:3] == (480, 640) and len(frames) == 50
+    assert frames.shape[1:3] == (480, 640) and len(frames) == 2.0 * 25 + 1
     assert sorted(p.name for p in out.iterdir()) == ["m.json", "p.csv", "v.gif"]
 
 

@@ -13,10 +13,10 @@ from springworm_sim.control.gaits import (
     build_gait,
 )
 from springworm_sim.control.remote import parse_commands
-from springworm_sim.params import ParamError, with_overrides
+from springworm_sim.params import ParamError, SimulationError, with_overrides
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
-from springworm_sim.sim.rollout import rollout
+from springworm_sim.sim.rollout import Simulation, rollout
 
 
 def run(params, scene: str, gait: str, seconds: float, seed: int = 0, payload: float = 0.0):
@@ -174,6 +174,16 @@ def test_same_seed_is_bit_identical_and_seeds_differ(params):
     c, _ = run(params, "flat", "forward", 1.0, seed=4)
     assert np.array_equal(a.qpos, b.qpos)
     assert not np.array_equal(a.qpos, c.qpos)
+
+
+@pytest.mark.parametrize("field", ["qpos", "qvel"])
+def test_a_state_that_mujoco_resets_is_reported_as_diverged(params, field):
+    """MuJoCo resets a NaN state to rest, finite again: the warning it counts is what tells."""
+    sim = Simulation(build_scene("flat", params))
+    getattr(sim.data, field)[7] = np.nan  # the first joint past the free root
+    with pytest.raises(SimulationError, match="diverged"):
+        sim.advance(sim.record_every + 1)
+    assert np.all(np.isfinite(sim.data.qpos))
 
 
 def test_reels_respect_the_motor_speed_and_angle_resolution(params):

@@ -71,17 +71,25 @@ class Observation:
     magnets_touching: dict[str, int] = field(default_factory=lambda: {"head": 5, "tail": 5})
     # Where the tail and head plates are (world, m), as a camera watching from outside sees
     # them: the remote operator's view (mission.pilot); the robot's own gaits never use it.
-    overview: tuple[np.ndarray, np.ndarray] | None = None
+    overview: np.ndarray | None = None  # (2, 3): the tail plate, then the head plate
     # Magnets flat on the steel (within 0.1 mm), not merely within range: a claw perched on
     # an edge or tilted on a tight curve has several in range but few seated.
     magnets_seated: dict[str, int] = field(default_factory=lambda: {"head": 5, "tail": 5})
 
 
 def yaw_about(axes: np.ndarray, start_axes: np.ndarray) -> float:
-    """Heading change (rad, + to the left) of the tail's z0 about the start's y0 (surface up)."""
-    up, fwd, left = start_axes[:, 1], start_axes[:, 2], start_axes[:, 0]
-    z = axes[:, 2] - (axes[:, 2] @ up) * up
-    return math.atan2(z @ left, z @ fwd)
+    """Heading change (rad, + to the left) of the tail's z0 about the start's y0 (surface up).
+    In Python floats: on 3-vectors they are several times quicker than numpy calls, and the
+    products and sums come out the same, in the same order."""
+    left, up, fwd = start_axes.T.tolist()
+    z = axes[:, 2].tolist()
+    along = _dot(z, up)
+    z = [a - along * u for a, u in zip(z, up, strict=True)]
+    return math.atan2(_dot(z, left), _dot(z, fwd))
+
+
+def _dot(a: list[float], b: list[float]) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 @dataclass

@@ -30,7 +30,8 @@ class Surface:
     """The surface the worm moves on, for metrics: local frames and distance along it.
 
     ``up(p)`` is the gait's forward direction at a point (unit, tangent), ``normal(p)`` points
-    away from the surface towards the worm; ``left = normal x up``. ``advance`` measures how
+    away from the surface towards the worm; ``left = normal x up``; each takes one point (3,)
+    or many (..., 3). ``advance`` measures how
     far the worm went along the surface between two points.
     """
 
@@ -135,9 +136,8 @@ class Sphere(Surface):
 
     def up(self, p: np.ndarray) -> np.ndarray:
         n = self.normal(p)
-        z = np.array([0.0, 0.0, 1.0])
-        t = z - (n @ z) * n
-        return t / np.linalg.norm(t)
+        t = np.array([0.0, 0.0, 1.0]) - n[..., 2:] * n  # z less its normal part
+        return t / np.linalg.norm(t, axis=-1, keepdims=True)
 
     def height(self, points: np.ndarray) -> np.ndarray:
         return np.linalg.norm(np.asarray(points) - self.centre, axis=-1) - self.radius

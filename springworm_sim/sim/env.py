@@ -117,8 +117,9 @@ class SpringWormEnv(dm_env.Environment):
         fell = self._fell()
         self.info = {"advance_m": advance, "fell": fell}
         obs = self._observation()
+        if fell or self._steps >= self._limit:
+            sim.record()  # the final state, which comes after the last sample
         if fell:
-            sim.record()  # the fallen state, which may fall between two recorded samples
             self._last = dm_env.termination(advance, obs)
         elif self._steps >= self._limit:
             self._last = dm_env.truncation(advance, obs)

@@ -28,9 +28,8 @@ def heading(traj: Trajectory, surface: Surface) -> np.ndarray:
     from the surface's local forward direction about its normal (+ = to the left)."""
     axis = traj.head - traj.tail
     centre = body_centre(traj)
-    angle = np.array([np.arctan2(a @ surface.left(c), a @ surface.up(c))
-                      for a, c in zip(axis, centre, strict=True)])
-    return np.unwrap(angle)
+    left, up = surface.left(centre), surface.up(centre)  # (n, 3), or (3,) where constant
+    return np.unwrap(np.arctan2((axis * left).sum(axis=-1), (axis * up).sum(axis=-1)))
 
 
 def advance(traj: Trajectory, surface: Surface, direction: str = "forward") -> float:

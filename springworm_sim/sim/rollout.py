@@ -21,7 +21,7 @@ from springworm_sim.sim.stability import check_stable
 RECORD_S = 0.01  # s between recorded samples (100 Hz)
 SEATED_GAP = 1e-4  # m: a magnet this close to the steel is seated (flat on it, as a gauge tells)
 SENSE_RANGE = 0.002  # m: a Hall sensor in a magnet senses steel this close
-SENSED = np.array([SENSE_RANGE, SEATED_GAP])  # the gaps under which a magnet counts as each
+SENSED = (SENSE_RANGE, SEATED_GAP)  # the gaps under which a magnet counts as each
 CONTROL_S = 0.005  # s between controller updates (200 Hz, a microcontroller's loop)
 SETTLE_S = 0.5  # s with both claws on before the gait starts
 
@@ -73,6 +73,10 @@ class Plant:
         # The air gap (m) a flat magnet face adds on each geom, from its curvature (see
         # pull_fraction); none on a pad, so that a contact's sum over its two geoms gives it.
         self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(curvature))
+        # The same slots with every other geom in one spare slot past the magnets, so that
+        # sense takes the nearest pad of each magnet over all contacts without a filter.
+        self._slot = np.where(pad_slot >= 0, pad_slot, pad_slot.max() + 1)
+        self._curved = bool(self.face_gap.any())
         self.claws = params.claws
         self.pull = np.zeros((len(names.CLAWS), names.MAGNETS_PER_CLAW))
         self.gap = np.full_like(self.pull, np.inf)  # m, each magnet's nearest pad to steel
@@ -85,22 +89,26 @@ class Plant:
         robot senses: the tail IMU's orientation and how many magnets of each claw sense steel
         within range (a pad within ``SENSE_RANGE``, as a Hall sensor in it would tell) and how many
         are seated (within ``SEATED_GAP``)."""
-        gap = np.full(self.pull.size, np.inf)  # each magnet's nearest pad to steel (m)
-        air = gap.copy()  # ... and the air gap its pull sees (m)
-        if data.ncon:
-            geoms = data.contact.geom
-            slot = self.pad_slot[geoms].max(axis=1)  # a contact touches at most one pad
-            hit = slot >= 0
-            slot, dist, geoms = slot[hit], data.contact.dist[hit], geoms[hit]
-            np.minimum.at(gap, slot, dist)
+        n = self.pull.size
+        geoms, dist = data.contact.geom, data.contact.dist  # (ncon, 2), (ncon,)
+        slot = self._slot[geoms].min(axis=1)  # a contact touches at most one pad
+        gap = np.full(n + 1, np.inf)  # each magnet's nearest pad to steel (m), then the rest
+        np.minimum.at(gap, slot, dist)
+        if self._curved:  # the air gap each magnet's pull sees (m), its face's gap added
+            air = np.full(n + 1, np.inf)
             np.minimum.at(air, slot, np.maximum(dist, 0.0) + self.face_gap[geoms].sum(axis=1))
-        self.gap = gap = gap.reshape(self.pull.shape)
-        self.pull = self.claws.pull_at(air).reshape(self.pull.shape)
-        touching, seated = (gap[:, :, None] <= SENSED).sum(axis=1).T.tolist()
+        else:  # on flat steel the nearest pad's gap, never below touching
+            air = np.maximum(gap, 0.0)
+        self.gap = gap[:n].reshape(self.pull.shape)
+        self.pull = self.claws.pull_at(air[:n]).reshape(self.pull.shape)
+        gaps = gap[:n].tolist()
+        touching, seated = ([g <= limit for g in gaps] for limit in SENSED)
+        m = names.MAGNETS_PER_CLAW
+        head, tail = names.CLAWS
         return Observation(data.xmat[self.tail].reshape(3, 3).copy(),
-                           dict(zip(names.CLAWS, touching, strict=True)),
-                           tuple(data.site_xpos[self.sites]),  # a copy: rows of fancy indexing
-                           dict(zip(names.CLAWS, seated, strict=True)))
+                           {head: sum(touching[:m]), tail: sum(touching[m:])},
+                           data.site_xpos[self.sites],  # a copy, as fancy indexing makes
+                           {head: sum(seated[:m]), tail: sum(seated[m:])})
 
     def claw_positions(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """Each claw's position (world, m): the mean of its magnets, as the metrics take it."""
@@ -170,21 +178,21 @@ class Simulation:
         self.controls.append(self.data.ctrl.copy())
 
     def advance(self, n: int) -> None:
-        """``n`` physics steps, the state recorded after every ``record_every``-th: the steps
-        between two records go to MuJoCo in one call, out of Python's way."""
+        """``n`` physics steps, the state recorded before every ``record_every``-th is taken,
+        so that a record holds the state the plant last sensed; the steps between two records
+        go to MuJoCo in one call, out of Python's way."""
         end = self.steps + n
         while self.steps < end:
             since = self.steps % self.record_every  # steps since the last recorded one
-            due = since == 0
-            k = 1 if due else min(end - self.steps, self.record_every - since)
-            mujoco.mj_step(self.model, self.data, nstep=k)
-            if due:
+            if since == 0:
                 self.record()
+            k = min(end - self.steps, self.record_every - since)
+            mujoco.mj_step(self.model, self.data, nstep=k)
             self.steps += k
 
     def record(self) -> None:
-        """Record the state now (``advance`` does at ``RECORD_S``; an episode that ends
-        between samples records its last state too)."""
+        """Record the state now (``advance`` does every ``RECORD_S``; an episode records its
+        final state too, which comes after the last sample)."""
         data, plant = self.data, self.plant
         check_stable(self.model, data, f"rollout {self.label}")
         self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites],
@@ -239,4 +247,6 @@ def rollout(scene: Scene, controller: Controller, duration: float,
             bar.update(int(data.time) - shown)
             shown = int(data.time)
     bar.close()
+    sim.sense()
+    sim.record()  # the final state, which comes after the last sample
     return sim.trajectory(time.perf_counter() - start, controller)

@@ -3,15 +3,18 @@
 from __future__ import annotations
 
 import mujoco
-import numpy as np
 
 from springworm_sim.params import SimulationError
+
+# MuJoCo checks each step's qpos, qvel and qacc for NaN or a runaway value and, on finding one,
+# counts a warning and resets the data to the model's rest state, which is finite again.
+# The three warnings are adjacent in mjtWarning.
+DIVERGED = slice(int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQACC) + 1)
 
 
 def check_stable(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
     """Raise ``SimulationError`` if MuJoCo flagged a diverging state in this run."""
-    bad = data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number
-    if bad or not np.all(np.isfinite(data.qpos)):
+    if any(data.warning.number[DIVERGED]):
         integrator = mujoco.mjtIntegrator(model.opt.integrator)
         advice = ("a smaller sim.timestep, or inputs nearer the defaults"
                   if integrator == mujoco.mjtIntegrator.mjINT_DISCRETE
