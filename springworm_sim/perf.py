@@ -3,7 +3,7 @@ as a fresh `springworm rollout` process timed from outside, batched physics on 1
 model compilation and offscreen rendering, and a yardstick: the bare step of dm_control's suite
 humanoid in the same run, so that figures from different machines compare as ratios. The
 pipeline, its bare loop and the batches are each timed in interleaved passes and reported as the
-median pass: this machine's speed drifts.
+median pass (after an untimed warm-up crawl): this machine's speed drifts.
 
 The bare loop replays the pipeline's own controls on the same compiled model from the same
 start, so it is the limit for this model and gait (it must end in the same state, bit for bit).
@@ -34,7 +34,8 @@ from springworm_sim.sim.rollout import RECORD_S, Trajectory, rollout
 BATCH_ROLLOUTS = 8  # rollouts per batch measurement: 4 per thread with 2 threads
 BATCH_STEPS = 2000  # physics steps per batched rollout
 BATCH_PASSES = 3  # 1 then 2 threads, this many times: the median pass, as the machine drifts
-TIMING_PASSES = 3  # the pipeline and its bare replay, this many times: the medians
+TIMING_PASSES = 5  # the pipeline and its bare replay, this many times: the medians
+WARMUP_S = 2.0  # s of crawl run untimed before them
 RENDER_FRAMES = 50
 YARDSTICK_STEPS = 5000  # the humanoid's bare steps (25 s at its 5 ms)
 COMPILES = 5
@@ -152,6 +153,9 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
     params = params or Params()
     scene = build_scene("flat", params)
     model = scene.spec.compile()
+    # An untimed pass first, as benchmark harnesses do: the process's first rollout also pays
+    # for first calls (imports inside functions, allocator growth), which is not the loop.
+    bare_replay(model, rollout(scene, build_gait("forward", params), WARMUP_S, progress=False))
     pipeline, bare, identical = [], [], []
     for _ in range(TIMING_PASSES):  # each pass: the pipeline, then the bare loop on its controls
         traj = rollout(scene, build_gait("forward", params), duration, progress=False)

@@ -90,18 +90,21 @@ class Plant:
         within range (a pad within ``SENSE_RANGE``, as a Hall sensor in it would tell) and how many
         are seated (within ``SEATED_GAP``)."""
         n = self.pull.size
-        geoms, dist = data.contact.geom, data.contact.dist  # (ncon, 2), (ncon,)
+        contact = data.contact
+        geoms, dist = contact.geom, contact.dist  # (ncon, 2), (ncon,)
         slot = self._slot[geoms].min(axis=1)  # a contact touches at most one pad
         gap = np.full(n + 1, np.inf)  # each magnet's nearest pad to steel (m), then the rest
         np.minimum.at(gap, slot, dist)
+        gap = gap[:n]
         if self._curved:  # the air gap each magnet's pull sees (m), its face's gap added
             air = np.full(n + 1, np.inf)
             np.minimum.at(air, slot, np.maximum(dist, 0.0) + self.face_gap[geoms].sum(axis=1))
+            air = air[:n]
         else:  # on flat steel the nearest pad's gap, never below touching
             air = np.maximum(gap, 0.0)
-        self.gap = gap[:n].reshape(self.pull.shape)
-        self.pull = self.claws.pull_at(air[:n]).reshape(self.pull.shape)
-        gaps = gap[:n].tolist()
+        self.gap = gap.reshape(self.pull.shape)
+        self.pull = self.claws.pull_at(air).reshape(self.pull.shape)
+        gaps = gap.tolist()
         touching, seated = ([g <= limit for g in gaps] for limit in SENSED)
         m = names.MAGNETS_PER_CLAW
         head, tail = names.CLAWS
