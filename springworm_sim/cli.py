@@ -386,8 +386,17 @@ def parameter_table() -> str:
     return "\n".join(rows)
 
 
+def _version() -> str:
+    import mujoco
+
+    from springworm_sim import __version__
+
+    return f"springworm-sim {__version__} (MuJoCo {mujoco.__version__})"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="springworm", description="SpringWorm simulation in MuJoCo")
+    parser.add_argument("--version", action="version", version=_version())
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("model", help="write the MJCF of the robot and every scene")

@@ -185,3 +185,13 @@ def test_readme_parameter_table_is_current():
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     assert parameter_table() in readme, "README table stale: springworm params --markdown"
+
+
+def test_version_names_the_package_and_mujoco():
+    import mujoco
+
+    from springworm_sim import __version__
+
+    result = run("--version")
+    assert result.returncode == 0
+    assert result.stdout.strip() == f"springworm-sim {__version__} (MuJoCo {mujoco.__version__})"
