@@ -16,11 +16,16 @@ import mujoco
 import numpy as np
 from tqdm import tqdm
 
-from springworm_sim import kinematics, names, plots
+from springworm_sim import kinematics, plots
 from springworm_sim.outputs import write_json
 from springworm_sim.params import GRAVITY, Params, SimulationError
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.backbone import cable_runs, cable_tensions, spring_stiffness
+from springworm_sim.robot.backbone import (
+    cable_runs,
+    cable_tensions,
+    reel_joints,
+    spring_stiffness,
+)
 from springworm_sim.sim.claw_rig import pull_off_force
 from springworm_sim.sim.stability import check_stable
 
@@ -102,8 +107,7 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     n_drive = round(test.max_displacement / SPEED / dt)
     every = max(1, round(SAMPLE_S / dt))
     servo = model.actuator_gainprm[:4].copy(), model.actuator_biasprm[:4].copy()
-    reels = np.array([model.joint(names.reel_joint(i)).dofadr[0]
-                      for i in range(1, names.N_CABLES + 1)])
+    reels = np.array([reel.dofadr[0] for reel in reel_joints(model)])
     motor = model.dof_damping[reels].copy()
     # The rig hangs a weight on every cable while the spring settles, and on the passive ones
     # while the others are driven: a constant reel torque, open loop (a servo chasing the

@@ -270,11 +270,16 @@ def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
                         objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=names.reel(i))
 
 
+def reel_joints(model: mujoco.MjModel) -> list:
+    """The reel slides of cables 1..4 in a compiled model."""
+    return [model.joint(names.reel_joint(i)) for i in range(1, names.N_CABLES + 1)]
+
+
 def cable_runs(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarray]:
     """A reader of each cable's run along the backbone (m), cables 1..4: its tendon less the
     leg up to the reel, which is the reel's travel plus what it has wound in (its encoder).
     The indices are looked up once, so the reader can run every sample of a loop."""
-    reels = [model.joint(names.reel_joint(i)) for i in range(1, names.N_CABLES + 1)]
+    reels = reel_joints(model)
     tendons = np.array([model.tendon(names.cable(i)).id for i in range(1, names.N_CABLES + 1)])
     wound = np.array([reel.qposadr[0] for reel in reels])
     travel = np.array([model.body_pos[reel.bodyid[0], 2] for reel in reels])
