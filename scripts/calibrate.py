@@ -19,8 +19,10 @@ def main() -> None:
     args = parser.parse_args()
     params = load_params(args.params) if args.params else Params()
     coils = calibrate_active_coils(params)
-    print(f"backbone.active_coils = {coils:.3f}  "
-          f"(precompression {ARTICLE_PRECOMPRESSION * 1e3:.1f} mm)")
+    print(
+        f"backbone.active_coils = {coils:.3f}  "
+        f"(precompression {ARTICLE_PRECOMPRESSION * 1e3:.1f} mm)"
+    )
 
 
 if __name__ == "__main__":

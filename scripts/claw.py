@@ -34,8 +34,10 @@ def report(params: Params, label: str) -> None:
         normal = pull_off_force(params, radius, load="normal")
         print(f"| {label} | {name} | {drag:.1f} | {normal:.1f} |")
     gaps = gaps_on_cylinder(params, force_law=True) * 1e3
-    print(f"| {label} | Fig. 1d: magnets within 0.25 mm | {int((gaps < 0.25).sum())} of 10 | "
-          f"furthest {gaps.max():.2f} mm |")
+    print(
+        f"| {label} | Fig. 1d: magnets within 0.25 mm | {int((gaps < 0.25).sum())} of 10 | "
+        f"furthest {gaps.max():.2f} mm |"
+    )
 
 
 def plot(params: Params, path: Path) -> None:
@@ -47,13 +49,26 @@ def plot(params: Params, path: Path) -> None:
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     for claws, style in ((params.claws, "-"), (short.claws, "--")):
         pull = claws.magnet_force * claws.pull_fraction(gap, 0.0)
-        ax.plot(gap * 1e3, pull, style, color="tab:blue",
-                label=f"magnet pull, g0 {claws.air_gap_scale * 1e3:.1f} mm")
+        ax.plot(
+            gap * 1e3,
+            pull,
+            style,
+            color="tab:blue",
+            label=f"magnet pull, g0 {claws.air_gap_scale * 1e3:.1f} mm",
+        )
     start = 1e-3
-    ax.plot(gap[gap <= start] * 1e3, k_tip * (start - gap[gap <= start]), color="tab:red",
-            label=f"cantilever from 1 mm off ({k_tip / 1e3:.1f} kN/m at the magnet)")
-    ax.set(xlabel="air gap (mm)", ylabel="force (N)", ylim=(0, params.claws.magnet_force * 1.05),
-           title="A claw magnet's pull against the gap")
+    ax.plot(
+        gap[gap <= start] * 1e3,
+        k_tip * (start - gap[gap <= start]),
+        color="tab:red",
+        label=f"cantilever from 1 mm off ({k_tip / 1e3:.1f} kN/m at the magnet)",
+    )
+    ax.set(
+        xlabel="air gap (mm)",
+        ylabel="force (N)",
+        ylim=(0, params.claws.magnet_force * 1.05),
+        title="A claw magnet's pull against the gap",
+    )
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

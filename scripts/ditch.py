@@ -27,24 +27,37 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
-    lifts = [RolloutJob("ditch", f"cross-ditch:lift_deg={lift}", DURATION, seed=seed)
-             for lift in LIFTS for seed in SEEDS]
+    lifts = [
+        RolloutJob("ditch", f"cross-ditch:lift_deg={lift}", DURATION, seed=seed)
+        for lift in LIFTS
+        for seed in SEEDS
+    ]
     widths = [RolloutJob(f"ditch:width={w}", "cross-ditch", DURATION) for w in WIDTHS]
     results = run_batch([*lifts, *widths], processes=True)
-    lines = [f"The 40 x 50 mm ditch, {DURATION:.0f} s, seeds {SEEDS[0]}-{SEEDS[-1]}:", "",
-             "| lift deg | crossed (of 12) | seeds that fail | distance mm, seed 0 | "
-             "most slide in a phase mm, worst seed |", "|---|---|---|---|---|"]
+    lines = [
+        f"The 40 x 50 mm ditch, {DURATION:.0f} s, seeds {SEEDS[0]}-{SEEDS[-1]}:",
+        "",
+        "| lift deg | crossed (of 12) | seeds that fail | distance mm, seed 0 | "
+        "most slide in a phase mm, worst seed |",
+        "|---|---|---|---|---|",
+    ]
     for i, lift in enumerate(LIFTS):
-        runs = results[i * len(SEEDS):(i + 1) * len(SEEDS)]
+        runs = results[i * len(SEEDS) : (i + 1) * len(SEEDS)]
         fails = [str(s) for s, m in zip(SEEDS, runs, strict=True) if not crossed(m)]
-        lines.append(f"| {lift} | {len(SEEDS) - len(fails)} | {', '.join(fails) or 'none'} | "
-                     f"{runs[0]['distance_mm']:.0f} | "
-                     f"{max(m['max_slip_mm'] for m in runs):.1f} |")
-    lines += ["", f"Wider ditches, the default lift, {DURATION:.0f} s, seed 0:", "",
-              "| width mm | crossed | fell | distance mm |", "|---|---|---|---|"]
-    for w, m in zip(WIDTHS, results[len(lifts):], strict=True):
-        lines.append(f"| {w * 1e3:.0f} | {m['crossed']} | {m['fell']} | "
-                     f"{m['distance_mm']:.0f} |")
+        lines.append(
+            f"| {lift} | {len(SEEDS) - len(fails)} | {', '.join(fails) or 'none'} | "
+            f"{runs[0]['distance_mm']:.0f} | "
+            f"{max(m['max_slip_mm'] for m in runs):.1f} |"
+        )
+    lines += [
+        "",
+        f"Wider ditches, the default lift, {DURATION:.0f} s, seed 0:",
+        "",
+        "| width mm | crossed | fell | distance mm |",
+        "|---|---|---|---|",
+    ]
+    for w, m in zip(WIDTHS, results[len(lifts) :], strict=True):
+        lines.append(f"| {w * 1e3:.0f} | {m['crossed']} | {m['fell']} | {m['distance_mm']:.0f} |")
     emit("\n".join(lines) + "\n", args.out)
 
 

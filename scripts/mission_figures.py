@@ -28,16 +28,25 @@ ROUTE_RGBA, TRACK_RGBA = (1.0, 0.85, 0.0, 1.0), (0.0, 0.9, 1.0, 1.0)
 
 def dots(points: np.ndarray, rgba: tuple[float, ...], radius: float = 0.006) -> Decorate:
     """A decoration drawing small glowing spheres at ``points``."""
-    def decorate(model: mujoco.MjModel, data: mujoco.MjData, vscene: mujoco.MjvScene,
-                 k: int) -> None:
+
+    def decorate(
+        model: mujoco.MjModel, data: mujoco.MjData, vscene: mujoco.MjvScene, k: int
+    ) -> None:
         for p in points:
             if vscene.ngeom >= vscene.maxgeom:
                 return
             geom = vscene.geoms[vscene.ngeom]
-            mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_SPHERE, np.array([radius, 0, 0]),
-                                p, np.eye(3).ravel(), np.array(rgba, np.float32))
+            mujoco.mjv_initGeom(
+                geom,
+                mujoco.mjtGeom.mjGEOM_SPHERE,
+                np.array([radius, 0, 0]),
+                p,
+                np.eye(3).ravel(),
+                np.array(rgba, np.float32),
+            )
             geom.emission = 1.0
             vscene.ngeom += 1
+
     return decorate
 
 
@@ -67,8 +76,11 @@ def main() -> None:
         route_dots(m, d, vscene, k)
         track_dots(m, d, vscene, k)
 
-    overview = next(render_frames(model, traj.time[last:], traj.qpos[last:], "overview",
-                                  1280, 960, decorate=both))
+    overview = next(
+        render_frames(
+            model, traj.time[last:], traj.qpos[last:], "overview", 1280, 960, decorate=both
+        )
+    )
     save_png(overview, args.out / "mission_overview.png")
 
     dark = scene.spec.compile()
@@ -76,12 +88,23 @@ def main() -> None:
     score = np.where(visible, off_axis, np.inf).min(axis=1)
     best = int(np.argmin(score))
     mark = weld_marker(scene, views)
-    frame = next(render_frames(dark, traj.time[best:best + 1], traj.qpos[best:best + 1],
-                               HEAD_CAMERA, 1280, 960,
-                               decorate=lambda m, d, v, k: mark(m, d, v, best + k)))
+    frame = next(
+        render_frames(
+            dark,
+            traj.time[best : best + 1],
+            traj.qpos[best : best + 1],
+            HEAD_CAMERA,
+            1280,
+            960,
+            decorate=lambda m, d, v, k: mark(m, d, v, best + k),
+        )
+    )
     save_png(frame, args.out / "mission_weld.png")
-    print(args.out / "mission_overview.png", args.out / "mission_weld.png",
-          f"(weld frame at t = {traj.time[best]:.1f} s)")
+    print(
+        args.out / "mission_overview.png",
+        args.out / "mission_weld.png",
+        f"(weld frame at t = {traj.time[best]:.1f} s)",
+    )
 
 
 if __name__ == "__main__":

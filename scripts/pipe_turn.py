@@ -47,43 +47,81 @@ SHORT_REACH = ("claws.air_gap_scale=0.0001",)  # the law fitted before to a norm
 # (label, scene, gait, seconds, parameter overrides, gravity on, factor on the twist stiffness)
 Variant = tuple[str, str, str, float, tuple[str, ...], bool, float]
 SMALL = "pipe:radius=0.25"
-TURNS: tuple[Variant, ...] = tuple((label, scene, gait, TURN_S, sets, gravity, 1.0)
-                                   for label, scene, gait, sets, gravity in (
-    ("defaults, left", PIPE, "turn:angle_deg=45", (), True),
-    ("defaults, right", PIPE, "turn:angle_deg=-45", (), True),
-    ("landing on 3 seated magnets", PIPE, "turn:angle_deg=45,min_seated=3", (), True),
-    ("half a stride's contraction (17 mm)", PIPE, "turn:angle_deg=45,contraction=0.017", (),
-     True),
-    ("short-reach law, g0 0.1 mm", PIPE, "turn:angle_deg=45", SHORT_REACH, True),
-    ("cantilevers 5 mm wide", PIPE, "turn:angle_deg=45", ("claws.cantilever_width=0.005",),
-     True),
-    ("gravity off", PIPE, "turn:angle_deg=45", (), False),
-    ("0.25 m pipe, defaults", SMALL, "turn:angle_deg=45", (), True),
-    ("0.25 m pipe, landing on 3 seated magnets", SMALL, "turn:angle_deg=45,min_seated=3", (),
-     True),
-    ("0.25 m pipe, half a stride's contraction", SMALL, "turn:angle_deg=45,contraction=0.017",
-     (), True),
-    ("0.25 m pipe, cantilevers 5 mm wide", SMALL, "turn:angle_deg=45",
-     ("claws.cantilever_width=0.005",), True),
-    ("0.25 m pipe, right", SMALL, "turn:angle_deg=-45", (), True),
-    ("0.25 m pipe, right, 30 mm contraction", SMALL, "turn:angle_deg=-45,contraction=0.03", (),
-     True),
-))
+TURNS: tuple[Variant, ...] = tuple(
+    (label, scene, gait, TURN_S, sets, gravity, 1.0)
+    for label, scene, gait, sets, gravity in (
+        ("defaults, left", PIPE, "turn:angle_deg=45", (), True),
+        ("defaults, right", PIPE, "turn:angle_deg=-45", (), True),
+        ("landing on 3 seated magnets", PIPE, "turn:angle_deg=45,min_seated=3", (), True),
+        (
+            "half a stride's contraction (17 mm)",
+            PIPE,
+            "turn:angle_deg=45,contraction=0.017",
+            (),
+            True,
+        ),
+        ("short-reach law, g0 0.1 mm", PIPE, "turn:angle_deg=45", SHORT_REACH, True),
+        (
+            "cantilevers 5 mm wide",
+            PIPE,
+            "turn:angle_deg=45",
+            ("claws.cantilever_width=0.005",),
+            True,
+        ),
+        ("gravity off", PIPE, "turn:angle_deg=45", (), False),
+        ("0.25 m pipe, defaults", SMALL, "turn:angle_deg=45", (), True),
+        (
+            "0.25 m pipe, landing on 3 seated magnets",
+            SMALL,
+            "turn:angle_deg=45,min_seated=3",
+            (),
+            True,
+        ),
+        (
+            "0.25 m pipe, half a stride's contraction",
+            SMALL,
+            "turn:angle_deg=45,contraction=0.017",
+            (),
+            True,
+        ),
+        (
+            "0.25 m pipe, cantilevers 5 mm wide",
+            SMALL,
+            "turn:angle_deg=45",
+            ("claws.cantilever_width=0.005",),
+            True,
+        ),
+        ("0.25 m pipe, right", SMALL, "turn:angle_deg=-45", (), True),
+        (
+            "0.25 m pipe, right, 30 mm contraction",
+            SMALL,
+            "turn:angle_deg=-45,contraction=0.03",
+            (),
+            True,
+        ),
+    )
+)
 RADII: tuple[Variant, ...] = tuple(
-    (f"radius {r} m, {side}", f"pipe:radius={r}", f"turn:angle_deg={angle}", OTHER_S, (), True,
-     1.0) for r in (0.25, 0.5, 1.0) for side, angle in (("left", 45), ("right", -45)))
+    (f"radius {r} m, {side}", f"pipe:radius={r}", f"turn:angle_deg={angle}", OTHER_S, (), True, 1.0)
+    for r in (0.25, 0.5, 1.0)
+    for side, angle in (("left", 45), ("right", -45))
+)
 CRAWLS: tuple[Variant, ...] = tuple(
-    (f"heading {heading} deg", f"{PIPE},heading_deg={heading}", "forward", CRAWL_S, (), True,
-     1.0) for heading in (0, 10, 20, 45))
-WALL: tuple[Variant, ...] = (("wall, turn 90 deg", "wall", "turn:angle_deg=90", 30.0, (), True,
-                               1.0),)
+    (f"heading {heading} deg", f"{PIPE},heading_deg={heading}", "forward", CRAWL_S, (), True, 1.0)
+    for heading in (0, 10, 20, 45)
+)
+WALL: tuple[Variant, ...] = (
+    ("wall, turn 90 deg", "wall", "turn:angle_deg=90", 30.0, (), True, 1.0),
+)
 LAWS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("defaults: g0 0.5 mm, cantilevers 4.5 mm wide", ()),
     ("cantilevers 4.7 mm wide", ("claws.cantilever_width=0.0047",)),
     ("short-reach law, g0 0.1 mm", SHORT_REACH),
     ("cantilevers 5 mm wide", ("claws.cantilever_width=0.005",)),
-    ("cantilevers 2 mm wide and 40 mm long (5x softer)",
-     ("claws.cantilever_width=0.002", "claws.cantilever_length=0.04")),
+    (
+        "cantilevers 2 mm wide and 40 mm long (5x softer)",
+        ("claws.cantilever_width=0.002", "claws.cantilever_length=0.04"),
+    ),
 )
 SEATED_M = 2.5e-4  # a magnet within 0.25 mm of the cylinder counts as on it (the Fig. 1d test)
 TIMELINE_S = (2.0, 9.0)  # s of the defaults' timeline shown: the swings after the first
@@ -106,9 +144,11 @@ def run(variant: Variant) -> Result:
         joint.stiffness = joint.stiffness * twist
     controller = build_gait(gait, scene.params)
     traj = rollout(scene, controller, seconds, progress=False)
-    return (metrics.summarise(traj, scene.surface, controller.direction),
-            metrics.phases(traj, scene.surface, controller.direction),
-            one_claw_loads(traj, variant))
+    return (
+        metrics.summarise(traj, scene.surface, controller.direction),
+        metrics.phases(traj, scene.surface, controller.direction),
+        one_claw_loads(traj, variant),
+    )
 
 
 def worst_hold(phases: list[dict]) -> str:
@@ -121,16 +161,22 @@ def worst_hold(phases: list[dict]) -> str:
     return f"{row['anchor']} on {row[row['anchor'] + '_seated_start']}, {row['slip_mm']:.1f} mm"
 
 
-def hold_table(first: str, metric: str, heading: str, variants: tuple[Variant, ...],
-               results: list[Result]) -> list[str]:
+def hold_table(
+    first: str, metric: str, heading: str, variants: tuple[Variant, ...], results: list[Result]
+) -> list[str]:
     """Markdown rows: each variant's ``metric``, whether it fell, its worst one-claw phase and
     the one-claw moments when the twist most nears the grip and the tipping its hold."""
-    lines = [f"| {first} | {heading} | fell | worst one-claw phase: claw, seated magnets, slide "
-             "| on 3+ seated, twist nearest the grip: when, claw on seated, twist / grip N m "
-             "| the same for tipping: edge moment / hold N m |", "|---|---|---|---|---|---|"]
+    lines = [
+        f"| {first} | {heading} | fell | worst one-claw phase: claw, seated magnets, slide "
+        "| on 3+ seated, twist nearest the grip: when, claw on seated, twist / grip N m "
+        "| the same for tipping: edge moment / hold N m |",
+        "|---|---|---|---|---|---|",
+    ]
     for variant, (m, phases, loads) in zip(variants, results, strict=True):
-        lines.append(f"| {variant[0]} | {m[metric]:.1f} | {m['fell']} | {worst_hold(phases)} | "
-                     f"{worst(loads, 'twist', 'grip')} | {worst(loads, 'tip', 'hold')} |")
+        lines.append(
+            f"| {variant[0]} | {m[metric]:.1f} | {m['fell']} | {worst_hold(phases)} | "
+            f"{worst(loads, 'twist', 'grip')} | {worst(loads, 'tip', 'hold')} |"
+        )
     return lines
 
 
@@ -147,8 +193,14 @@ class Load(NamedTuple):
     hold: float  # what the magnets' pulls resist about that edge
 
 
-def tipping(pads: np.ndarray, faces: np.ndarray, pulls: np.ndarray, normal: np.ndarray,
-            com: np.ndarray, weight: np.ndarray) -> tuple[float, float]:
+def tipping(
+    pads: np.ndarray,
+    faces: np.ndarray,
+    pulls: np.ndarray,
+    normal: np.ndarray,
+    com: np.ndarray,
+    weight: np.ndarray,
+) -> tuple[float, float]:
     """(moment, hold) about the edge the claw is nearest to tipping over: a line through two
     of the seated magnets' pad contacts (``pads``) with none beyond it (that one would be
     pressed into the steel), the claw lifting the side that holds the rest. The moment is the
@@ -213,12 +265,14 @@ def one_claw_loads(traj: Trajectory, variant: Variant) -> list[Load]:
         arms -= np.outer(arms @ normal, normal)
         pulls = plant.pull[index] * params.claws.magnet_force
         grip = params.contact.friction * float(pulls @ np.linalg.norm(arms, axis=1))
-        seated_pads = np.isin(plant.pad_slot,
-                              index * names.MAGNETS_PER_CLAW + np.flatnonzero(seated))
+        seated_pads = np.isin(
+            plant.pad_slot, index * names.MAGNETS_PER_CLAW + np.flatnonzero(seated)
+        )
         pads = data.geom_xpos[seated_pads] - normal * PAD_RADIUS
         tip, hold = tipping(pads, faces, pulls, normal, com, weight)
-        rows.append(Load(float(t), claw, int(seated.sum()), float(peel), float(twist), grip,
-                         tip, hold))
+        rows.append(
+            Load(float(t), claw, int(seated.sum()), float(peel), float(twist), grip, tip, hold)
+        )
     return rows
 
 
@@ -244,36 +298,51 @@ def main() -> None:
     results = run_batch([*TURNS, *RADII, *CRAWLS, *WALL], processes=True, fn=run)
     tables = []
     for variants in (TURNS, RADII, CRAWLS, WALL):
-        tables.append(results[:len(variants)])
-        results = results[len(variants):]
+        tables.append(results[: len(variants)])
+        results = results[len(variants) :]
     turns, radii, crawls, wall = tables
-    lines = [f"The turn (`turn:angle_deg=+-45`, {TURN_S:.0f} s; `{PIPE}` unless the row says):",
-             ""]
+    lines = [f"The turn (`turn:angle_deg=+-45`, {TURN_S:.0f} s; `{PIPE}` unless the row says):", ""]
     lines += hold_table("variant", "heading_change_deg", "heading change deg", TURNS, turns)
     lines += ["", f"The turn on other pipes ({OTHER_S:.0f} s):", ""]
     lines += hold_table("pipe", "heading_change_deg", "heading change deg", RADII, radii)
-    lines += ["", f"The forward crawl, {CRAWL_S:.0f} s, started along a helix "
-              "(`pipe:heading_deg=...`):", ""]
+    lines += [
+        "",
+        f"The forward crawl, {CRAWL_S:.0f} s, started along a helix (`pipe:heading_deg=...`):",
+        "",
+    ]
     lines += hold_table("start", "distance_mm", "distance mm", CRAWLS, crawls)
     lines += ["", "The same twist on the flat wall:", ""]
     lines += hold_table("turn", "heading_change_deg", "heading change deg", WALL, wall)
-    lines += ["", f"The defaults' left turn from {TIMELINE_S[0]:g} to {TIMELINE_S[1]:g} s, one "
-              f"claw holding, every {TIMELINE_EVERY}th such sample (10 ms each):",
-              "", "| t s | holding claw | seated magnets | peel N m | twist N m | grip N m "
-              "| tip N m | hold N m |", "|---|---|---|---|---|---|---|---|"]
-    lines += [f"| {r.t:.2f} | {r.claw} | {r.seated} | {r.peel:.3f} | {r.twist:.3f} | "
-              f"{r.grip:.3f} | {_n(r.tip)} | {_n(r.hold)} |"
-              for r in turns[0][2][::TIMELINE_EVERY]
-              if TIMELINE_S[0] <= r.t <= TIMELINE_S[1]]
-    lines += ["", "Fig. 1d, the worm along a 300 mm cylinder for 1 s, magnets on, under the "
-              "force law and cantilevers of each row:", "",
-              "| force law | magnet force N | magnets on (of 10) | furthest off mm |",
-              "|---|---|---|---|"]
+    lines += [
+        "",
+        f"The defaults' left turn from {TIMELINE_S[0]:g} to {TIMELINE_S[1]:g} s, one "
+        f"claw holding, every {TIMELINE_EVERY}th such sample (10 ms each):",
+        "",
+        "| t s | holding claw | seated magnets | peel N m | twist N m | grip N m "
+        "| tip N m | hold N m |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    lines += [
+        f"| {r.t:.2f} | {r.claw} | {r.seated} | {r.peel:.3f} | {r.twist:.3f} | "
+        f"{r.grip:.3f} | {_n(r.tip)} | {_n(r.hold)} |"
+        for r in turns[0][2][::TIMELINE_EVERY]
+        if TIMELINE_S[0] <= r.t <= TIMELINE_S[1]
+    ]
+    lines += [
+        "",
+        "Fig. 1d, the worm along a 300 mm cylinder for 1 s, magnets on, under the "
+        "force law and cantilevers of each row:",
+        "",
+        "| force law | magnet force N | magnets on (of 10) | furthest off mm |",
+        "|---|---|---|---|",
+    ]
     for label, overrides in LAWS:
         params = with_overrides(Params(), list(overrides))
         gaps = gaps_on_cylinder(params, force_law=True)
-        lines.append(f"| {label} | {params.claws.magnet_force:.2f} | "
-                     f"{int((gaps <= SEATED_M).sum())} | {gaps.max() * 1e3:.2f} |")
+        lines.append(
+            f"| {label} | {params.claws.magnet_force:.2f} | "
+            f"{int((gaps <= SEATED_M).sum())} | {gaps.max() * 1e3:.2f} |"
+        )
     text = "\n".join(lines) + "\n"
     emit(text, args.out)
 

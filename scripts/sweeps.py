@@ -16,24 +16,31 @@ from springworm_sim.sim.batch import RolloutJob, run_batch
 
 # (benchmark row, scene override or None, seed, extra overrides)
 VARIANTS: tuple[tuple[str, str | None, int, tuple[str, ...]], ...] = (
-    ("flat_forward", None, 1, ()), ("flat_forward", None, 2, ()),
+    ("flat_forward", None, 1, ()),
+    ("flat_forward", None, 2, ()),
     ("flat_forward", None, 0, ("backbone.segments=8",)),
     ("flat_forward", None, 0, ("backbone.segments=14",)),
     ("wall_forward_0.5kg", None, 1, ()),
     ("wall_forward_0.5kg", None, 0, ("backbone.segments=5",)),
     ("wall_forward_0.5kg", None, 0, ("backbone.segments=20",)),
-    ("pipe_forward", "pipe:radius=0.25", 0, ()), ("pipe_forward", "pipe:radius=0.5", 0, ()),
+    ("pipe_forward", "pipe:radius=0.25", 0, ()),
+    ("pipe_forward", "pipe:radius=0.5", 0, ()),
     ("sphere_forward_1kg", "sphere:radius=1.5", 0, ()),
     ("sphere_forward_1kg", "sphere:radius=3.0", 0, ()),
-    ("ditch_40mm", "ditch:depth=0.06", 0, ()), ("ditch_40mm", None, 1, ()),
-    ("step_20mm", "step:height=0.01", 0, ()), ("step_20mm", "step:height=0.03", 0, ()),
+    ("ditch_40mm", "ditch:depth=0.06", 0, ()),
+    ("ditch_40mm", None, 1, ()),
+    ("step_20mm", "step:height=0.01", 0, ()),
+    ("step_20mm", "step:height=0.03", 0, ()),
     ("step_20mm", "step:height=0.04", 0, ()),
-    ("step_20mm", None, 1, ()), ("step_20mm", None, 0, ("backbone.segments=14",)),
-    ("wall_turn_90", None, 1, ()), ("wall_turn_90", None, 0, ("backbone.segments=20",)),
+    ("step_20mm", None, 1, ()),
+    ("step_20mm", None, 0, ("backbone.segments=14",)),
+    ("wall_turn_90", None, 1, ()),
+    ("wall_turn_90", None, 0, ("backbone.segments=20",)),
     ("wall_lateral", None, 1, ()),
     ("sphere_forward_1kg", None, 1, ()),
     ("sphere_forward_1kg", None, 0, ("backbone.segments=5",)),
-    ("sphere_spin", "sphere:radius=1.5", 0, ()), ("sphere_lateral", None, 1, ()),
+    ("sphere_spin", "sphere:radius=1.5", 0, ()),
+    ("sphere_lateral", None, 1, ()),
     ("pipe_turn_45", "pipe:radius=0.5", 0, ()),
 )
 
@@ -46,15 +53,20 @@ def main() -> None:
     jobs = []
     for name, scene, seed, extra in VARIANTS:
         row = REGISTRY[name]
-        jobs.append(RolloutJob(scene or row.scene, row.gait, row.duration, row.payload, seed,
-                               row.overrides + extra))
+        jobs.append(
+            RolloutJob(
+                scene or row.scene, row.gait, row.duration, row.payload, seed, row.overrides + extra
+            )
+        )
     results = run_batch(jobs, args.workers, processes=True)
     lines = ["| row | variant | figures | pass |", "|---|---|---|---|"]
     for (name, scene, seed, extra), job, metrics in zip(VARIANTS, jobs, results, strict=True):
         checks = [t.check(metrics) for t in REGISTRY[name].checks]
         variant = ", ".join(filter(None, [scene, f"seed {seed}" if seed else "", *extra]))
-        figures = "; ".join(f"{c.figure} {c.value:.4g}" if isinstance(c.value, float)
-                            else f"{c.figure} {c.value}" for c in checks)
+        figures = "; ".join(
+            f"{c.figure} {c.value:.4g}" if isinstance(c.value, float) else f"{c.figure} {c.value}"
+            for c in checks
+        )
         verdict = "yes" if all(c.passed for c in checks) else "**no**"
         lines.append(f"| {name} ({job.duration:g} s) | {variant} | {figures} | {verdict} |")
     text = "\n".join(lines) + "\n"

@@ -34,22 +34,40 @@ class _Parser(argparse.ArgumentParser):
 
 def _add_param_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--params", metavar="FILE", help="TOML parameter file (see 'params')")
-    parser.add_argument("--set", metavar="GROUP.FIELD=VALUE", action="append", default=[],
-                        dest="overrides", help="override one parameter; repeatable")
-    parser.add_argument("--segments", type=int, metavar="N",
-                        help="backbone segments (same as --set backbone.segments=N)")
+    parser.add_argument(
+        "--set",
+        metavar="GROUP.FIELD=VALUE",
+        action="append",
+        default=[],
+        dest="overrides",
+        help="override one parameter; repeatable",
+    )
+    parser.add_argument(
+        "--segments",
+        type=int,
+        metavar="N",
+        help="backbone segments (same as --set backbone.segments=N)",
+    )
 
 
 def _add_payload_option(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--payload", type=float, default=0.0, metavar="KG",
-                        help="a steel block of this mass strapped on top of the middle of the "
-                             "spring")
+    parser.add_argument(
+        "--payload",
+        type=float,
+        default=0.0,
+        metavar="KG",
+        help="a steel block of this mass strapped on top of the middle of the spring",
+    )
 
 
 def _add_trajectory_outputs(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--video", metavar="FILE.mp4", help="rendered afterwards (.mp4 or .gif)")
-    parser.add_argument("--phases", metavar="FILE.csv", help="one row per gait phase: the "
-                        "holding claw, each claw's advance, slip, heading and seated magnets")
+    parser.add_argument(
+        "--phases",
+        metavar="FILE.csv",
+        help="one row per gait phase: the "
+        "holding claw, each claw's advance, slip, heading and seated magnets",
+    )
 
 
 def _output(value: str | None, option: str, suffixes: tuple[str, ...]) -> Path | None:
@@ -70,22 +88,29 @@ def _output(value: str | None, option: str, suffixes: tuple[str, ...]) -> Path |
 def _trajectory_outputs(args: argparse.Namespace) -> dict[str, Path | None]:
     """The metrics JSON, the video and the phase table named on the command line, checked (their
     suffixes differ, so no two can name one file)."""
-    return {"--metrics": _output(args.metrics, "--metrics", (".json",)),
-            "--video": _output(args.video, "--video", (".mp4", ".gif")),
-            "--phases": _output(args.phases, "--phases", (".csv",))}
+    return {
+        "--metrics": _output(args.metrics, "--metrics", (".json",)),
+        "--video": _output(args.video, "--video", (".mp4", ".gif")),
+        "--phases": _output(args.phases, "--phases", (".csv",)),
+    }
 
 
-def _write_trajectory_outputs(paths: dict[str, Path | None], result: dict,
-                              video: Callable[[Path], None],
-                              phases: Callable[[], list[dict]]) -> None:
+def _write_trajectory_outputs(
+    paths: dict[str, Path | None],
+    result: dict,
+    video: Callable[[Path], None],
+    phases: Callable[[], list[dict]],
+) -> None:
     """The metrics JSON, with the video and the phase table where asked for: all of them or,
     if any fails, none."""
     from springworm_sim.outputs import write_csv, write_json, write_together
     from springworm_sim.sim.metrics import PHASE_COLUMNS
 
     writers: dict[str, Callable[[Path], None]] = {
-        "--metrics": lambda tmp: write_json(tmp, result), "--video": video,
-        "--phases": lambda tmp: write_csv(tmp, phases(), PHASE_COLUMNS)}
+        "--metrics": lambda tmp: write_json(tmp, result),
+        "--video": video,
+        "--phases": lambda tmp: write_csv(tmp, phases(), PHASE_COLUMNS),
+    }
     write_together([(path, writers[option]) for option, path in paths.items() if path])
 
 
@@ -95,8 +120,9 @@ def _check_run(args: argparse.Namespace) -> None:
         raise ParamError(f"--seed {args.seed}: must be an integer >= 0")
     duration = getattr(args, "duration", None)
     if duration is not None and not MIN_DURATION <= duration <= MAX_DURATION:
-        raise ParamError(f"--duration {duration:g}: must be in [{MIN_DURATION:g}, "
-                         f"{MAX_DURATION:g}] s")
+        raise ParamError(
+            f"--duration {duration:g}: must be in [{MIN_DURATION:g}, {MAX_DURATION:g}] s"
+        )
 
 
 def _params(args: argparse.Namespace) -> Params:
@@ -155,8 +181,10 @@ def cmd_validate(args: argparse.Namespace) -> None:
         verdict = "pass" if c.passed else ("FAIL (physical limit)" if c.known_limit else "FAIL")
         print(f"{c.figure:<{width}}  {c.value:10.4g}  {c.threshold:<10}  {verdict}")
     failed = sum(not c.passed for c in results)
-    print(f"checks: {len(results) - failed} pass, {failed} fail "
-          f"({time.perf_counter() - start:.0f} s); report: {out / 'validation_report.md'}")
+    print(
+        f"checks: {len(results) - failed} pass, {failed} fail "
+        f"({time.perf_counter() - start:.0f} s); report: {out / 'validation_report.md'}"
+    )
 
 
 def cmd_rollout(args: argparse.Namespace) -> None:
@@ -189,20 +217,30 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     else:
         controller = build_gait(args.gait, params)
     traj = rollout(scene, controller, args.duration, progress=not args.quiet, seed=args.seed)
-    result = {"scene": args.scene, "gait": args.gait, "seed": args.seed,
-              **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
-              "payload_kg": args.payload, "mujoco_version": mujoco.__version__,
-              "params": to_dict(params)}
+    result = {
+        "scene": args.scene,
+        "gait": args.gait,
+        "seed": args.seed,
+        **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
+        "payload_kg": args.payload,
+        "mujoco_version": mujoco.__version__,
+        "params": to_dict(params),
+    }
+
     def video(path: Path) -> None:
         camera = "track" if args.camera == "track" else "worm/head_camera"
-        render_video(scene.spec.compile(), traj.time, traj.qpos, path, camera,
-                     progress=not args.quiet)
+        render_video(
+            scene.spec.compile(), traj.time, traj.qpos, path, camera, progress=not args.quiet
+        )
 
-    _write_trajectory_outputs(outputs, result, video, lambda: metrics.phases(
-        traj, scene.surface, controller.direction))
-    print(f"{args.scene} {args.gait}: {result['distance_mm']:.1f} mm, "
-          f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
-          f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}")
+    _write_trajectory_outputs(
+        outputs, result, video, lambda: metrics.phases(traj, scene.surface, controller.direction)
+    )
+    print(
+        f"{args.scene} {args.gait}: {result['distance_mm']:.1f} mm, "
+        f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
+        f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}"
+    )
 
 
 def cmd_mission(args: argparse.Namespace) -> None:
@@ -237,10 +275,15 @@ def cmd_mission(args: argparse.Namespace) -> None:
             raise ParamError(f"--route {args.route}: {exc}") from None
     traj, views = run_mission(scene, route, progress=not args.quiet, seed=args.seed)
     result, _ = grade(scene, route, traj, views)
-    result = {"scene": args.scene, "route": args.route or "planned",
-              "waypoints_mm": (route.waypoints * 1e3).round(1).tolist(),
-              "commands": traj.info["commands"], **result,
-              "mujoco_version": mujoco.__version__, "params": to_dict(params)}
+    result = {
+        "scene": args.scene,
+        "route": args.route or "planned",
+        "waypoints_mm": (route.waypoints * 1e3).round(1).tolist(),
+        "commands": traj.info["commands"],
+        **result,
+        "mujoco_version": mujoco.__version__,
+        "params": to_dict(params),
+    }
 
     def video(path: Path) -> None:
         model = scene.spec.compile()
@@ -249,16 +292,25 @@ def cmd_mission(args: argparse.Namespace) -> None:
             # The vessel is dark; the overview is a viewer's aid, lit by a render-only headlight.
             model.vis.headlight.ambient[:] = 0.35
             model.vis.headlight.diffuse[:] = 0.6
-        render_video(model, traj.time, traj.qpos, path, camera, fps=args.fps,
-                     progress=not args.quiet, decorate=weld_marker(scene, views))
+        render_video(
+            model,
+            traj.time,
+            traj.qpos,
+            path,
+            camera,
+            fps=args.fps,
+            progress=not args.quiet,
+            decorate=weld_marker(scene, views),
+        )
 
-    _write_trajectory_outputs(outputs, result, video,
-                              lambda: metrics.phases(traj, scene.surface))
-    print(f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
-          f"{result['returned']} ({result['return_error_mm']:.0f} mm), fell {result['fell']}, "
-          f"welds {result['welds_inspected']}/{result['welds_total']}, collisions "
-          f"{result['collisions']}, {result['sim_time_s']:.0f} s, real-time factor "
-          f"{result['real_time_factor']:.2f}")
+    _write_trajectory_outputs(outputs, result, video, lambda: metrics.phases(traj, scene.surface))
+    print(
+        f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
+        f"{result['returned']} ({result['return_error_mm']:.0f} mm), fell {result['fell']}, "
+        f"welds {result['welds_inspected']}/{result['welds_total']}, collisions "
+        f"{result['collisions']}, {result['sim_time_s']:.0f} s, real-time factor "
+        f"{result['real_time_factor']:.2f}"
+    )
 
 
 def _read_lines(path: str, option: str = "--commands") -> list[str]:
@@ -291,8 +343,10 @@ def cmd_render(args: argparse.Namespace) -> None:
     scene = build_scene(args.scene, params, args.payload)
     model = scene.spec.compile()
     size = model.vis.global_.offwidth, model.vis.global_.offheight
-    for option, value, most in (("--width", args.width, size[0]),
-                                ("--height", args.height, size[1])):
+    for option, value, most in (
+        ("--width", args.width, size[0]),
+        ("--height", args.height, size[1]),
+    ):
         if not MIN_PIXELS <= value <= most:
             raise ParamError(f"{option} {value}: must be in [{MIN_PIXELS}, {most}] pixels")
     data = mujoco.MjData(model)
@@ -317,8 +371,9 @@ def cmd_bench(args: argparse.Namespace) -> None:
     if args.workers is not None and args.workers < 1:
         raise ParamError(f"--workers {args.workers}: must be >= 1")
     if args.perf and (args.only is not None or args.report or args.seeds != 1):
-        raise ParamError("--perf: measures the flat crawl; --only, --report and --seeds do "
-                         "not apply")
+        raise ParamError(
+            "--perf: measures the flat crawl; --only, --report and --seeds do not apply"
+        )
     json_path = _output(args.json, "--json", (".json",))
     report = _output(args.report, "--report", (".md",))
     plot = report.with_suffix(".png") if report else None  # .json, .md, .png: three files
@@ -330,22 +385,27 @@ def cmd_bench(args: argparse.Namespace) -> None:
         print(perf.table(result["perf"]))
         return
     scenarios = benchmarks.select(args.only)
-    suite = benchmarks.run_suite(scenarios, args.quick, params, args.workers,
-                                 progress=not args.quiet, seeds=args.seeds)
+    suite = benchmarks.run_suite(
+        scenarios, args.quick, params, args.workers, progress=not args.quiet, seeds=args.seeds
+    )
     outputs = [(json_path, lambda tmp: write_json(tmp, suite))]
     if report:
         from springworm_sim.plots import benchmark_figures
 
-        outputs += [(plot, lambda tmp: benchmark_figures(suite, tmp)),
-                    (report, lambda tmp: tmp.write_text(benchmarks.report(suite, plot.name)))]
+        outputs += [
+            (plot, lambda tmp: benchmark_figures(suite, tmp)),
+            (report, lambda tmp: tmp.write_text(benchmarks.report(suite, plot.name))),
+        ]
     write_together(outputs)
     print(benchmarks.table(suite))
     failed = [r["name"] for r in suite["scenarios"] if not r["passed"]]
     known = [r["name"] for r in suite["scenarios"] if "known_failure" in r and not r["passed"]]
-    print(f"{len(scenarios) - len(failed)}/{len(scenarios)} scenarios pass "
-          f"({suite['wall_time_s']:.0f} s)"
-          + (f"; known failures: {', '.join(known)}" if known else "")
-          + (f"; REGRESSIONS: {', '.join(suite['regressions'])}" if suite["regressions"] else ""))
+    print(
+        f"{len(scenarios) - len(failed)}/{len(scenarios)} scenarios pass "
+        f"({suite['wall_time_s']:.0f} s)"
+        + (f"; known failures: {', '.join(known)}" if known else "")
+        + (f"; REGRESSIONS: {', '.join(suite['regressions'])}" if suite["regressions"] else "")
+    )
     if suite["regressions"]:
         raise BenchmarkFailed
 
@@ -360,8 +420,9 @@ def cmd_params(args: argparse.Namespace) -> None:
     from springworm_sim.params import save_params
 
     if args.markdown and (args.params is not None or args.overrides or args.segments):
-        raise ParamError("--markdown: the table of the defaults; --params, --set and "
-                         "--segments do not apply")
+        raise ParamError(
+            "--markdown: the table of the defaults; --params, --set and --segments do not apply"
+        )
     params = _params(args)
     if args.markdown:
         print(parameter_table())
@@ -414,10 +475,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("rollout", help="run a gait headless, write metrics (and a video)")
     p.add_argument("--scene", default="flat", help="NAME[:key=value,...], e.g. wall")
     drive = p.add_mutually_exclusive_group()
-    drive.add_argument("--gait", default="forward",
-                       help="NAME[:key=value,...], e.g. turn:angle_deg=90")
-    drive.add_argument("--commands", metavar="FILE", help="remote control: a command stream "
-                       "(one command a line, '-' for stdin) instead of --gait")
+    drive.add_argument(
+        "--gait", default="forward", help="NAME[:key=value,...], e.g. turn:angle_deg=90"
+    )
+    drive.add_argument(
+        "--commands",
+        metavar="FILE",
+        help="remote control: a command stream "
+        "(one command a line, '-' for stdin) instead of --gait",
+    )
     p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--metrics", required=True, metavar="FILE.json")
@@ -430,13 +496,20 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("mission", help="the CRDM weld inspection mission on the RPV head")
     p.add_argument("--scene", default="rpv", help="rpv[:key=value,...], e.g. rpv:start_deg=20")
-    p.add_argument("--route", metavar="FILE", help="waypoints by hand (polar_deg azimuth_deg "
-                   "a line) instead of the planned route")
+    p.add_argument(
+        "--route",
+        metavar="FILE",
+        help="waypoints by hand (polar_deg azimuth_deg a line) instead of the planned route",
+    )
     p.add_argument("--metrics", required=True, metavar="FILE.json")
     _add_trajectory_outputs(p)
     p.add_argument("--camera", default="overview", help="overview or head")
-    p.add_argument("--fps", type=int, default=10, help="video frames per simulated second "
-                   "(the video plays at the mission's real pace)")
+    p.add_argument(
+        "--fps",
+        type=int,
+        default=10,
+        help="video frames per simulated second (the video plays at the mission's real pace)",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_param_options(p)
@@ -460,10 +533,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--report", metavar="FILE.md", help="Markdown report, with a plot beside it")
     p.add_argument("--quick", action="store_true", help="shorter runs where they still mean it")
     p.add_argument("--only", metavar="NAME,...", help="run only these scenarios")
-    p.add_argument("--seeds", type=int, default=1, metavar="N",
-                   help="run each scenario under seeds 0..N-1; it passes only under all")
-    p.add_argument("--perf", action="store_true",
-                   help="measure speed instead (flat crawl), with a profile of the step")
+    p.add_argument(
+        "--seeds",
+        type=int,
+        default=1,
+        metavar="N",
+        help="run each scenario under seeds 0..N-1; it passes only under all",
+    )
+    p.add_argument(
+        "--perf",
+        action="store_true",
+        help="measure speed instead (flat crawl), with a profile of the step",
+    )
     p.add_argument("--workers", type=int, help="parallel processes (default: every core)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_param_options(p)

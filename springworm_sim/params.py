@@ -77,8 +77,7 @@ def _check_fields(obj: Any, group: str) -> None:
         lo, hi = meta.get("lo"), meta.get("hi")
         if (lo is not None and value < lo) or (hi is not None and value > hi):
             unit = "" if meta["unit"] == "1" else f" {meta['unit']}"  # "1": a pure number
-            raise ParamError(f"{name}: must be in [{_fmt(lo)}, {_fmt(hi)}]{unit}, "
-                             f"got {value!r}")
+            raise ParamError(f"{name}: must be in [{_fmt(lo)}, {_fmt(hi)}]{unit}, got {value!r}")
 
 
 def _fmt(x: float | None) -> str:
@@ -89,62 +88,131 @@ def _fmt(x: float | None) -> str:
 class Backbone:
     """The rectangular helix spring between the tail and head plates."""
 
-    section_x: float = _p(0.044, "m", "assumed",
-                          "wire-centre side along x0 (lateral); fits the 65 mm width with the "
-                          "cable holes inside the 56 mm plates", 0.01, 0.065)
-    section_y: float = _p(0.040, "m", "assumed",
-                          "wire-centre side along y0 (vertical); fits the 75 mm height above "
-                          "the claws", 0.01, 0.075)
-    wire_diameter: float = _p(0.003, "m", "assumed",
-                              "standard 3 mm spring wire: thick enough for the axial stiffness "
-                              "that the 17.3 mm precompression implies", 0.0005, 0.008)
-    active_coils: float = _p(7.644, "1", "calibrated",
-                             "effective active coils; fitted (scripts/calibrate.py) to the "
-                             "article's 17.3 mm precompression under the earlier servo cables; "
-                             "on the reel cables it gives 17.8 mm (README: Validation)",
-                             1.0, 40.0)
-    free_length: float = _p(0.1273, "m", "assumed",
-                            "unloaded plate-to-plate length: precompressed by 17.3 mm at rest, "
-                            "with plates and claws the robot is the article's 206 mm long",
-                            0.04, 0.25)
-    youngs_modulus: float = _p(206e9, "Pa", "article",
-                               "high-carbon spring steel (article: material); handbook E", 1e9,
-                               400e9)
-    shear_modulus: float = _p(79.3e9, "Pa", "article",
-                              "high-carbon spring steel (article: material); handbook G", 1e9,
-                              200e9)
-    density: float = _p(7850.0, "kg/m^3", "article",
-                        "high-carbon steel (article: material); handbook density", 1000.0,
-                        20000.0)
-    segments: int = _p(10, "1", "assumed",
-                       "rigid bodies between the plates; 10 gives the validation figures within "
-                       "0.1 mm of 20 (springworm validate's segment study) at a third of the "
-                       "cost", 2, 60)
-    damping_ratio: float = _p(0.7, "1", "assumed",
-                              "damping of each joint's local mode; keeps the chain stable at the "
-                              "1 ms step with implicit damping, quasi-static gaits unaffected",
-                              0.0, 10.0)
-    precompression: float = _p(0.0173, "m", "article",
-                               "spring shortening at rest: the cable 1,4 displacement that holds "
-                               "the 283 g head parallel (article, Fig. 6c)", 0.0, 0.06)
+    section_x: float = _p(
+        0.044,
+        "m",
+        "assumed",
+        "wire-centre side along x0 (lateral); fits the 65 mm width with the "
+        "cable holes inside the 56 mm plates",
+        0.01,
+        0.065,
+    )
+    section_y: float = _p(
+        0.040,
+        "m",
+        "assumed",
+        "wire-centre side along y0 (vertical); fits the 75 mm height above the claws",
+        0.01,
+        0.075,
+    )
+    wire_diameter: float = _p(
+        0.003,
+        "m",
+        "assumed",
+        "standard 3 mm spring wire: thick enough for the axial stiffness "
+        "that the 17.3 mm precompression implies",
+        0.0005,
+        0.008,
+    )
+    active_coils: float = _p(
+        7.644,
+        "1",
+        "calibrated",
+        "effective active coils; fitted (scripts/calibrate.py) to the "
+        "article's 17.3 mm precompression under the earlier servo cables; "
+        "on the reel cables it gives 17.8 mm (README: Validation)",
+        1.0,
+        40.0,
+    )
+    free_length: float = _p(
+        0.1273,
+        "m",
+        "assumed",
+        "unloaded plate-to-plate length: precompressed by 17.3 mm at rest, "
+        "with plates and claws the robot is the article's 206 mm long",
+        0.04,
+        0.25,
+    )
+    youngs_modulus: float = _p(
+        206e9,
+        "Pa",
+        "article",
+        "high-carbon spring steel (article: material); handbook E",
+        1e9,
+        400e9,
+    )
+    shear_modulus: float = _p(
+        79.3e9,
+        "Pa",
+        "article",
+        "high-carbon spring steel (article: material); handbook G",
+        1e9,
+        200e9,
+    )
+    density: float = _p(
+        7850.0,
+        "kg/m^3",
+        "article",
+        "high-carbon steel (article: material); handbook density",
+        1000.0,
+        20000.0,
+    )
+    segments: int = _p(
+        10,
+        "1",
+        "assumed",
+        "rigid bodies between the plates; 10 gives the validation figures within "
+        "0.1 mm of 20 (springworm validate's segment study) at a third of the "
+        "cost",
+        2,
+        60,
+    )
+    damping_ratio: float = _p(
+        0.7,
+        "1",
+        "assumed",
+        "damping of each joint's local mode; keeps the chain stable at the "
+        "1 ms step with implicit damping, quasi-static gaits unaffected",
+        0.0,
+        10.0,
+    )
+    precompression: float = _p(
+        0.0173,
+        "m",
+        "article",
+        "spring shortening at rest: the cable 1,4 displacement that holds "
+        "the 283 g head parallel (article, Fig. 6c)",
+        0.0,
+        0.06,
+    )
     plate_thickness: float = _p(0.003, "m", "assumed", "aluminium end plates", 0.0005, 0.02)
-    plate_density: float = _p(2700.0, "kg/m^3", "assumed",
-                              "aluminium plates; only the bare bench specimen needs it", 500.0,
-                              20000.0)
-    plate_x: float = _p(0.056, "m", "assumed", "end plate side along x0, covers the section",
-                        0.01, 0.065)
-    plate_y: float = _p(0.052, "m", "assumed", "end plate side along y0, covers the section",
-                        0.01, 0.075)
+    plate_density: float = _p(
+        2700.0,
+        "kg/m^3",
+        "assumed",
+        "aluminium plates; only the bare bench specimen needs it",
+        500.0,
+        20000.0,
+    )
+    plate_x: float = _p(
+        0.056, "m", "assumed", "end plate side along x0, covers the section", 0.01, 0.065
+    )
+    plate_y: float = _p(
+        0.052, "m", "assumed", "end plate side along y0, covers the section", 0.01, 0.075
+    )
 
     def __post_init__(self) -> None:
         _check_fields(self, "backbone")
         if self.plate_x < self.section_x or self.plate_y < self.section_y:
-            raise ParamError("backbone.plate_x/plate_y: the plates must cover the spring section "
-                             f"({self.section_x:g} x {self.section_y:g} m)")
+            raise ParamError(
+                "backbone.plate_x/plate_y: the plates must cover the spring section "
+                f"({self.section_x:g} x {self.section_y:g} m)"
+            )
         if self.free_length - self.solid_length < self.precompression + 0.04:
             raise ParamError(
                 f"backbone.active_coils: solid length {self.solid_length:g} m leaves less than "
-                f"the precompression plus a 40 mm stroke of the {self.free_length:g} m free length")
+                f"the precompression plus a 40 mm stroke of the {self.free_length:g} m free length"
+            )
 
     @property
     def rest_length(self) -> float:
@@ -172,38 +240,88 @@ class Backbone:
 class Cables:
     """The four braided cables, their reels and motors."""
 
-    hole_x: float = _p(0.022, "m", "assumed",
-                       "x0 offset of the cable holes: at the section's wire corners", 0.002,
-                       0.0325)
-    hole_y: float = _p(0.020, "m", "assumed",
-                       "y0 offset of the cable holes: at the section's wire corners", 0.002,
-                       0.0375)
-    reel_radius: float = _p(0.002, "m", "derived",
-                            "85 rpm x 2 pi x 2 mm = 17.8 mm/s of cable: two 34 mm strokes a "
-                            "cycle give the article's 8.9 mm/s", 0.0005, 0.02)
+    hole_x: float = _p(
+        0.022,
+        "m",
+        "assumed",
+        "x0 offset of the cable holes: at the section's wire corners",
+        0.002,
+        0.0325,
+    )
+    hole_y: float = _p(
+        0.020,
+        "m",
+        "assumed",
+        "y0 offset of the cable holes: at the section's wire corners",
+        0.002,
+        0.0375,
+    )
+    reel_radius: float = _p(
+        0.002,
+        "m",
+        "derived",
+        "85 rpm x 2 pi x 2 mm = 17.8 mm/s of cable: two 34 mm strokes a "
+        "cycle give the article's 8.9 mm/s",
+        0.0005,
+        0.02,
+    )
     motor_speed_rpm: float = _p(85.0, "rpm", "article", "motor speed at top speed", 1.0, 1000.0)
-    force_limit: float = _p(40.0, "N", "assumed",
-                            "stall pull of a micromotor on a 2 mm reel (0.08 N m); above the "
-                            "about 30 N a 51 mm compression needs", 1.0, 500.0)
-    stiffness: float = _p(20000.0, "N/m", "assumed",
-                          "series stiffness of the reel servo and 0.3 mm PE line", 100.0, 1e6)
-    reel_armature: float = _p(0.01, "kg", "assumed",
-                              "the reel and motor's inertia seen by the cable (J / r^2): "
-                              "small, so the servo's own mode (sqrt(stiffness / armature) = "
-                              "1400 rad/s) is far above the gait's, as for the article's "
-                              "position-controlled motors", 1e-4, 10.0)
-    reel_damping: float = _p(0.0, "N s/m", "assumed",
-                             "the motor's own damping on the reel, outside its servo's force "
-                             "limit: none at the 1 ms step, where a saturated reel settles; "
-                             "from 1.5 ms a saturated reel rings without it, and 100 (F dt / c "
-                             "= 0.8 mm a 2 ms step) settles it (docs/speed.md); the real "
-                             "motor's back-EMF is about 1900", 0.0, 1e4)
-    reel_travel: float = _p(0.06, "m", "assumed",
-                            "most cable a reel can pay out past rest (its leg above the plate)",
-                            0.01, 0.2)
-    passive_tension: float = _p(0.3, "N", "assumed",
-                                "small force that keeps a passive cable taut on the bench, as in "
-                                "the article's FEM", 0.0, 5.0)
+    force_limit: float = _p(
+        40.0,
+        "N",
+        "assumed",
+        "stall pull of a micromotor on a 2 mm reel (0.08 N m); above the "
+        "about 30 N a 51 mm compression needs",
+        1.0,
+        500.0,
+    )
+    stiffness: float = _p(
+        20000.0,
+        "N/m",
+        "assumed",
+        "series stiffness of the reel servo and 0.3 mm PE line",
+        100.0,
+        1e6,
+    )
+    reel_armature: float = _p(
+        0.01,
+        "kg",
+        "assumed",
+        "the reel and motor's inertia seen by the cable (J / r^2): "
+        "small, so the servo's own mode (sqrt(stiffness / armature) = "
+        "1400 rad/s) is far above the gait's, as for the article's "
+        "position-controlled motors",
+        1e-4,
+        10.0,
+    )
+    reel_damping: float = _p(
+        0.0,
+        "N s/m",
+        "assumed",
+        "the motor's own damping on the reel, outside its servo's force "
+        "limit: none at the 1 ms step, where a saturated reel settles; "
+        "from 1.5 ms a saturated reel rings without it, and 100 (F dt / c "
+        "= 0.8 mm a 2 ms step) settles it (docs/speed.md); the real "
+        "motor's back-EMF is about 1900",
+        0.0,
+        1e4,
+    )
+    reel_travel: float = _p(
+        0.06,
+        "m",
+        "assumed",
+        "most cable a reel can pay out past rest (its leg above the plate)",
+        0.01,
+        0.2,
+    )
+    passive_tension: float = _p(
+        0.3,
+        "N",
+        "assumed",
+        "small force that keeps a passive cable taut on the bench, as in the article's FEM",
+        0.0,
+        5.0,
+    )
     diameter: float = _p(0.0003, "m", "assumed", "braided PE line (drawn only)", 0.0001, 0.002)
 
     def __post_init__(self) -> None:
@@ -220,44 +338,98 @@ class Claws:
     """The two flexible claws: a steel sheet with five cantilevers, one magnet on each."""
 
     sheet_thickness: float = _p(0.0007, "m", "article", "0.7 mm stainless sheet", 0.0001, 0.005)
-    sheet_modulus: float = _p(193e9, "Pa", "article",
-                              "stainless steel (article: material); handbook E", 1e9, 400e9)
+    sheet_modulus: float = _p(
+        193e9, "Pa", "article", "stainless steel (article: material); handbook E", 1e9, 400e9
+    )
     hub_radius: float = _p(0.010, "m", "assumed", "bolted centre of the sheet", 0.002, 0.03)
-    cantilever_length: float = _p(0.030, "m", "assumed",
-                                  "circumferential arm from hub to magnet; soft enough to wrap a "
-                                  "300 mm cylinder", 0.005, 0.08)
-    cantilever_width: float = _p(0.0045, "m", "assumed",
-                                 "arm width: narrow enough that the magnets pull all ten onto the "
-                                 "article's 300 mm cylinder (Fig. 1d; at 5 mm one stays 0.9 mm "
-                                 "off), wide enough for the 20 mm step under every seed (at 4 mm "
-                                 "4 of 12 seeds lose it)", 0.001, 0.03)
-    magnet_radius_on_claw: float = _p(0.0237, "m", "assumed",
-                                      "distance of each magnet centre from the claw centre: "
-                                      "the claws span the robot's 65 mm width", 0.005, 0.05)
+    cantilever_length: float = _p(
+        0.030,
+        "m",
+        "assumed",
+        "circumferential arm from hub to magnet; soft enough to wrap a 300 mm cylinder",
+        0.005,
+        0.08,
+    )
+    cantilever_width: float = _p(
+        0.0045,
+        "m",
+        "assumed",
+        "arm width: narrow enough that the magnets pull all ten onto the "
+        "article's 300 mm cylinder (Fig. 1d; at 5 mm one stays 0.9 mm "
+        "off), wide enough for the 20 mm step under every seed (at 4 mm "
+        "4 of 12 seeds lose it)",
+        0.001,
+        0.03,
+    )
+    magnet_radius_on_claw: float = _p(
+        0.0237,
+        "m",
+        "assumed",
+        "distance of each magnet centre from the claw centre: "
+        "the claws span the robot's 65 mm width",
+        0.005,
+        0.05,
+    )
     magnet_diameter: float = _p(0.020, "m", "article", "2 cm micro-electromagnets", 0.005, 0.05)
     magnet_height: float = _p(0.010, "m", "assumed", "electromagnet body height", 0.002, 0.03)
-    magnet_force: float = _p(12.8, "N", "calibrated",
-                             "pull of one magnet seated on flat steel: the article's 0.5 kg wall "
-                             "climb falls at 11.8 N; 12.8 N holds it and gives the article's 16 "
-                             "N on its 500 mm sphere within 10 % (17.3 N, pulled along the "
-                             "surface at the end plate; docs/claw.md)", 0.0, 100.0)
-    air_gap_scale: float = _p(0.0005, "m", "assumed",
-                              "air gap g0 at which a magnet's pull falls to a quarter: "
-                              "F = magnet_force / (1 + g / g0)^2, the magnetic circuit of a pot "
-                              "magnet whose iron runs near saturation (docs/claw.md): 51 % at "
-                              "0.2 mm, 11 % at 1 mm", 1e-6, 0.01)
-    pads_per_magnet: int = _p(3, "1", "assumed",
-                              "contact pads on each magnet's face: 3 seat the face flat on "
-                              "steel; 1 (at the centre) is the cheaper trade-off", 1, 3)
-    contact_gap: float = _p(0.004, "m", "assumed",
-                            "range across which a magnet is simulated to pull (beyond it the "
-                            "force-gap law is under 1.3 % of contact)", 0.0, 0.02)
-    relay_delay: float = _p(0.012, "s", "article",
-                            "relay response < 12 ms; the magnet force follows a first-order lag "
-                            "that completes 95 % of a switch in this time", 0.0, 0.2)
-    offset: float = _p(0.0123, "m", "assumed",
-                       "claw centre beyond the plate's outer face; with the claw radius and "
-                       "plates the robot is 206 mm long", 0.0, 0.06)
+    magnet_force: float = _p(
+        12.8,
+        "N",
+        "calibrated",
+        "pull of one magnet seated on flat steel: the article's 0.5 kg wall "
+        "climb falls at 11.8 N; 12.8 N holds it and gives the article's 16 "
+        "N on its 500 mm sphere within 10 % (17.3 N, pulled along the "
+        "surface at the end plate; docs/claw.md)",
+        0.0,
+        100.0,
+    )
+    air_gap_scale: float = _p(
+        0.0005,
+        "m",
+        "assumed",
+        "air gap g0 at which a magnet's pull falls to a quarter: "
+        "F = magnet_force / (1 + g / g0)^2, the magnetic circuit of a pot "
+        "magnet whose iron runs near saturation (docs/claw.md): 51 % at "
+        "0.2 mm, 11 % at 1 mm",
+        1e-6,
+        0.01,
+    )
+    pads_per_magnet: int = _p(
+        3,
+        "1",
+        "assumed",
+        "contact pads on each magnet's face: 3 seat the face flat on "
+        "steel; 1 (at the centre) is the cheaper trade-off",
+        1,
+        3,
+    )
+    contact_gap: float = _p(
+        0.004,
+        "m",
+        "assumed",
+        "range across which a magnet is simulated to pull (beyond it the "
+        "force-gap law is under 1.3 % of contact)",
+        0.0,
+        0.02,
+    )
+    relay_delay: float = _p(
+        0.012,
+        "s",
+        "article",
+        "relay response < 12 ms; the magnet force follows a first-order lag "
+        "that completes 95 % of a switch in this time",
+        0.0,
+        0.2,
+    )
+    offset: float = _p(
+        0.0123,
+        "m",
+        "assumed",
+        "claw centre beyond the plate's outer face; with the claw radius and "
+        "plates the robot is 206 mm long",
+        0.0,
+        0.06,
+    )
 
     def __post_init__(self) -> None:
         _check_fields(self, "claws")
@@ -282,9 +454,14 @@ class Masses:
     """How the article's 670 g is distributed."""
 
     total: float = _p(0.670, "kg", "article", "robot mass", 0.1, 5.0)
-    head: float = _p(0.283, "kg", "article",
-                     "head claw and motors, lumped at the head plate in the article's FEM", 0.05,
-                     2.0)
+    head: float = _p(
+        0.283,
+        "kg",
+        "article",
+        "head claw and motors, lumped at the head plate in the article's FEM",
+        0.05,
+        2.0,
+    )
     magnet: float = _p(0.012, "kg", "assumed", "one 2 cm electromagnet", 0.001, 0.1)
     sheet: float = _p(0.010, "kg", "assumed", "one claw sheet with its connector", 0.001, 0.1)
 
@@ -301,19 +478,41 @@ class Contact:
     """Contact, friction and constraint-solver settings, the same in every scene."""
 
     friction: float = _p(0.6, "1", "assumed", "dry steel on steel, static", 0.0, 3.0)
-    timeconst: float = _p(0.004, "s", "assumed",
-                          "contact stiffness (solref): stiff enough that 1.5 mm pads sink "
-                          "well under their own size, resolved by the 1 ms step; a longer "
-                          "step needs three steps of it (docs/speed.md)", 0.0005, 0.1)
-    solimp_width: float = _p(0.0002, "m", "assumed",
-                             "penetration over which the contact impedance builds (solimp)",
-                             1e-6, 0.01)
-    cone: str = _p("elliptic", "-", "assumed", "elliptic cones with impratio stop creep",
-                   choices=("elliptic", "pyramidal"))
-    impratio: float = _p(10.0, "1", "assumed", "stiff friction: a held claw does not creep", 1.0,
-                         100.0)
-    solver: str = _p("Newton", "-", "assumed", "fast convergence for a small chain",
-                     choices=("Newton", "CG", "PGS"))
+    timeconst: float = _p(
+        0.004,
+        "s",
+        "assumed",
+        "contact stiffness (solref): stiff enough that 1.5 mm pads sink "
+        "well under their own size, resolved by the 1 ms step; a longer "
+        "step needs three steps of it (docs/speed.md)",
+        0.0005,
+        0.1,
+    )
+    solimp_width: float = _p(
+        0.0002,
+        "m",
+        "assumed",
+        "penetration over which the contact impedance builds (solimp)",
+        1e-6,
+        0.01,
+    )
+    cone: str = _p(
+        "elliptic",
+        "-",
+        "assumed",
+        "elliptic cones with impratio stop creep",
+        choices=("elliptic", "pyramidal"),
+    )
+    impratio: float = _p(
+        10.0, "1", "assumed", "stiff friction: a held claw does not creep", 1.0, 100.0
+    )
+    solver: str = _p(
+        "Newton",
+        "-",
+        "assumed",
+        "fast convergence for a small chain",
+        choices=("Newton", "CG", "PGS"),
+    )
     iterations: int = _p(50, "1", "assumed", "solver iterations", 1, 1000)
     noslip_iterations: int = _p(0, "1", "assumed", "extra no-slip passes", 0, 100)
 
@@ -325,14 +524,24 @@ class Contact:
 class Sim:
     """Time stepping."""
 
-    timestep: float = _p(0.001, "s", "assumed",
-                         "1 ms: every figure holds under 12 seeds; at 1.5 ms the step and the 3 kg "
-                         "control fail under 3 of 12, at 2 ms the 3 kg control hangs on "
-                         "(docs/speed.md)", 1e-5, 0.01)
-    integrator: str = _p("discrete", "-", "assumed",
-                         "MuJoCo 4's position-implicit integrator: the stiff spring joints and "
-                         "reel servos are stable at any segment count",
-                         choices=("discrete", "implicitfast", "implicit", "Euler", "RK4"))
+    timestep: float = _p(
+        0.001,
+        "s",
+        "assumed",
+        "1 ms: every figure holds under 12 seeds; at 1.5 ms the step and the 3 kg "
+        "control fail under 3 of 12, at 2 ms the 3 kg control hangs on "
+        "(docs/speed.md)",
+        1e-5,
+        0.01,
+    )
+    integrator: str = _p(
+        "discrete",
+        "-",
+        "assumed",
+        "MuJoCo 4's position-implicit integrator: the stiff spring joints and "
+        "reel servos are stable at any segment count",
+        choices=("discrete", "implicitfast", "implicit", "Euler", "RK4"),
+    )
 
     def __post_init__(self) -> None:
         _check_fields(self, "sim")
@@ -352,16 +561,21 @@ class Params:
     def __post_init__(self) -> None:
         bb, cb = self.backbone, self.cables
         if cb.hole_x > bb.plate_x / 2 or cb.hole_y > bb.plate_y / 2:
-            raise ParamError(f"cables.hole_x/hole_y: the holes must lie on the plates "
-                             f"(|x| <= {bb.plate_x / 2:g} m, |y| <= {bb.plate_y / 2:g} m)")
+            raise ParamError(
+                f"cables.hole_x/hole_y: the holes must lie on the plates "
+                f"(|x| <= {bb.plate_x / 2:g} m, |y| <= {bb.plate_y / 2:g} m)"
+            )
         tail = self.tail_mass
         if tail < self.masses.claw():
             raise ParamError(
                 f"masses.total: {self.masses.total:g} kg leaves {tail:.3f} kg for the tail "
-                f"assembly, less than one claw ({self.masses.claw():.3f} kg)")
+                f"assembly, less than one claw ({self.masses.claw():.3f} kg)"
+            )
         if self.masses.head < self.masses.claw():
-            raise ParamError(f"masses.head: {self.masses.head:g} kg is less than one claw "
-                             f"({self.masses.claw():.3f} kg)")
+            raise ParamError(
+                f"masses.head: {self.masses.head:g} kg is less than one claw "
+                f"({self.masses.claw():.3f} kg)"
+            )
 
     @property
     def tail_mass(self) -> float:
@@ -384,15 +598,17 @@ def from_dict(data: dict[str, Any], base: Params | None = None, origin: str = ""
     groups = {}
     for group, values in data.items():
         if group not in GROUPS:
-            raise ParamError(f"{where}unknown parameter group {group!r}; "
-                             f"allowed: {', '.join(GROUPS)}")
+            raise ParamError(
+                f"{where}unknown parameter group {group!r}; allowed: {', '.join(GROUPS)}"
+            )
         if not isinstance(values, dict):
             raise ParamError(f"{where}{group}: expected a table of values")
         allowed = {f.name for f in dataclasses.fields(GROUPS[group])}
         for key in values:
             if key not in allowed:
-                raise ParamError(f"{where}unknown parameter {group}.{key}; "
-                                 f"allowed: {', '.join(sorted(allowed))}")
+                raise ParamError(
+                    f"{where}unknown parameter {group}.{key}; allowed: {', '.join(sorted(allowed))}"
+                )
         try:
             groups[group] = dataclasses.replace(getattr(base, group), **values)
         except ParamError as exc:  # a value's own check: say which file it came from
@@ -447,15 +663,19 @@ def with_overrides(params: Params, overrides: list[str]) -> Params:
         key, sep, text = item.partition("=")
         group, dot, name = key.strip().partition(".")
         if not sep or not dot:
-            raise ParamError(f"--set {item!r}: expected GROUP.FIELD=VALUE, "
-                             "e.g. backbone.segments=8")
+            raise ParamError(
+                f"--set {item!r}: expected GROUP.FIELD=VALUE, e.g. backbone.segments=8"
+            )
         if group not in GROUPS:
-            raise ParamError(f"--set {item!r}: unknown parameter group {group!r}; "
-                             f"allowed: {', '.join(GROUPS)}")
+            raise ParamError(
+                f"--set {item!r}: unknown parameter group {group!r}; allowed: {', '.join(GROUPS)}"
+            )
         kinds = {f.name: f.type for f in dataclasses.fields(GROUPS[group])}
         if name not in kinds:
-            raise ParamError(f"--set {item!r}: unknown parameter {group}.{name}; "
-                             f"allowed: {', '.join(sorted(kinds))}")
+            raise ParamError(
+                f"--set {item!r}: unknown parameter {group}.{name}; "
+                f"allowed: {', '.join(sorted(kinds))}"
+            )
         params = from_dict({group: {name: _parse_value(text.strip(), kinds[name])}}, params)
     return params
 

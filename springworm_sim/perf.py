@@ -50,15 +50,17 @@ def _start(model: mujoco.MjModel, traj: Trajectory) -> mujoco.MjData:
 
 
 # MuJoCo's stage timers in the profile; the position stage's parts are indented in the table.
-STAGES = {"position": mujoco.mjtTimer.mjTIMER_POSITION,
-          "kinematics_and_tendons": mujoco.mjtTimer.mjTIMER_POS_KINEMATICS,
-          "inertia": mujoco.mjtTimer.mjTIMER_POS_INERTIA,
-          "collision": mujoco.mjtTimer.mjTIMER_POS_COLLISION,
-          "constraint_rows": mujoco.mjtTimer.mjTIMER_POS_MAKE,
-          "velocity": mujoco.mjtTimer.mjTIMER_VELOCITY,
-          "actuation": mujoco.mjtTimer.mjTIMER_ACTUATION,
-          "constraint_solve": mujoco.mjtTimer.mjTIMER_CONSTRAINT,
-          "step": mujoco.mjtTimer.mjTIMER_STEP}
+STAGES = {
+    "position": mujoco.mjtTimer.mjTIMER_POSITION,
+    "kinematics_and_tendons": mujoco.mjtTimer.mjTIMER_POS_KINEMATICS,
+    "inertia": mujoco.mjtTimer.mjTIMER_POS_INERTIA,
+    "collision": mujoco.mjtTimer.mjTIMER_POS_COLLISION,
+    "constraint_rows": mujoco.mjtTimer.mjTIMER_POS_MAKE,
+    "velocity": mujoco.mjtTimer.mjTIMER_VELOCITY,
+    "actuation": mujoco.mjtTimer.mjTIMER_ACTUATION,
+    "constraint_solve": mujoco.mjtTimer.mjTIMER_CONSTRAINT,
+    "step": mujoco.mjtTimer.mjTIMER_STEP,
+}
 POSITION_PARTS = ("kinematics_and_tendons", "inertia", "collision", "constraint_rows")
 
 
@@ -90,9 +92,15 @@ def profile_replay(model: mujoco.MjModel, traj: Trajectory) -> dict:
         counts += data.ncon, data.nefc, data.solver_niter[0]
         n += 1
     counts /= n
-    return {"stages_us": {name: data.timer[t].duration / max(data.timer[t].number, 1) * 1e6
-                          for name, t in STAGES.items()},
-            "contacts": counts[0], "constraint_rows": counts[1], "solver_iterations": counts[2]}
+    return {
+        "stages_us": {
+            name: data.timer[t].duration / max(data.timer[t].number, 1) * 1e6
+            for name, t in STAGES.items()
+        },
+        "contacts": counts[0],
+        "constraint_rows": counts[1],
+        "solver_iterations": counts[2],
+    }
 
 
 def batch_steps_per_s(model: mujoco.MjModel, traj: Trajectory, threads: int) -> float:
@@ -128,9 +136,13 @@ def yardstick(passes: int = TIMING_PASSES) -> dict:
             mujoco.mj_step(model, data)
         times.append(time.perf_counter() - start)
     step_s = float(np.median(times)) / YARDSTICK_STEPS
-    return {"humanoid_real_time_factor": model.opt.timestep / step_s,
-            "humanoid_us_per_step": step_s * 1e6, "humanoid_timestep": model.opt.timestep,
-            "humanoid_nv": model.nv, "humanoid_contacts_at_end": int(data.ncon)}
+    return {
+        "humanoid_real_time_factor": model.opt.timestep / step_s,
+        "humanoid_us_per_step": step_s * 1e6,
+        "humanoid_timestep": model.opt.timestep,
+        "humanoid_nv": model.nv,
+        "humanoid_contacts_at_end": int(data.ncon),
+    }
 
 
 def whole_process(params: Params, duration: float) -> tuple[float, float]:
@@ -138,10 +150,23 @@ def whole_process(params: Params, duration: float) -> tuple[float, float]:
     from outside: interpreter start, imports, compilation, the rollout and the metrics file."""
     with tempfile.TemporaryDirectory() as tmp:
         save_params(params, Path(tmp) / "params.toml")
-        command = [sys.executable, "-m", "springworm_sim.cli", "rollout", "--scene", "flat",
-                   "--gait", "forward", "--duration", str(duration), "--quiet",
-                   "--params", str(Path(tmp) / "params.toml"), "--metrics",
-                   str(Path(tmp) / "m.json")]
+        command = [
+            sys.executable,
+            "-m",
+            "springworm_sim.cli",
+            "rollout",
+            "--scene",
+            "flat",
+            "--gait",
+            "forward",
+            "--duration",
+            str(duration),
+            "--quiet",
+            "--params",
+            str(Path(tmp) / "params.toml"),
+            "--metrics",
+            str(Path(tmp) / "m.json"),
+        ]
         start = time.perf_counter()
         subprocess.run(command, check=True, capture_output=True)
         wall = time.perf_counter() - start
@@ -176,14 +201,15 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
         spec.compile()
         compile_s.append(time.perf_counter() - start)
     process_sim_s, process_wall_s = whole_process(params, duration)
-    passes = [{n: batch_steps_per_s(model, traj, n) for n in (1, 2)}
-              for _ in range(BATCH_PASSES)]
+    passes = [{n: batch_steps_per_s(model, traj, n) for n in (1, 2)} for _ in range(BATCH_PASSES)]
     scalings = [p[2] / p[1] for p in passes]
     sps = {n: float(np.median([p[n] for p in passes])) for n in (1, 2)}
     ruler = yardstick()
     start = time.perf_counter()
-    frames = sum(1 for _ in render_frames(model, traj.time[:RENDER_FRAMES], traj.qpos,
-                                          fps=round(1 / RECORD_S)))
+    frames = sum(
+        1
+        for _ in render_frames(model, traj.time[:RENDER_FRAMES], traj.qpos, fps=round(1 / RECORD_S))
+    )
     render_s = time.perf_counter() - start
     return {
         "flat_forward": {
@@ -199,16 +225,26 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
             "mean_speed_mm_s": summary["mean_speed_mm_s"],
             "profile": profile,
         },
-        "batch": {"rollouts": BATCH_ROLLOUTS, "steps_each": BATCH_STEPS,
-                  "steps_per_s": {str(n): v for n, v in sps.items()},
-                  "scaling": float(np.median(scalings)), "scaling_passes": scalings},
+        "batch": {
+            "rollouts": BATCH_ROLLOUTS,
+            "steps_each": BATCH_STEPS,
+            "steps_per_s": {str(n): v for n, v in sps.items()},
+            "scaling": float(np.median(scalings)),
+            "scaling_passes": scalings,
+        },
         "yardstick": ruler,
         "compile_ms": float(np.median(compile_s) * 1e3),
         "render_fps": frames / render_s,
         "render_size": [640, 480],
-        "model": {"nv": model.nv, "ngeom": model.ngeom, "timestep": model.opt.timestep,
-                  "integrator": params.sim.integrator, "solver": params.contact.solver,
-                  "cone": params.contact.cone, "segments": params.backbone.segments},
+        "model": {
+            "nv": model.nv,
+            "ngeom": model.ngeom,
+            "timestep": model.opt.timestep,
+            "integrator": params.sim.integrator,
+            "solver": params.contact.solver,
+            "cone": params.contact.cone,
+            "segments": params.backbone.segments,
+        },
     }
 
 
@@ -216,34 +252,61 @@ def table(perf: dict) -> str:
     """The speed figures as lines of text, with the targets of the [bench] issue."""
     ff, batch = perf["flat_forward"], perf["batch"]
     rows = [
-        ("flat_forward.whole_process_real_time_factor",
-         f"{ff['whole_process_real_time_factor']:.2f}",
-         ">= 10 on one core (a fresh process, timed outside)"),
+        (
+            "flat_forward.whole_process_real_time_factor",
+            f"{ff['whole_process_real_time_factor']:.2f}",
+            ">= 10 on one core (a fresh process, timed outside)",
+        ),
         ("flat_forward.real_time_factor", f"{ff['real_time_factor']:.2f}", "the pipeline"),
-        ("flat_forward.bare_step_real_time_factor", f"{ff['bare_step_real_time_factor']:.2f}",
-         "the limit"),
-        ("flat_forward.overhead_ratio", f"{ff['overhead_ratio']:.3f}",
-         f"<= 1.10 (median of {', '.join(f'{x:.2f}' for x in ff['overhead_ratio_passes'])})"),
+        (
+            "flat_forward.bare_step_real_time_factor",
+            f"{ff['bare_step_real_time_factor']:.2f}",
+            "the limit",
+        ),
+        (
+            "flat_forward.overhead_ratio",
+            f"{ff['overhead_ratio']:.3f}",
+            f"<= 1.10 (median of {', '.join(f'{x:.2f}' for x in ff['overhead_ratio_passes'])})",
+        ),
         ("flat_forward.us_per_step", f"{ff['us_per_step']:.0f}", ""),
         ("batch.steps_per_s[1]", f"{batch['steps_per_s']['1']:.0f}", ""),
         ("batch.steps_per_s[2]", f"{batch['steps_per_s']['2']:.0f}", ""),
-        ("batch.scaling", f"{batch['scaling']:.2f}",
-         f">= 1.5 (median of {', '.join(f'{x:.2f}' for x in batch['scaling_passes'])})"),
-        ("yardstick.humanoid_real_time_factor",
-         f"{perf['yardstick']['humanoid_real_time_factor']:.1f}",
-         f"dm_control's humanoid, bare, {perf['yardstick']['humanoid_us_per_step']:.0f} us/step"),
-        ("worm / humanoid, per simulated second",
-         f"{perf['yardstick']['humanoid_real_time_factor'] / ff['bare_step_real_time_factor']:.1f}",
-         "the bare steps' ratio"),
+        (
+            "batch.scaling",
+            f"{batch['scaling']:.2f}",
+            f">= 1.5 (median of {', '.join(f'{x:.2f}' for x in batch['scaling_passes'])})",
+        ),
+        (
+            "yardstick.humanoid_real_time_factor",
+            f"{perf['yardstick']['humanoid_real_time_factor']:.1f}",
+            f"dm_control's humanoid, bare, {perf['yardstick']['humanoid_us_per_step']:.0f} us/step",
+        ),
+        (
+            "worm / humanoid, per simulated second",
+            f"{perf['yardstick']['humanoid_real_time_factor'] / ff['bare_step_real_time_factor']:.1f}",
+            "the bare steps' ratio",
+        ),
         ("compile_ms", f"{perf['compile_ms']:.1f}", ""),
         ("render_fps (640x480)", f"{perf['render_fps']:.1f}", ""),
     ]
     prof = ff["profile"]
-    rows += [(f"profile: {'  ' * (name in POSITION_PARTS)}{name.replace('_', ' ')}",
-              f"{us:.0f}", "us/step") for name, us in prof["stages_us"].items()]
-    rows += [("profile: contacts / constraint rows", f"{prof['contacts']:.1f} / "
-              f"{prof['constraint_rows']:.1f}", ""),
-             ("profile: solver iterations", f"{prof['solver_iterations']:.2f}", "per step")]
+    rows += [
+        (
+            f"profile: {'  ' * (name in POSITION_PARTS)}{name.replace('_', ' ')}",
+            f"{us:.0f}",
+            "us/step",
+        )
+        for name, us in prof["stages_us"].items()
+    ]
+    rows += [
+        (
+            "profile: contacts / constraint rows",
+            f"{prof['contacts']:.1f} / {prof['constraint_rows']:.1f}",
+            "",
+        ),
+        ("profile: solver iterations", f"{prof['solver_iterations']:.2f}", "per step"),
+    ]
     width = max(len(r[0]) for r in rows)
-    return "\n".join(f"{name:<{width}}  {value:>10}  {target}".rstrip()
-                     for name, value, target in rows)
+    return "\n".join(
+        f"{name:<{width}}  {value:>10}  {target}".rstrip() for name, value, target in rows
+    )

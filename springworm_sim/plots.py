@@ -15,8 +15,12 @@ if TYPE_CHECKING:
     from springworm_sim.validate import BenchRecord
 
 SIM_STYLE = {"color": "tab:blue", "lw": 2.0, "label": "simulation"}
-THEORY_STYLE = {"color": "tab:orange", "lw": 1.5, "ls": "--",
-                "label": "theory (constant curvature)"}
+THEORY_STYLE = {
+    "color": "tab:orange",
+    "lw": 1.5,
+    "ls": "--",
+    "label": "theory (constant curvature)",
+}
 
 
 def bending_angle(records: dict[str, BenchRecord], precompression_mm: float, path: Path) -> None:
@@ -32,8 +36,13 @@ def bending_angle(records: dict[str, BenchRecord], precompression_mm: float, pat
         ax.axhline(0, color="0.7", lw=0.8)
         ax.set(title=title, xlabel="driving displacement (mm)", ylabel="bending angle (deg)")
         ax.grid(alpha=0.3)
-    axes[1].axvline(precompression_mm, color="tab:red", lw=1, ls=":",
-                    label=f"parallel again: {precompression_mm:.1f} mm")
+    axes[1].axvline(
+        precompression_mm,
+        color="tab:red",
+        lw=1,
+        ls=":",
+        label=f"parallel again: {precompression_mm:.1f} mm",
+    )
     axes[1].axvline(17.3, color="k", lw=1, ls="-.", label="article: 17.3 mm")
     axes[1].legend(loc="upper left", fontsize=8)
     axes[0].legend(loc="upper left", fontsize=8)
@@ -42,8 +51,7 @@ def bending_angle(records: dict[str, BenchRecord], precompression_mm: float, pat
     plt.close(fig)
 
 
-def top_position(records: dict[str, BenchRecord], errors_mm: dict[str, float],
-                 path: Path) -> None:
+def top_position(records: dict[str, BenchRecord], errors_mm: dict[str, float], path: Path) -> None:
     """Trajectory of the head-plate centre O1 in the bending plane (article Fig. 7), titled with
     each test's maximum theory-vs-simulation error (``errors_mm``)."""
     cases = (("yaw", 0, "x0"), ("pitch", 1, "y0"), ("pitch_unloaded", 1, "y0"))
@@ -52,9 +60,12 @@ def top_position(records: dict[str, BenchRecord], errors_mm: dict[str, float],
         rec = records[name]
         ax.plot(rec.head_pos[:, axis] * 1e3, rec.head_pos[:, 2] * 1e3, **SIM_STYLE)
         ax.plot(rec.theory_pos[:, axis] * 1e3, rec.theory_pos[:, 2] * 1e3, **THEORY_STYLE)
-        ax.set(title=f"{name}: max error {errors_mm[name]:.2f} mm (>= 5 deg)",
-               xlabel=f"{label} (mm)",
-               ylabel="z0 (mm)", aspect="equal")
+        ax.set(
+            title=f"{name}: max error {errors_mm[name]:.2f} mm (>= 5 deg)",
+            xlabel=f"{label} (mm)",
+            ylabel="z0 (mm)",
+            aspect="equal",
+        )
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8)
     fig.tight_layout()
@@ -67,10 +78,14 @@ def driving_forces(records: dict[str, BenchRecord], path: Path) -> None:
     fig, ax = plt.subplots(figsize=(6.5, 4.4))
     for name, rec in records.items():
         cables = ",".join(str(i) for i in rec.test.driving)
-        ax.plot(rec.displacement * 1e3, rec.driving_force, lw=1.8,
-                label=f"{name} (cables {cables})")
-    ax.set(xlabel="driving displacement (mm)", ylabel="sum of driving forces (N)",
-           title="driving force")
+        ax.plot(
+            rec.displacement * 1e3, rec.driving_force, lw=1.8, label=f"{name} (cables {cables})"
+        )
+    ax.set(
+        xlabel="driving displacement (mm)",
+        ylabel="sum of driving forces (N)",
+        title="driving force",
+    )
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -78,25 +93,40 @@ def driving_forces(records: dict[str, BenchRecord], path: Path) -> None:
     plt.close(fig)
 
 
-BENCH_PANELS = (("mm_s", "speed (mm/s)"), ("_mm", "distance (mm)"),
-                ("_deg", "heading change (deg)"))
+BENCH_PANELS = (
+    ("mm_s", "speed (mm/s)"),
+    ("_mm", "distance (mm)"),
+    ("_deg", "heading change (deg)"),
+)
 
 
 def benchmark_figures(suite: dict, path: Path) -> None:
     """Each scenario's numeric checks against their thresholds, one panel per unit: a bar for
     the value (green pass, red fail), whiskers for the allowed band."""
-    rows = [(r["name"], c) for r in suite["scenarios"] for c in r["checks"]
-            if isinstance(c["value"], float) and not isinstance(c["value"], bool)]
-    groups = [[(n, c) for n, c in rows if c["metric"].endswith(suffix)]
-              for suffix, _ in BENCH_PANELS]
+    rows = [
+        (r["name"], c)
+        for r in suite["scenarios"]
+        for c in r["checks"]
+        if isinstance(c["value"], float) and not isinstance(c["value"], bool)
+    ]
+    groups = [
+        [(n, c) for n, c in rows if c["metric"].endswith(suffix)] for suffix, _ in BENCH_PANELS
+    ]
     panels = [(g, title) for g, (_, title) in zip(groups, BENCH_PANELS, strict=True) if g]
-    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 0.45 * max(
-        (len(g) for g, _ in panels), default=1) + 1.6), squeeze=False)
+    fig, axes = plt.subplots(
+        1,
+        len(panels),
+        figsize=(5.2 * len(panels), 0.45 * max((len(g) for g, _ in panels), default=1) + 1.6),
+        squeeze=False,
+    )
     for ax, (group, title) in zip(axes[0], panels, strict=True):
         labels = [f"{n}\n{c['metric']}" for n, c in group]
         y = np.arange(len(group))
-        ax.barh(y, [c["value"] for _, c in group],
-                color=["tab:green" if c["passed"] else "tab:red" for _, c in group])
+        ax.barh(
+            y,
+            [c["value"] for _, c in group],
+            color=["tab:green" if c["passed"] else "tab:red" for _, c in group],
+        )
         for k, (_, c) in enumerate(group):
             for bound in _bounds(c["threshold"]):
                 ax.plot([bound, bound], [k - 0.4, k + 0.4], color="k", lw=2)

@@ -118,8 +118,10 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     data.ctrl[:4] = -cb.passive_tension * r
     for _ in range(n_settle):
         mujoco.mj_step(model, data)
-    model.actuator_gainprm[drive], model.actuator_biasprm[drive] = (servo[0][drive],
-                                                                    servo[1][drive])
+    model.actuator_gainprm[drive], model.actuator_biasprm[drive] = (
+        servo[0][drive],
+        servo[1][drive],
+    )
     model.dof_damping[reels[drive]] = motor[drive]
     runs, tensions = cable_runs(model), cable_tensions(model)
     start = runs(data)[drive]
@@ -129,9 +131,15 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
         data.ctrl[drive] = (start - s - bb.rest_length) / r
         mujoco.mj_step(model, data)
         if step % every == 0:
-            rows.append((data.time, runs(data), tensions(data),
-                         data.sensor("head_pos").data.copy(),
-                         data.sensor("head_quat").data.copy()))
+            rows.append(
+                (
+                    data.time,
+                    runs(data),
+                    tensions(data),
+                    data.sensor("head_pos").data.copy(),
+                    data.sensor("head_quat").data.copy(),
+                )
+            )
             check_stable(model, data, f"bench test {test.name}, {bb.segments} segments")
     time = np.array([row[0] for row in rows])
     lengths = np.array([row[1] for row in rows])
@@ -139,17 +147,24 @@ def run_bench_test(params: Params, test: BenchTest) -> BenchRecord:
     z_axes = np.array([_quat_z_axis(q) for q in quats])
     deltas = lengths - bb.free_length  # cables run face to face: straight free length = l0
     try:
-        l, theta, phi = kinematics.cable_deltas_to_arc(deltas, a=cb.hole_x, b=cb.hole_y,
-                                                       l0=bb.free_length, tol=0.01)
+        l, theta, phi = kinematics.cable_deltas_to_arc(
+            deltas, a=cb.hole_x, b=cb.hole_y, l0=bb.free_length, tol=0.01
+        )
     except ValueError as exc:  # the simulated cables no longer describe an arc
         raise SimulationError(f"bench test {test.name}: {exc}") from exc
     pose = kinematics.arc_to_head_pose(l, theta, phi)
     theory_angle = signed_angle(pose[:, :3, 2], test.plane)
-    return BenchRecord(test=test, time=time, displacement=np.mean(start - lengths[:, drive], 1),
-                       cable_deltas=deltas, tension=np.array([row[2] for row in rows]),
-                       head_pos=np.array([row[3] for row in rows]),
-                       angle=signed_angle(z_axes, test.plane), theory_angle=theory_angle,
-                       theory_pos=pose[:, :3, 3])
+    return BenchRecord(
+        test=test,
+        time=time,
+        displacement=np.mean(start - lengths[:, drive], 1),
+        cable_deltas=deltas,
+        tension=np.array([row[2] for row in rows]),
+        head_pos=np.array([row[3] for row in rows]),
+        angle=signed_angle(z_axes, test.plane),
+        theory_angle=theory_angle,
+        theory_pos=pose[:, :3, 3],
+    )
 
 
 def _quat_z_axis(quat: np.ndarray) -> np.ndarray:
@@ -185,8 +200,10 @@ def axial_figures(rec: BenchRecord) -> dict[str, float]:
     """Hooke's law: slope of the total driving force against displacement, and its r^2."""
     force = rec.driving_force
     slope = np.polyfit(rec.displacement, force, 1)[0]
-    return {"stiffness_n_per_m": float(slope),
-            "force_vs_displacement_r2": r_squared(rec.displacement, force)}
+    return {
+        "stiffness_n_per_m": float(slope),
+        "force_vs_displacement_r2": r_squared(rec.displacement, force),
+    }
 
 
 def precompression(rec: BenchRecord) -> float:
@@ -211,23 +228,37 @@ def summarise(records: dict[str, BenchRecord]) -> dict:
     return {
         "yaw": bending_figures(records["yaw"]),
         "pitch": bending_figures(records["pitch"]),
-        "axial": {"stiffness_n_per_m": axial_all["stiffness_n_per_m"],
-                  "force_vs_displacement_r2": min(axial_24["force_vs_displacement_r2"],
-                                                  axial_all["force_vs_displacement_r2"])},
+        "axial": {
+            "stiffness_n_per_m": axial_all["stiffness_n_per_m"],
+            "force_vs_displacement_r2": min(
+                axial_24["force_vs_displacement_r2"], axial_all["force_vs_displacement_r2"]
+            ),
+        },
         "precompression_mm": precompression(records["pitch"]) * 1e3,
     }
 
 
 def write_curves(records: dict[str, BenchRecord], path: Path) -> None:
     """Every sample of every test as CSV (mm, N, deg)."""
-    header = ("test,time_s,displacement_mm,dl1_mm,dl2_mm,dl3_mm,dl4_mm,t1_n,t2_n,t3_n,t4_n,"
-              "head_x_mm,head_y_mm,head_z_mm,angle_deg,theory_angle_deg,theory_x_mm,"
-              "theory_y_mm,theory_z_mm")
+    header = (
+        "test,time_s,displacement_mm,dl1_mm,dl2_mm,dl3_mm,dl4_mm,t1_n,t2_n,t3_n,t4_n,"
+        "head_x_mm,head_y_mm,head_z_mm,angle_deg,theory_angle_deg,theory_x_mm,"
+        "theory_y_mm,theory_z_mm"
+    )
     lines = [header]
     for name, rec in records.items():
-        cols = np.column_stack([rec.time, rec.displacement * 1e3, rec.cable_deltas * 1e3,
-                                rec.tension, rec.head_pos * 1e3, np.degrees(rec.angle),
-                                np.degrees(rec.theory_angle), rec.theory_pos * 1e3])
+        cols = np.column_stack(
+            [
+                rec.time,
+                rec.displacement * 1e3,
+                rec.cable_deltas * 1e3,
+                rec.tension,
+                rec.head_pos * 1e3,
+                np.degrees(rec.angle),
+                np.degrees(rec.theory_angle),
+                rec.theory_pos * 1e3,
+            ]
+        )
         lines += [name + "," + ",".join(f"{v:.6g}" for v in row) for row in cols]
     path.write_text("\n".join(lines) + "\n")
 
@@ -237,13 +268,15 @@ ARTICLE_PRECOMPRESSION = 0.0173  # m, the article's precompression under the 283
 ARTICLE_ADSORPTION = 16.0  # N, one claw on the article's 500 mm sphere at 32 V
 
 
-def calibrate_active_coils(params: Params, target: float = ARTICLE_PRECOMPRESSION,
-                           tol: float = 1e-5) -> float:
+def calibrate_active_coils(
+    params: Params, target: float = ARTICLE_PRECOMPRESSION, tol: float = 1e-5
+) -> float:
     """Effective active coils whose simulated precompression is ``target`` (secant method).
 
     The precompression is close to proportional to the coil count (the spring's compliance is),
     so a few secant steps from the current value converge.
     """
+
     def measure(coils: float) -> float:
         p = replace(params, backbone=replace(params.backbone, active_coils=coils))
         return precompression(run_bench_test(p, PITCH)) - target
@@ -271,8 +304,10 @@ class Check:
     known_limit: str = ""  # why physics keeps this figure from its threshold (not a regression)
 
 
-LOADED_PITCH_LIMIT = ("constant curvature cannot follow a cantilever under a 283 g tip load: "
-                      "P L^2/(12 K) plus the spring's weight (validation_report.md)")
+LOADED_PITCH_LIMIT = (
+    "constant curvature cannot follow a cantilever under a 283 g tip load: "
+    "P L^2/(12 K) plus the spring's weight (validation_report.md)"
+)
 
 
 def checks(summary: dict) -> list[Check]:
@@ -281,24 +316,50 @@ def checks(summary: dict) -> list[Check]:
     for plane, angle_limit, article in (("yaw", 6.0, "5.369 %"), ("pitch", 12.0, "11.646 %")):
         fig = summary[plane]
         out += [
-            Check(f"{plane} r2 (angle vs displacement)", fig["angle_vs_displacement_r2"],
-                  ">= 0.98", fig["angle_vs_displacement_r2"] >= 0.98, "Fig. 6: linear"),
-            Check(f"{plane} displacement range (mm)", fig["max_displacement_mm"], ">= 20",
-                  fig["max_displacement_mm"] >= 20.0, "Fig. 6"),
-            Check(f"{plane} max angle error (%)", fig["max_angle_error_pct"],
-                  f"<= {angle_limit:g}", fig["max_angle_error_pct"] <= angle_limit,
-                  f"Fig. 6: theory vs exp {article}"),
-            Check(f"{plane} max head position error (mm)", fig["max_top_position_error_mm"],
-                  "<= 2", fig["max_top_position_error_mm"] <= 2.0,
-                  "Fig. 7: theory vs exp 1.597 / 1.899 mm",
-                  LOADED_PITCH_LIMIT if plane == "pitch" else ""),
+            Check(
+                f"{plane} r2 (angle vs displacement)",
+                fig["angle_vs_displacement_r2"],
+                ">= 0.98",
+                fig["angle_vs_displacement_r2"] >= 0.98,
+                "Fig. 6: linear",
+            ),
+            Check(
+                f"{plane} displacement range (mm)",
+                fig["max_displacement_mm"],
+                ">= 20",
+                fig["max_displacement_mm"] >= 20.0,
+                "Fig. 6",
+            ),
+            Check(
+                f"{plane} max angle error (%)",
+                fig["max_angle_error_pct"],
+                f"<= {angle_limit:g}",
+                fig["max_angle_error_pct"] <= angle_limit,
+                f"Fig. 6: theory vs exp {article}",
+            ),
+            Check(
+                f"{plane} max head position error (mm)",
+                fig["max_top_position_error_mm"],
+                "<= 2",
+                fig["max_top_position_error_mm"] <= 2.0,
+                "Fig. 7: theory vs exp 1.597 / 1.899 mm",
+                LOADED_PITCH_LIMIT if plane == "pitch" else "",
+            ),
         ]
     ax = summary["axial"]
-    out.append(Check("axial r2 (force vs displacement)", ax["force_vs_displacement_r2"],
-                     ">= 0.98", ax["force_vs_displacement_r2"] >= 0.98, "Fig. 5c-d: Hooke"))
+    out.append(
+        Check(
+            "axial r2 (force vs displacement)",
+            ax["force_vs_displacement_r2"],
+            ">= 0.98",
+            ax["force_vs_displacement_r2"] >= 0.98,
+            "Fig. 5c-d: Hooke",
+        )
+    )
     pre = summary["precompression_mm"]
-    out.append(Check("precompression (mm)", pre, "17.3 +- 2", abs(pre - 17.3) <= 2.0,
-                     "Fig. 6c: 17.3 mm"))
+    out.append(
+        Check("precompression (mm)", pre, "17.3 +- 2", abs(pre - 17.3) <= 2.0, "Fig. 6c: 17.3 mm")
+    )
     return out
 
 
@@ -308,10 +369,13 @@ def adsorption_check(params: Params) -> Check:
     at the end plate (``claw_rig.pull_off_force``, docs/claw.md): where the claw, its contacts
     and the force law are checked together."""
     force = pull_off_force(params)
-    return Check("claw adsorption on the 500 mm sphere (N)", force,
-                 f"{ARTICLE_ADSORPTION:g} +- 10 %",
-                 abs(force - ARTICLE_ADSORPTION) <= 0.1 * ARTICLE_ADSORPTION,
-                 "adsorption test: 16 N at 32 V, pulled along the surface at the plate")
+    return Check(
+        "claw adsorption on the 500 mm sphere (N)",
+        force,
+        f"{ARTICLE_ADSORPTION:g} +- 10 %",
+        abs(force - ARTICLE_ADSORPTION) <= 0.1 * ARTICLE_ADSORPTION,
+        "adsorption test: 16 N at 32 V, pulled along the surface at the plate",
+    )
 
 
 def suite_checks(params: Params, progress: bool = False) -> list[Check]:
@@ -320,10 +384,17 @@ def suite_checks(params: Params, progress: bool = False) -> list[Check]:
     which constant curvature must get within the article's 2 mm, and the claw's adsorption."""
     records = run_all(params, progress)
     unloaded = bending_figures(records["pitch_unloaded"])["max_top_position_error_mm"]
-    return [*checks(summarise(records)),
-            Check("pitch (bare head) max head position error (mm)", unloaded, "<= 2",
-                  unloaded <= 2.0, "Fig. 7: theory vs exp 1.899 mm"),
-            adsorption_check(params)]
+    return [
+        *checks(summarise(records)),
+        Check(
+            "pitch (bare head) max head position error (mm)",
+            unloaded,
+            "<= 2",
+            unloaded <= 2.0,
+            "Fig. 7: theory vs exp 1.899 mm",
+        ),
+        adsorption_check(params),
+    ]
 
 
 def load_shape_error(params: Params) -> float:
@@ -335,8 +406,7 @@ def load_shape_error(params: Params) -> float:
     moment). The spring's own weight adds a little more.
     """
     bb = params.backbone
-    return params.masses.head * GRAVITY * bb.free_length**2 / (
-        12.0 * spring_stiffness(bb).pitch)
+    return params.masses.head * GRAVITY * bb.free_length**2 / (12.0 * spring_stiffness(bb).pitch)
 
 
 SEGMENT_COUNTS = (10, 20)  # the default and a finer chain: the evidence for the default
@@ -344,20 +414,32 @@ SEGMENT_COUNTS = (10, 20)  # the default and a finer chain: the evidence for the
 
 def report(summary: dict, params: Params, study: dict[int, dict], adsorption: Check) -> str:
     """Markdown report: every check, the segment-count study and what the figures mean."""
-    lines = ["# Validation against the article's bench test", "",
-             "Tail plate clamped, driving cables pulled at 5 mm/s, passive cables held at "
-             f"{params.cables.passive_tension:g} N; theory = constant-curvature inverse then "
-             "forward kinematics of the four measured cable length changes. Errors are over "
-             f"bending angles of {MIN_ANGLE_DEG:g} degrees and more.", "",
-             "| figure | simulation | threshold | pass | article |", "|---|---|---|---|---|"]
+    lines = [
+        "# Validation against the article's bench test",
+        "",
+        "Tail plate clamped, driving cables pulled at 5 mm/s, passive cables held at "
+        f"{params.cables.passive_tension:g} N; theory = constant-curvature inverse then "
+        "forward kinematics of the four measured cable length changes. Errors are over "
+        f"bending angles of {MIN_ANGLE_DEG:g} degrees and more.",
+        "",
+        "| figure | simulation | threshold | pass | article |",
+        "|---|---|---|---|---|",
+    ]
     for c in [*checks(summary), adsorption]:
-        lines.append(f"| {c.figure} | {c.value:.4g} | {c.threshold} | "
-                     f"{'yes' if c.passed else '**no**'} | {c.source} |")
-    lines += ["", f"Axial stiffness: {summary['axial']['stiffness_n_per_m']:.1f} N/m "
-              f"(spring formula: {spring_stiffness(params.backbone).axial:.1f} N/m).", ""]
+        lines.append(
+            f"| {c.figure} | {c.value:.4g} | {c.threshold} | "
+            f"{'yes' if c.passed else '**no**'} | {c.source} |"
+        )
+    lines += [
+        "",
+        f"Axial stiffness: {summary['axial']['stiffness_n_per_m']:.1f} N/m "
+        f"(spring formula: {spring_stiffness(params.backbone).axial:.1f} N/m).",
+        "",
+    ]
     unloaded = study[params.backbone.segments]["unloaded"]
     lines += [
-        "## Pitch under the 283 g head load", "",
+        "## Pitch under the 283 g head load",
+        "",
         "The head position error in pitch is set by physics, not by the chain: a tip load bends "
         "the spring with a curvature that grows linearly towards the clamp, and no single arc "
         "follows it. For small angles the head lies P L^2 / (12 K) = "
@@ -371,10 +453,13 @@ def report(summary: dict, params: Params, study: dict[int, dict], adsorption: Ch
         f"(angle error {unloaded['max_angle_error_pct']:.3f} %, r2 "
         f"{unloaded['angle_vs_displacement_r2']:.5f}). The bending angle itself is exact in "
         "both: a cable's length change integrates the curvature, whatever its distribution.",
-        "", "## Segment count", "",
+        "",
+        "## Segment count",
+        "",
         "| segments | yaw angle err % | yaw pos err mm | pitch pos err mm | "
         "unloaded pitch pos err mm | axial N/m | precompression mm |",
-        "|---|---|---|---|---|---|---|"]
+        "|---|---|---|---|---|---|---|",
+    ]
     for n, entry in study.items():
         sm = entry["summary"]
         lines.append(
@@ -382,9 +467,14 @@ def report(summary: dict, params: Params, study: dict[int, dict], adsorption: Ch
             f"{sm['yaw']['max_top_position_error_mm']:.3f} | "
             f"{sm['pitch']['max_top_position_error_mm']:.3f} | "
             f"{entry['unloaded']['max_top_position_error_mm']:.3f} | "
-            f"{sm['axial']['stiffness_n_per_m']:.1f} | {sm['precompression_mm']:.2f} |")
-    lines += ["", "Plots: `bending_angle.png` (Fig. 6), `top_position.png` (Fig. 7), "
-              "`driving_force.png` (Fig. 5); every sample in `validation_curves.csv`.", ""]
+            f"{sm['axial']['stiffness_n_per_m']:.1f} | {sm['precompression_mm']:.2f} |"
+        )
+    lines += [
+        "",
+        "Plots: `bending_angle.png` (Fig. 6), `top_position.png` (Fig. 7), "
+        "`driving_force.png` (Fig. 5); every sample in `validation_curves.csv`.",
+        "",
+    ]
     return "\n".join(lines)
 
 
@@ -392,8 +482,7 @@ def run_validation(params: Params, out: Path, progress: bool = True) -> dict:
     """Run the bench tests (and the segment study), write every output into ``out``."""
     counts = tuple(sorted({params.backbone.segments, *SEGMENT_COUNTS}))
     study: dict[int, dict] = {}
-    bar = tqdm(total=len(counts) * len(TESTS), desc="validation", unit="test",
-               disable=not progress)
+    bar = tqdm(total=len(counts) * len(TESTS), desc="validation", unit="test", disable=not progress)
     for n in counts:
         p = replace(params, backbone=replace(params.backbone, segments=n))
         recs = {}
@@ -401,16 +490,21 @@ def run_validation(params: Params, out: Path, progress: bool = True) -> dict:
             bar.set_postfix_str(f"{n} segments, {test.name}")
             recs[test.name] = run_bench_test(p, test)
             bar.update()
-        study[n] = {"summary": summarise(recs), "records": recs,
-                    "unloaded": bending_figures(recs["pitch_unloaded"])}
+        study[n] = {
+            "summary": summarise(recs),
+            "records": recs,
+            "unloaded": bending_figures(recs["pitch_unloaded"]),
+        }
     bar.close()
     main = study[params.backbone.segments]
     summary, records = main["summary"], main["records"]
     write_json(out / "validation.json", summary)
     write_curves(records, out / "validation_curves.csv")
     plots.bending_angle(records, summary["precompression_mm"], out / "bending_angle.png")
-    errors = {name: bending_figures(records[name])["max_top_position_error_mm"]
-              for name in ("yaw", "pitch", "pitch_unloaded")}
+    errors = {
+        name: bending_figures(records[name])["max_top_position_error_mm"]
+        for name in ("yaw", "pitch", "pitch_unloaded")
+    }
     plots.top_position(records, errors, out / "top_position.png")
     plots.driving_forces(records, out / "driving_force.png")
     adsorption = adsorption_check(params)

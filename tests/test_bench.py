@@ -17,20 +17,29 @@ from springworm_sim.sim.rollout import rollout
 
 # Every row of the [locomotion] issue's table: (scene, gait, payload, overrides).
 ISSUE_ROWS = [
-    ("flat", "forward", 0.0, ()), ("flat", "backward", 0.0, ()),
-    ("flat", "turn:angle_deg=90", 0.0, ()), ("flat", "spin", 0.0, ()),
-    ("step", "climb-step", 0.0, ()), ("ditch", "cross-ditch", 0.0, ()),
-    ("wall", "forward", 0.5, ()), ("wall", "hold", 0.0, ("claws.magnet_force=0",)),
-    ("wall", "forward", 3.0, ()), ("wall", "turn:angle_deg=90", 0.0, ()),
-    ("wall", "lateral:direction=left", 0.0, ()), ("pipe", "forward", 0.0, ()),
-    ("pipe", "turn:angle_deg=45", 0.0, ()), ("sphere", "forward", 1.0, ()),
-    ("sphere", "spin", 0.0, ()), ("sphere", "lateral:direction=left", 0.0, ()),
+    ("flat", "forward", 0.0, ()),
+    ("flat", "backward", 0.0, ()),
+    ("flat", "turn:angle_deg=90", 0.0, ()),
+    ("flat", "spin", 0.0, ()),
+    ("step", "climb-step", 0.0, ()),
+    ("ditch", "cross-ditch", 0.0, ()),
+    ("wall", "forward", 0.5, ()),
+    ("wall", "hold", 0.0, ("claws.magnet_force=0",)),
+    ("wall", "forward", 3.0, ()),
+    ("wall", "turn:angle_deg=90", 0.0, ()),
+    ("wall", "lateral:direction=left", 0.0, ()),
+    ("pipe", "forward", 0.0, ()),
+    ("pipe", "turn:angle_deg=45", 0.0, ()),
+    ("sphere", "forward", 1.0, ()),
+    ("sphere", "spin", 0.0, ()),
+    ("sphere", "lateral:direction=left", 0.0, ()),
 ]
 
 
 def test_registry_holds_every_row_of_the_locomotion_table_and_the_validation():
-    rows = {(s.scene, s.gait, s.payload, s.overrides) for s in REGISTRY.values()
-            if s.kind == "rollout"}
+    rows = {
+        (s.scene, s.gait, s.payload, s.overrides) for s in REGISTRY.values() if s.kind == "rollout"
+    }
     assert rows == set(ISSUE_ROWS)
     assert REGISTRY["validation"].kind == "validation"
     for s in REGISTRY.values():
@@ -50,14 +59,20 @@ def test_thresholds_grade_values():
 
 
 def test_suite_fails_on_a_missed_threshold_and_reports_it():
-    hold = Scenario("hold_goes_nowhere", "distance_mm",
-                    (at_least("distance_mm", 50.0, "a scenario that must fail"),),
-                    gait="hold", duration=0.5)
+    hold = Scenario(
+        "hold_goes_nowhere",
+        "distance_mm",
+        (at_least("distance_mm", 50.0, "a scenario that must fail"),),
+        gait="hold",
+        duration=0.5,
+    )
     known_bug = dataclasses.replace(hold, name="known_bug", known_failure="issue #0: a test")
-    fixed_bug = dataclasses.replace(REGISTRY["wall_magnets_off"], name="fixed_bug",
-                                    known_failure="issue #0: fixed since")
-    suite = benchmarks.run_suite([REGISTRY["wall_magnets_off"], hold, known_bug, fixed_bug],
-                                 workers=2, progress=False)
+    fixed_bug = dataclasses.replace(
+        REGISTRY["wall_magnets_off"], name="fixed_bug", known_failure="issue #0: fixed since"
+    )
+    suite = benchmarks.run_suite(
+        [REGISTRY["wall_magnets_off"], hold, known_bug, fixed_bug], workers=2, progress=False
+    )
     json.dumps(suite)  # the JSON file's content
     assert suite["params"] == to_dict(Params())  # every parameter the suite ran with
     assert not suite["passed"]
@@ -66,8 +81,12 @@ def test_suite_fails_on_a_missed_threshold_and_reports_it():
     assert suite["scenarios"][2]["known_failure"] == "issue #0: a test"
     first, second = suite["scenarios"][:2]
     assert first["name"] == "wall_magnets_off" and first["passed"]
-    assert first["checks"][0] == {**first["checks"][0], "metric": "fell", "value": True,
-                                  "passed": True}
+    assert first["checks"][0] == {
+        **first["checks"][0],
+        "metric": "fell",
+        "value": True,
+        "passed": True,
+    }
     assert not second["passed"] and not second["checks"][0]["passed"]
     assert second["real_time_factor"] > 0
     assert "FAIL" in benchmarks.table(suite)
@@ -77,16 +96,22 @@ def test_suite_fails_on_a_missed_threshold_and_reports_it():
 def test_a_scenario_passes_only_if_it_passes_under_every_seed(params):
     """``seeds``: a threshold that seed 0 meets and seed 1 misses passes with one seed and
     fails with two, the entry showing the failing seed and each seed's verdict."""
-    d0, d1 = (run_job(RolloutJob("flat", "forward", 1.5, seed=s, params=params))["distance_mm"]
-              for s in (0, 1))
+    d0, d1 = (
+        run_job(RolloutJob("flat", "forward", 1.5, seed=s, params=params))["distance_mm"]
+        for s in (0, 1)
+    )
     bound = at_least if d0 > d1 else benchmarks.at_most
-    split = Scenario("split_by_seed", "distance_mm",
-                     (bound("distance_mm", (d0 + d1) / 2, "between the two seeds"),),
-                     duration=1.5)
+    split = Scenario(
+        "split_by_seed",
+        "distance_mm",
+        (bound("distance_mm", (d0 + d1) / 2, "between the two seeds"),),
+        duration=1.5,
+    )
     one = benchmarks.run_suite([split], params=params, workers=2, progress=False)
     two = benchmarks.run_suite([split], params=params, workers=2, progress=False, seeds=2)
     assert one["passed"] and one["scenarios"][0]["seeds"] == [
-        {"seed": 0, "passed": True, "value": d0}]
+        {"seed": 0, "passed": True, "value": d0}
+    ]
     entry = two["scenarios"][0]
     assert not two["passed"] and two["regressions"] == ["split_by_seed"]
     assert entry["seed"] == 1 and entry["value"] == d1
@@ -95,8 +120,13 @@ def test_a_scenario_passes_only_if_it_passes_under_every_seed(params):
 
 
 def test_a_diverging_scenario_fails_with_the_reason_and_the_suite_goes_on(params):
-    diverging = Scenario("diverging", "distance_mm", (at_least("distance_mm", 1.0, "a"),),
-                         duration=1.0, overrides=("sim.integrator=Euler", "sim.timestep=0.004"))
+    diverging = Scenario(
+        "diverging",
+        "distance_mm",
+        (at_least("distance_mm", 1.0, "a"),),
+        duration=1.0,
+        overrides=("sim.integrator=Euler", "sim.timestep=0.004"),
+    )
     record = benchmarks._run_task(benchmarks._Task(diverging, False, params))
     assert not record["passed"] and record["regression"]
     assert "diverged" in record["error"] and not record["checks"][0]["passed"]
@@ -106,10 +136,16 @@ def test_a_diverging_scenario_fails_with_the_reason_and_the_suite_goes_on(params
 def test_known_limits_are_shown_but_do_not_fail_the_suite():
     from springworm_sim.validate import LOADED_PITCH_LIMIT, checks
 
-    summary = {"yaw": {"angle_vs_displacement_r2": 1.0, "max_displacement_mm": 30.0,
-                       "max_angle_error_pct": 0.0, "max_top_position_error_mm": 0.1},
-               "axial": {"force_vs_displacement_r2": 1.0, "stiffness_n_per_m": 887.0},
-               "precompression_mm": 17.3}
+    summary = {
+        "yaw": {
+            "angle_vs_displacement_r2": 1.0,
+            "max_displacement_mm": 30.0,
+            "max_angle_error_pct": 0.0,
+            "max_top_position_error_mm": 0.1,
+        },
+        "axial": {"force_vs_displacement_r2": 1.0, "stiffness_n_per_m": 887.0},
+        "precompression_mm": 17.3,
+    }
     summary["pitch"] = {**summary["yaw"], "max_top_position_error_mm": 7.9}
     graded = {c.figure: c for c in checks(summary)}
     pitch = graded["pitch max head position error (mm)"]
@@ -124,7 +160,8 @@ def test_batch_gives_the_same_metrics_as_one_by_one(params):
         alone = run_job(job)
         timing = {"wall_time_s", "real_time_factor"}
         assert {k: v for k, v in result.items() if k not in timing} == {
-            k: v for k, v in alone.items() if k not in timing}
+            k: v for k, v in alone.items() if k not in timing
+        }
     assert batched[0]["distance_mm"] != batched[1]["distance_mm"]  # the seeds differ
 
 
@@ -145,18 +182,25 @@ def test_bare_replay_of_the_recorded_controls_ends_in_the_same_state(params):
     assert not np.array_equal(perf.bare_replay(scene.spec.compile(), changed)[1], traj.qpos_final)
 
 
-@pytest.mark.parametrize(("args", "fragment"), [
-    (["--only", "moonwalk"], "unknown scenario 'moonwalk'"),
-    (["--report", "r.txt"], "expected an .md file"),
-    (["--perf", "--only", "flat_forward"], "--only, --report and --seeds do not apply"),
-    (["--workers", "0"], "--workers 0: must be >= 1"),
-    (["--seeds", "0"], "--seeds 0: must be >= 1"),
-])
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (["--only", "moonwalk"], "unknown scenario 'moonwalk'"),
+        (["--report", "r.txt"], "expected an .md file"),
+        (["--perf", "--only", "flat_forward"], "--only, --report and --seeds do not apply"),
+        (["--workers", "0"], "--workers 0: must be >= 1"),
+        (["--seeds", "0"], "--seeds 0: must be >= 1"),
+    ],
+)
 def test_bad_bench_input_is_one_line_and_exit_2(tmp_path, args, fragment):
     out = tmp_path / "b.json"
-    result = subprocess.run([sys.executable, "-m", "springworm_sim.cli", "bench", "--json",
-                             str(out), *args], capture_output=True, text=True, timeout=120,
-                            cwd=tmp_path)
+    result = subprocess.run(
+        [sys.executable, "-m", "springworm_sim.cli", "bench", "--json", str(out), *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
     assert result.returncode == 2, result.stderr
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and fragment in lines[0], result.stderr
@@ -168,8 +212,13 @@ def test_perf_reports_every_figure_and_the_profile(params):
     result = perf.measure(params, duration=1.0)
     ff = result["flat_forward"]
     assert ff["bare_replay_identical"]
-    for key in ("real_time_factor", "bare_step_real_time_factor", "overhead_ratio", "us_per_step",
-                "whole_process_real_time_factor"):
+    for key in (
+        "real_time_factor",
+        "bare_step_real_time_factor",
+        "overhead_ratio",
+        "us_per_step",
+        "whole_process_real_time_factor",
+    ):
         assert ff[key] > 0
     # A fresh process pays for the interpreter, the imports and the compile on top.
     assert ff["whole_process_real_time_factor"] < ff["real_time_factor"]

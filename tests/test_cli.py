@@ -11,8 +11,12 @@ from springworm_sim.params import describe, load_params
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "springworm_sim.cli", *args],
-                          capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "springworm_sim.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 @pytest.mark.parametrize(
@@ -28,32 +32,54 @@ def run(*args: str) -> subprocess.CompletedProcess:
         (["render", "--out", "picture.jpg"], "expected a .png file"),
         (["rollout", "--metrics", "m.json", "--phases", "p.txt", "NO_OUT"], "expected a .csv"),
         (["model", "--payload", "-1"], "payload: must be a mass in [0, 20] kg"),
-        (["rollout", "--metrics", "m.json", "--commands", "c.txt", "--gait", "turn", "NO_OUT"],
-         "argument --gait: not allowed with argument --commands"),
-        (["params", "--set", "claws.pads_per_magnet=4", "NO_OUT"],
-         "claws.pads_per_magnet: must be in [1, 3], got 4"),
+        (
+            ["rollout", "--metrics", "m.json", "--commands", "c.txt", "--gait", "turn", "NO_OUT"],
+            "argument --gait: not allowed with argument --commands",
+        ),
+        (
+            ["params", "--set", "claws.pads_per_magnet=4", "NO_OUT"],
+            "claws.pads_per_magnet: must be in [1, 3], got 4",
+        ),
         (["model", "--payload", "1e9"], "payload: must be a mass in [0, 20] kg"),
-        (["rollout", "--metrics", "m.json", "--seed", "-1", "NO_OUT"],
-         "--seed -1: must be an integer >= 0"),
-        (["rollout", "--metrics", "m.json", "--duration", "inf", "NO_OUT"],
-         "--duration inf: must be in [0.01, 100000] s"),
+        (
+            ["rollout", "--metrics", "m.json", "--seed", "-1", "NO_OUT"],
+            "--seed -1: must be an integer >= 0",
+        ),
+        (
+            ["rollout", "--metrics", "m.json", "--duration", "inf", "NO_OUT"],
+            "--duration inf: must be in [0.01, 100000] s",
+        ),
         (["rollout", "--metrics", "", "NO_OUT"], "--metrics : expected a .json file"),
-        (["rollout", "--metrics", "/proc/m.json", "NO_OUT"],
-         "--metrics /proc/m.json: cannot be written"),
-        (["rollout", "--metrics", "m.json", "--video", "/proc/v.mp4", "NO_OUT"],
-         "--video /proc/v.mp4: cannot be written"),
-        (["rollout", "--metrics", "m.json", "--commands", "", "NO_OUT"],
-         "--commands: needs a file name, or - for stdin"),
-        (["rollout", "--metrics", "m.json", "--scene", "ditch:width=1e300", "NO_OUT"],
-         "width must be > 0 and <= 100, got 1e300"),
-        (["render", "--out", "x.png", "--width", "0", "NO_OUT"],
-         "--width 0: must be in [16, 1280] pixels"),
+        (
+            ["rollout", "--metrics", "/proc/m.json", "NO_OUT"],
+            "--metrics /proc/m.json: cannot be written",
+        ),
+        (
+            ["rollout", "--metrics", "m.json", "--video", "/proc/v.mp4", "NO_OUT"],
+            "--video /proc/v.mp4: cannot be written",
+        ),
+        (
+            ["rollout", "--metrics", "m.json", "--commands", "", "NO_OUT"],
+            "--commands: needs a file name, or - for stdin",
+        ),
+        (
+            ["rollout", "--metrics", "m.json", "--scene", "ditch:width=1e300", "NO_OUT"],
+            "width must be > 0 and <= 100, got 1e300",
+        ),
+        (
+            ["render", "--out", "x.png", "--width", "0", "NO_OUT"],
+            "--width 0: must be in [16, 1280] pixels",
+        ),
         (["render", "--out", "x.png", "--settle", "inf", "NO_OUT"], "--settle inf: must be in"),
         (["bench", "--json", "b.json", "--only", ",", "NO_OUT"], "names no scenario"),
-        (["params", "--markdown", "--set", "backbone.segments=5", "NO_OUT"],
-         "--markdown: the table of the defaults"),
-        (["model", "--out", "/proc/springworm", "NO_OUT"],
-         "--out /proc/springworm: cannot be written"),
+        (
+            ["params", "--markdown", "--set", "backbone.segments=5", "NO_OUT"],
+            "--markdown: the table of the defaults",
+        ),
+        (
+            ["model", "--out", "/proc/springworm", "NO_OUT"],
+            "--out /proc/springworm: cannot be written",
+        ),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(tmp_path, args, fragment):
@@ -76,8 +102,9 @@ def test_a_command_stream_that_is_not_text_is_refused(tmp_path):
     stream.write_bytes(b"forward 1\n\xff\xfe\n")
     result = run("rollout", "--commands", str(stream), "--metrics", str(tmp_path / "m.json"))
     assert result.returncode == 2
-    assert result.stderr.strip() == f"springworm: error: --commands {stream}: not a text file " \
-                                    "(UTF-8)"
+    assert (
+        result.stderr.strip() == f"springworm: error: --commands {stream}: not a text file (UTF-8)"
+    )
     assert sorted(tmp_path.iterdir()) == [stream]
 
 
@@ -99,8 +126,18 @@ def test_outputs_appear_together_or_not_at_all(tmp_path):
 
 def test_diverging_physics_is_one_line_and_no_output(tmp_path):
     out = tmp_path / "m.json"
-    result = run("rollout", "--duration", "1", "--metrics", str(out), "--quiet",
-                 "--set", "sim.integrator=Euler", "--set", "sim.timestep=0.004")
+    result = run(
+        "rollout",
+        "--duration",
+        "1",
+        "--metrics",
+        str(out),
+        "--quiet",
+        "--set",
+        "sim.integrator=Euler",
+        "--set",
+        "sim.timestep=0.004",
+    )
     assert result.returncode == 1
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and "the simulation diverged" in lines[0], result.stderr
@@ -116,12 +153,42 @@ def test_rollout_writes_metrics_phases_and_video(tmp_path):
     import imageio.v3 as iio
 
     out = tmp_path / "out"
-    assert main(["rollout", "--duration", "1.5", "--quiet", "--metrics", str(out / "m.json"),
-                 "--phases", str(out / "p.csv"), "--video", str(out / "v.gif")]) == 0
+    assert (
+        main(
+            [
+                "rollout",
+                "--duration",
+                "1.5",
+                "--quiet",
+                "--metrics",
+                str(out / "m.json"),
+                "--phases",
+                str(out / "p.csv"),
+                "--video",
+                str(out / "v.gif"),
+            ]
+        )
+        == 0
+    )
     m = json.loads((out / "m.json").read_text())
-    for key in ("scene", "gait", "sim_time_s", "wall_time_s", "real_time_factor",
-                "distance_mm", "mean_speed_mm_s", "stride_mm", "cycles", "heading_change_deg",
-                "fell", "crossed", "max_slip_mm", "payload_kg", "mujoco_version", "params"):
+    for key in (
+        "scene",
+        "gait",
+        "sim_time_s",
+        "wall_time_s",
+        "real_time_factor",
+        "distance_mm",
+        "mean_speed_mm_s",
+        "stride_mm",
+        "cycles",
+        "heading_change_deg",
+        "fell",
+        "crossed",
+        "max_slip_mm",
+        "payload_kg",
+        "mujoco_version",
+        "params",
+    ):
         assert key in m, key
     assert m["sim_time_s"] == pytest.approx(2.0, abs=0.01) and m["fell"] is False
     rows = list(csv.DictReader((out / "p.csv").open()))
@@ -155,8 +222,15 @@ def test_validate_writes_the_report(tmp_path):
     result = run("validate", "--out", str(out), "--quiet")
     assert result.returncode == 0, result.stderr
     names = {p.name for p in out.iterdir()}
-    assert names >= {"validation.json", "validation_curves.csv", "validation_report.md",
-                     "bending_angle.png", "top_position.png", "driving_force.png", "params.toml"}
+    assert names >= {
+        "validation.json",
+        "validation_curves.csv",
+        "validation_report.md",
+        "bending_angle.png",
+        "top_position.png",
+        "driving_force.png",
+        "params.toml",
+    }
     summary = json.loads((out / "validation.json").read_text())
     assert set(summary) == {"yaw", "pitch", "axial", "precompression_mm"}
     assert "checks:" in result.stdout and "report:" in result.stdout

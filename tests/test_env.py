@@ -21,8 +21,9 @@ class DmEnvConformance(test_utils.EnvironmentTestMixin, absltest.TestCase):
         return SpringWormEnv("flat", time_limit=0.05)
 
 
-def drive(env: SpringWormEnv, gait: str, policy: GaitPolicy | None = None
-          ) -> tuple[list, GaitPolicy]:
+def drive(
+    env: SpringWormEnv, gait: str, policy: GaitPolicy | None = None
+) -> tuple[list, GaitPolicy]:
     """An episode under a gait; the time steps after the first."""
     policy = policy or GaitPolicy(env, gait)
     timestep, steps = env.reset(), []
@@ -33,8 +34,9 @@ def drive(env: SpringWormEnv, gait: str, policy: GaitPolicy | None = None
 
 
 def test_a_gait_through_the_environment_is_the_rollout_bit_for_bit(params):
-    traj = rollout(build_scene("flat", params), build_gait("forward", params), 3.0,
-                   progress=False, seed=1)
+    traj = rollout(
+        build_scene("flat", params), build_gait("forward", params), 3.0, progress=False, seed=1
+    )
     env = SpringWormEnv("flat", params, time_limit=3.0, seed=1)
     _, policy = drive(env, "forward")
     mirror = env.trajectory(policy.controller)
@@ -49,8 +51,13 @@ def test_each_episode_is_the_rollout_of_its_own_seed(params):
     drive(env, "forward", policy)
     drive(env, "forward", policy)  # a second episode: a fresh controller, a new start
     assert env.episode_seed not in (0, 1)
-    traj = rollout(build_scene("flat", params), build_gait("forward", params), 1.5,
-                   progress=False, seed=env.episode_seed)
+    traj = rollout(
+        build_scene("flat", params),
+        build_gait("forward", params),
+        1.5,
+        progress=False,
+        seed=env.episode_seed,
+    )
     assert np.array_equal(env.trajectory(policy.controller).qpos, traj.qpos)
     other = SpringWormEnv("flat", params, seed=2)
     other.reset()

@@ -63,11 +63,14 @@ def test_climb_step_lifts_the_moving_claw(params):
     assert traj.claws["tail"][:, 2].max() - traj.claws["tail"][0, 2] > 0.03
 
 
-@pytest.mark.parametrize(("gait", "seconds", "metric", "at_least"), [
-    ("climb-step", 14.0, "distance_mm", 35.0),  # lift-and-reach: the claws come down (50 mm)
-    ("cross-ditch", 10.0, "distance_mm", 40.0),  # the bridging crawl, lifted 15 degrees (57 mm)
-    ("spin", 8.0, "heading_change_deg", 90.0),  # the first cycles of the spin (122 degrees)
-])
+@pytest.mark.parametrize(
+    ("gait", "seconds", "metric", "at_least"),
+    [
+        ("climb-step", 14.0, "distance_mm", 35.0),  # lift-and-reach: the claws come down (50 mm)
+        ("cross-ditch", 10.0, "distance_mm", 40.0),  # the bridging crawl, lifted 15 degrees (57 mm)
+        ("spin", 8.0, "heading_change_deg", 90.0),  # the first cycles of the spin (122 degrees)
+    ],
+)
 def test_every_other_gait_makes_headway_on_flat_ground(params, gait, seconds, metric, at_least):
     """The obstacle gaits still crawl where there is no obstacle, and the spin turns."""
     _, m = run(params, "flat", gait, seconds)
@@ -85,19 +88,22 @@ def test_turn_closes_the_loop_on_heading(params):
     assert not m["fell"]
 
 
-@pytest.mark.parametrize(("headings", "cycles"), [
-    # 85 after the sixth cycle is no nearer than 85 after the fifth: a small correction that
-    # gains nothing ends the turn (on a wall each swing sags by more than it, and the loop went
-    # on for six cycles).
-    ([0.0, 20.0, 40.0, 60.0, 80.0, 85.0, 85.0, 90.0], 6),
-    # Still 20 degrees short after a cycle that gained nothing: a large shortfall is tried again.
-    ([0.0, 20.0, 40.0, 60.0, 70.0, 70.0, 90.0], 6),
-    # 5 degrees past the target: an overshoot under half a turning step ends the turn (on a
-    # pipe the hanging worm twists the holding claw on, and a swing back went the same way).
-    ([0.0, 20.0, 40.0, 60.0, 80.0, 95.0, 90.0], 5),
-    # 15 degrees past it: a large overshoot is corrected.
-    ([0.0, 20.0, 40.0, 60.0, 80.0, 105.0, 90.0], 6),
-])
+@pytest.mark.parametrize(
+    ("headings", "cycles"),
+    [
+        # 85 after the sixth cycle is no nearer than 85 after the fifth: a small correction that
+        # gains nothing ends the turn (on a wall each swing sags by more than it, and the loop went
+        # on for six cycles).
+        ([0.0, 20.0, 40.0, 60.0, 80.0, 85.0, 85.0, 90.0], 6),
+        # Still 20 degrees short after a cycle that gained nothing: a large shortfall is tried again.
+        ([0.0, 20.0, 40.0, 60.0, 70.0, 70.0, 90.0], 6),
+        # 5 degrees past the target: an overshoot under half a turning step ends the turn (on a
+        # pipe the hanging worm twists the holding claw on, and a swing back went the same way).
+        ([0.0, 20.0, 40.0, 60.0, 80.0, 95.0, 90.0], 5),
+        # 15 degrees past it: a large overshoot is corrected.
+        ([0.0, 20.0, 40.0, 60.0, 80.0, 105.0, 90.0], 6),
+    ],
+)
 def test_turn_stops_when_a_small_correction_brings_it_no_closer(params, headings, cycles):
     controller = build_gait("turn:angle_deg=90", params)
     k = 0
@@ -212,15 +218,22 @@ def _yawed(angle_deg: float) -> np.ndarray:
 
 
 @pytest.mark.parametrize("remote", [False, True])
-@pytest.mark.parametrize(("gait", "drift_deg", "steer"),
-                         [("forward", 5.0, YAW_RIGHT), ("forward", -7.0, YAW_LEFT),
-                          ("backward", 5.0, YAW_LEFT), ("forward", 1.0, None)])
+@pytest.mark.parametrize(
+    ("gait", "drift_deg", "steer"),
+    [
+        ("forward", 5.0, YAW_RIGHT),
+        ("forward", -7.0, YAW_LEFT),
+        ("backward", 5.0, YAW_LEFT),
+        ("forward", 1.0, None),
+    ],
+)
 def test_crawl_steers_back_to_its_start_heading(params, gait, drift_deg, steer, remote):
     """The tail IMU says the worm has drifted: the cycle's swing bends back by the drift (a
     drift under the 2-degree resolution is left alone), in the automatic gait and in a remote
     `forward N` / `backward N` alike."""
-    controller = (parse_commands([f"{gait} 3"], params).steps[0] if remote
-                  else build_gait(gait, params))
+    controller = (
+        parse_commands([f"{gait} 3"], params).steps[0] if remote else build_gait(gait, params)
+    )
     controller(0.0, 0.001, Observation(np.eye(3)))  # the start heading
     drifted = Observation(_yawed(drift_deg))
     k = 1
@@ -260,12 +273,16 @@ def test_a_turn_takes_its_contraction_and_landing_from_its_options(params):
 
 @pytest.mark.parametrize(
     ("gait", "message"),
-    [("fly", "unknown gait 'fly'"), ("turn:angle=3", "unknown option 'angle'"),
-     ("forward:stride=1", r"stride must be in \[0.002, 0.05\]"),
-     ("turn:angle_deg=x", "angle_deg must be a number"), ("turn:90", "expected key=value"),
-     ("turn:min_seated=6", r"min_seated must be in \[1, 5\]"),
-     ("spin:min_seated=2.5", "min_seated must be a whole number"),
-     ("turn:contraction=0.05", r"contraction must be in \[0, 0.04\]")],
+    [
+        ("fly", "unknown gait 'fly'"),
+        ("turn:angle=3", "unknown option 'angle'"),
+        ("forward:stride=1", r"stride must be in \[0.002, 0.05\]"),
+        ("turn:angle_deg=x", "angle_deg must be a number"),
+        ("turn:90", "expected key=value"),
+        ("turn:min_seated=6", r"min_seated must be in \[1, 5\]"),
+        ("spin:min_seated=2.5", "min_seated must be a whole number"),
+        ("turn:contraction=0.05", r"contraction must be in \[0, 0.04\]"),
+    ],
 )
 def test_bad_gaits_are_refused(params, gait, message):
     with pytest.raises(ParamError, match=message):
@@ -285,10 +302,14 @@ def test_a_start_heading_turns_the_worm_on_the_surface(params, scene, heading):
 
 @pytest.mark.parametrize(
     ("scene", "message"),
-    [("moon", "unknown scene 'moon'"), ("wall:height=1", "unknown option 'height'"),
-     ("wall:start_height=-1", "must be > 0"), ("flat:x=1", "allowed: none"),
-     ("pipe:heading_deg=120", r"heading_deg must be in \[-90, 90\]"),
-     ("sphere:start_deg=200", "start_deg must be > 0 and <= 90")],
+    [
+        ("moon", "unknown scene 'moon'"),
+        ("wall:height=1", "unknown option 'height'"),
+        ("wall:start_height=-1", "must be > 0"),
+        ("flat:x=1", "allowed: none"),
+        ("pipe:heading_deg=120", r"heading_deg must be in \[-90, 90\]"),
+        ("sphere:start_deg=200", "start_deg must be > 0 and <= 90"),
+    ],
 )
 def test_bad_scenes_are_refused(params, scene, message):
     with pytest.raises(ParamError, match=message):

@@ -10,8 +10,9 @@ from springworm_sim.sim.rollout import Trajectory
 FLOOR = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
 
 
-def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0,
-             anchors=("head", "tail")) -> Trajectory:
+def scripted(
+    speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0, anchors=("head", "tail")
+) -> Trajectory:
     """A worm 0.1 m long moving at ``speed`` along x and turning at ``turn_rate`` (rad/s), in
     2 s phases from t = 1 s held in turn by ``anchors``; the head claw has 5 magnets seated,
     but 2 from 3 s to 5 s, the tail 4 throughout."""
@@ -28,12 +29,24 @@ def scripted(speed=0.01, turn_rate=0.0, seconds=10.0, lift=0.0, slip=0.0,
     log = [(1.0 + 2.0 * k, k % 2, anchors[k % 2], "forward") for k in range(5)]
     seated = {"head": np.where((t >= 3.0) & (t < 5.0), 2, 5), "tail": np.full(len(t), 4)}
     cycle_log = [5.0, 9.0]  # each cycle is two 2 s phases
-    return Trajectory(time=t, qpos=np.zeros((len(t), 1)), tail=tail, head=head, claws=claws,
-                      magnets_on={"head": np.ones(len(t), bool), "tail": np.ones(len(t), bool)},
-                      seated=seated,
-                      phase_log=log, cycle_log=cycle_log, cycles=2, start_time=1.0,
-                      wall_time_s=2.0, qpos0=np.zeros(1), qpos_final=np.zeros(1),
-                      controls=np.zeros((0, 1)), control_every=5)
+    return Trajectory(
+        time=t,
+        qpos=np.zeros((len(t), 1)),
+        tail=tail,
+        head=head,
+        claws=claws,
+        magnets_on={"head": np.ones(len(t), bool), "tail": np.ones(len(t), bool)},
+        seated=seated,
+        phase_log=log,
+        cycle_log=cycle_log,
+        cycles=2,
+        start_time=1.0,
+        wall_time_s=2.0,
+        qpos0=np.zeros(1),
+        qpos_final=np.zeros(1),
+        controls=np.zeros((0, 1)),
+        control_every=5,
+    )
 
 
 def test_straight_line():
@@ -99,12 +112,13 @@ def test_standing_on_a_step_is_not_falling():
     assert metrics.summarise(lifted, FLOOR)["fell"]
     assert not metrics.summarise(lifted, top)["fell"]
     # Beyond the edge the height is measured from the step's top, before it from the floor.
-    np.testing.assert_allclose(top.height(np.array([[-0.2, 0, 0.05], [0.0, 0, 0.05]])),
-                               [0.05, 0.0])
+    np.testing.assert_allclose(top.height(np.array([[-0.2, 0, 0.05], [0.0, 0, 0.05]])), [0.05, 0.0])
     # A claw seated on the top, 7 mm up, with its centre 1 mm short of the edge, is on the
     # steel (the 30 mm step's rollout was declared fallen so); 40 mm short, it is off it.
-    np.testing.assert_allclose(top.height(np.array([[-0.101, 0, 0.057], [-0.14, 0, 0.057]])),
-                               [np.hypot(0.001, 0.007), np.hypot(0.04, 0.007)])
+    np.testing.assert_allclose(
+        top.height(np.array([[-0.101, 0, 0.057], [-0.14, 0, 0.057]])),
+        [np.hypot(0.001, 0.007), np.hypot(0.04, 0.007)],
+    )
 
 
 def test_crossed_needs_both_claws_past_the_edge():

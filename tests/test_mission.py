@@ -28,8 +28,9 @@ def _with_nozzles(layout: VesselLayout, extra: np.ndarray) -> VesselLayout:
     axes = np.vstack([layout.axes, extra])
     feet = np.column_stack([axes, layout.head_z(*axes.T)])
     labels = layout.labels + tuple(f"extra{k}" for k in range(len(extra)))
-    return dataclasses.replace(layout, labels=labels, axes=axes, feet=feet,
-                               normals=feet / layout.head_radius)
+    return dataclasses.replace(
+        layout, labels=labels, axes=axes, feet=feet, normals=feet / layout.head_radius
+    )
 
 
 def _dead_reckon(commands: list[str], start: np.ndarray, heading: np.ndarray) -> list:
@@ -77,7 +78,7 @@ def test_planner_goes_to_the_top_and_back_keeping_clear(params, plug):
     parse_commands(commands, params)
     steps = _dead_reckon(commands, layout.start, layout.surface.up(layout.start))
     n_up = len(route.legs)
-    np.testing.assert_allclose(steps[1:n_up + 1], route.waypoints[1:], atol=1e-9)
+    np.testing.assert_allclose(steps[1 : n_up + 1], route.waypoints[1:], atol=1e-9)
     np.testing.assert_allclose(steps[-1], layout.start, atol=1e-9)  # back where it began
     # The return retraces the way up.
     np.testing.assert_allclose(steps[n_up:], steps[n_up::-1], atol=1e-9)
@@ -93,10 +94,14 @@ def test_planner_route_in_the_default_head(params):
 
 def test_nozzles_too_close_for_the_worm_are_reported():
     # A 160 mm pitch leaves 34 mm between welds: nowhere near the top for a 65 mm worm.
-    layout = vessel_layout(RpvGeometry(nozzle_pitch=0.16, nozzle_rings=2, wall_radius=0.8,
-                                       start_deg=17.0))
-    with pytest.raises(ParamError, match=r"route: nowhere within 250 mm of the pole has room "
-                                         r"for the worm to turn round"):
+    layout = vessel_layout(
+        RpvGeometry(nozzle_pitch=0.16, nozzle_rings=2, wall_radius=0.8, start_deg=17.0)
+    )
+    with pytest.raises(
+        ParamError,
+        match=r"route: nowhere within 250 mm of the pole has room "
+        r"for the worm to turn round",
+    ):
         plan_route(layout)
 
 
@@ -105,25 +110,31 @@ def test_a_top_walled_in_by_nozzles_is_reported():
     angles = np.linspace(0, 2 * math.pi, 24, endpoint=False)
     ring = 0.45 * np.column_stack([np.cos(angles), np.sin(angles)])
     layout = _with_nozzles(vessel_layout(SMALL), ring)
-    with pytest.raises(ParamError, match=r"route: no way from the start to the top .*: the gaps "
-                                         r"between the nozzles on the way are narrower than "
-                                         r"the 105 mm the worm needs"):
+    with pytest.raises(
+        ParamError,
+        match=r"route: no way from the start to the top .*: the gaps "
+        r"between the nozzles on the way are narrower than "
+        r"the 105 mm the worm needs",
+    ):
         plan_route(layout)
 
 
 def test_a_start_against_a_nozzle_is_reported():
     layout = vessel_layout(SMALL)
     near = layout.start[:2] + np.array([0.0, 0.08])
-    with pytest.raises(ParamError,
-                       match=r"route: the worm at the start is \d+ mm from nozzle_extra0"):
+    with pytest.raises(
+        ParamError, match=r"route: the worm at the start is \d+ mm from nozzle_extra0"
+    ):
         plan_route(_with_nozzles(layout, near[None]))
 
 
 def test_hand_made_route(params):
     layout = vessel_layout(SMALL)
     top = np.array([SMALL.nozzle_pitch / 2] * 2)
-    polar, azimuth = (math.degrees(math.asin(np.hypot(*top) / layout.head_radius)),
-                      math.degrees(math.atan2(top[1], top[0])))
+    polar, azimuth = (
+        math.degrees(math.asin(np.hypot(*top) / layout.head_radius)),
+        math.degrees(math.atan2(top[1], top[0])),
+    )
     route = read_route(["# up the corridor", f"{polar} {azimuth}  # the crossing"], layout)
     assert np.linalg.norm(route.top[:2] - top) < STRIDE
     parse_commands(route.commands(), params)
@@ -134,8 +145,11 @@ def test_hand_made_route(params):
     with pytest.raises(ParamError, match=r"route line 1: expected a polar angle in \[0, "):
         read_route(["40 0"], layout)
     # Straight at the pole's nozzle: through the nozzles of the corridor's side.
-    with pytest.raises(ParamError, match=r"route line 1: the leg there passes 0 mm from "
-                                         r"nozzle_\d_\d"):
+    with pytest.raises(
+        ParamError,
+        match=r"route line 1: the leg there passes 0 mm from "
+        r"nozzle_\d_\d",
+    ):
         read_route(["0.5 0"], layout)
     with pytest.raises(ParamError, match=r"route: no waypoints"):
         read_route(["# nothing"], layout)
@@ -206,10 +220,19 @@ def test_inspection_counts_the_welds_seen_well_enough():
     assert by_name["weld_2_1"].seen_s == 0 and by_name["weld_2_3"].seen_s == 0
     assert by_name["weld_3_2"].closest_m == pytest.approx(math.hypot(0.12, 0.08))
     # Without the occlusion check, the hidden weld counts.
-    free = inspect_welds(np.array(times), np.array(positions), np.array(frames), layout,
-                         params=InspectionParams(occlusion=False))
-    assert {r.name for r in free if r.inspected} == {"weld_3_2", "weld_3_4", "weld_4_2",
-                                                     "weld_extra0"}
+    free = inspect_welds(
+        np.array(times),
+        np.array(positions),
+        np.array(frames),
+        layout,
+        params=InspectionParams(occlusion=False),
+    )
+    assert {r.name for r in free if r.inspected} == {
+        "weld_3_2",
+        "weld_3_4",
+        "weld_4_2",
+        "weld_extra0",
+    }
     # Looked at off the image centre, still seen; a narrow lamp beam leaves it dark.
     eye, frame, _ = segments[0]
     k = names_.index("weld_3_2")
@@ -225,8 +248,11 @@ def test_rpv_scene_compiles_steps_and_is_dark(params):
     layout = scene.vessel
     model = scene.spec.compile()
     data = mujoco.MjData(model)
-    magnets = [model.actuator(names.scoped(names.magnet_actuator(c, j))).id
-               for c in names.CLAWS for j in range(names.MAGNETS_PER_CLAW)]
+    magnets = [
+        model.actuator(names.scoped(names.magnet_actuator(c, j))).id
+        for c in names.CLAWS
+        for j in range(names.MAGNETS_PER_CLAW)
+    ]
     data.ctrl[magnets] = 1.0
     for _ in range(int(0.2 / model.opt.timestep)):
         mujoco.mj_step(model, data)
@@ -245,12 +271,15 @@ def test_rpv_scene_compiles_steps_and_is_dark(params):
         np.testing.assert_allclose(weld.pos, layout.feet[k])
         ring = model.geom(f"weld_{label}_0")
         assert ring.conaffinity[0] == names.INERT_CONAFFINITY
-        np.testing.assert_allclose(np.hypot(*(ring.pos[:2] - layout.axes[k])),
-                                   layout.weld_radius, rtol=0.05)
+        np.testing.assert_allclose(
+            np.hypot(*(ring.pos[:2] - layout.axes[k])), layout.weld_radius, rtol=0.05
+        )
     assert model.geom("head").conaffinity[0] == names.STEEL_CONAFFINITY
     # The worm lies at the start, heading up: its claws straddle the start point.
-    mid = (data.site(names.scoped(names.TAIL_ORIGIN)).xpos
-           + data.site(names.scoped(names.HEAD_ORIGIN)).xpos) / 2
+    mid = (
+        data.site(names.scoped(names.TAIL_ORIGIN)).xpos
+        + data.site(names.scoped(names.HEAD_ORIGIN)).xpos
+    ) / 2
     foot = mid / np.linalg.norm(mid) * layout.head_radius
     assert np.linalg.norm(foot - layout.start) < 0.01
     # The access hole is open: a ray along its axis passes the wall, one beside it does not.
@@ -309,20 +338,35 @@ def test_pilot_steers_to_each_waypoint_and_retraces_the_route_tail_first(params)
     assert pilot.next_commands(start - half, start + half) == []
 
 
-@pytest.mark.parametrize(("args", "fragment"), [
-    (["--scene", "flat"], "the mission runs on the rpv scene"),
-    (["--camera", "side"], "expected overview or head"),
-    (["--route", "missing.txt"], "--route missing.txt: file not found"),
-    (["--video", "m.avi"], "expected an .mp4 or .gif file"),
-    (["--phases", "p.json"], "--phases p.json: expected a .csv file"),
-])
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (["--scene", "flat"], "the mission runs on the rpv scene"),
+        (["--camera", "side"], "expected overview or head"),
+        (["--route", "missing.txt"], "--route missing.txt: file not found"),
+        (["--video", "m.avi"], "expected an .mp4 or .gif file"),
+        (["--phases", "p.json"], "--phases p.json: expected a .csv file"),
+    ],
+)
 def test_bad_mission_input_is_one_line_and_exit_2(tmp_path, args, fragment):
     import subprocess
     import sys
 
-    result = subprocess.run([sys.executable, "-m", "springworm_sim.cli", "mission", "--metrics",
-                             str(tmp_path / "m.json"), *args], capture_output=True, text=True,
-                            timeout=120, cwd=tmp_path)
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "springworm_sim.cli",
+            "mission",
+            "--metrics",
+            str(tmp_path / "m.json"),
+            *args,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
     assert result.returncode == 2, result.stderr
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and fragment in lines[0], result.stderr

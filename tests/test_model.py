@@ -115,8 +115,7 @@ def test_reel_angle_pays_out_cable(params):
 
 
 @pytest.mark.parametrize("damping, rings", [(0.0, True), (100.0, False)])
-def test_a_reel_driven_into_its_force_limit_settles_with_the_motors_damping(params, damping,
-                                                                            rings):
+def test_a_reel_driven_into_its_force_limit_settles_with_the_motors_damping(params, damping, rings):
     """At a 2 ms step a reel paying out 50 mm at once hits its servo's force limit, where the
     clamped servo is explicit: on its own it jumps over the servo's +-2 mm linear range every
     step and rings between the limits for ever; the motor's damping on the reel, outside the
@@ -133,8 +132,9 @@ def test_a_reel_driven_into_its_force_limit_settles_with_the_motors_damping(para
     assert rings or np.allclose(data.actuator_force[:4], 0.0, atol=1e-6)
 
 
-def _set_arc_pose(model: mujoco.MjModel, data: mujoco.MjData, params: Params, l: float,
-                  theta: float, phi: float) -> None:
+def _set_arc_pose(
+    model: mujoco.MjModel, data: mujoco.MjData, params: Params, l: float, theta: float, phi: float
+) -> None:
     """Put the chain on a constant-curvature arc: equal bend and length on every element."""
     n_el = params.backbone.segments + 1
     bend = np.zeros(4)
@@ -145,8 +145,7 @@ def _set_arc_pose(model: mujoco.MjModel, data: mujoco.MjData, params: Params, l:
     rx, ry, rz = _xyz_euler(mat.reshape(3, 3))
     h0 = params.backbone.rest_length / n_el
     for k in range(1, n_el + 1):
-        for dof, value in (("pitch", rx), ("yaw", ry), ("twist", rz),
-                           ("axial", l / n_el - h0)):
+        for dof, value in (("pitch", rx), ("yaw", ry), ("twist", rz), ("axial", l / n_el - h0)):
             data.qpos[model.joint(names.backbone_joint(k, dof)).qposadr[0]] = value
     mujoco.mj_forward(model, data)
 
@@ -159,8 +158,9 @@ def _xyz_euler(R: np.ndarray) -> tuple[float, float, float]:
     return a, b, c
 
 
-@pytest.mark.parametrize(("theta_deg", "phi_deg"), [(0, 0), (30, 180), (45, 90), (60, 33),
-                                                    (90, 250)])
+@pytest.mark.parametrize(
+    ("theta_deg", "phi_deg"), [(0, 0), (30, 180), (45, 90), (60, 33), (90, 250)]
+)
 def test_simulated_cables_follow_the_constant_curvature_formula(params, theta_deg, phi_deg):
     bb = params.backbone
     model = build_worm(params, bench=True).compile()
@@ -170,8 +170,9 @@ def test_simulated_cables_follow_the_constant_curvature_formula(params, theta_de
     # The chain's pivots lie on the arc of the elements' mean length ...
     n_el = bb.segments + 1
     cb = params.cables
-    theory = kinematics.arc_to_cable_deltas(l, theta, phi, a=cb.hole_x, b=cb.hole_y,
-                                            l0=bb.rest_length)
+    theory = kinematics.arc_to_cable_deltas(
+        l, theta, phi, a=cb.hole_x, b=cb.hole_y, l0=bb.rest_length
+    )
     measured = cable_runs(model)(data) - bb.rest_length
     # ... and the cables run straight between sites, an element of bend a shortening each by
     # h (1 - cos a/2) + d (a - 2 sin a/2) ~ h a^2/8 + d a^3/24 more than the arc does.
@@ -190,8 +191,11 @@ def test_every_scene_compiles_and_steps_without_warnings(params, scene):
     model = build_scene(scene, params).spec.compile()
     data = mujoco.MjData(model)
     data.ctrl[:] = 0.0
-    magnets = [model.actuator(names.scoped(names.magnet_actuator(c, j))).id
-               for c in names.CLAWS for j in range(names.MAGNETS_PER_CLAW)]
+    magnets = [
+        model.actuator(names.scoped(names.magnet_actuator(c, j))).id
+        for c in names.CLAWS
+        for j in range(names.MAGNETS_PER_CLAW)
+    ]
     data.ctrl[magnets] = 1.0
     for _ in range(int(3.0 / model.opt.timestep)):
         mujoco.mj_step(model, data)
@@ -202,11 +206,23 @@ def test_every_scene_compiles_and_steps_without_warnings(params, scene):
 def _ceiling_world(params: Params, ferromagnetic: bool) -> tuple[mujoco.MjModel, mujoco.MjData]:
     """The worm upside down under a ceiling, magnets touching it."""
     world = new_world("ceiling", params)
-    add_surface(world.worldbody, params, ferromagnetic, name="ceiling",
-                type=mujoco.mjtGeom.mjGEOM_BOX, pos=[0.1, 0, 0.3], size=[0.5, 0.5, 0.005])
+    add_surface(
+        world.worldbody,
+        params,
+        ferromagnetic,
+        name="ceiling",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        pos=[0.1, 0, 0.3],
+        size=[0.5, 0.5, 0.005],
+    )
     # Upside down: body y0 (up) points to world -z, z0 forward along +x.
-    attach_worm(world, params, 0.0, np.array([0.0, 0.0, 0.295 - standing_height(params)]),
-                quat=(0.5, -0.5, 0.5, -0.5))
+    attach_worm(
+        world,
+        params,
+        0.0,
+        np.array([0.0, 0.0, 0.295 - standing_height(params)]),
+        quat=(0.5, -0.5, 0.5, -0.5),
+    )
     model = world.compile()
     return model, mujoco.MjData(model)
 
@@ -214,8 +230,11 @@ def _ceiling_world(params: Params, ferromagnetic: bool) -> tuple[mujoco.MjModel,
 def _hang(params: Params, ferromagnetic: bool, on: float, seconds: float = 1.5) -> float:
     """How far (m) the worm dropped after hanging from the ceiling for ``seconds``."""
     model, data = _ceiling_world(params, ferromagnetic)
-    magnets = [model.actuator(names.scoped(names.magnet_actuator(c, j))).id
-               for c in names.CLAWS for j in range(names.MAGNETS_PER_CLAW)]
+    magnets = [
+        model.actuator(names.scoped(names.magnet_actuator(c, j))).id
+        for c in names.CLAWS
+        for j in range(names.MAGNETS_PER_CLAW)
+    ]
     tail = model.body(names.scoped(names.TAIL)).id
     mujoco.mj_forward(model, data)
     z0 = data.xpos[tail, 2]
@@ -310,11 +329,27 @@ def test_committed_models_are_current(params):
 
 def test_written_models_are_the_built_ones(params):
     """Loading a written file gives the model that was built: masses, inertias, joints."""
-    built = {"springworm.xml": build_worm(params).compile(),
-             "scene_flat.xml": build_scene("flat", params).spec.compile()}
+    built = {
+        "springworm.xml": build_worm(params).compile(),
+        "scene_flat.xml": build_scene("flat", params).spec.compile(),
+    }
     for name, model in built.items():
         loaded = mujoco.MjModel.from_xml_path(str(MODELS / name))
-        for field in ("body_mass", "body_inertia", "body_ipos", "jnt_stiffness", "dof_damping",
-                      "qpos_spring", "actuator_gainprm", "actuator_biasprm", "geom_gap"):
-            np.testing.assert_allclose(getattr(loaded, field), getattr(model, field),
-                                       rtol=1e-5, atol=1e-12, err_msg=f"{name}: {field}")
+        for field in (
+            "body_mass",
+            "body_inertia",
+            "body_ipos",
+            "jnt_stiffness",
+            "dof_damping",
+            "qpos_spring",
+            "actuator_gainprm",
+            "actuator_biasprm",
+            "geom_gap",
+        ):
+            np.testing.assert_allclose(
+                getattr(loaded, field),
+                getattr(model, field),
+                rtol=1e-5,
+                atol=1e-12,
+                err_msg=f"{name}: {field}",
+            )

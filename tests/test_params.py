@@ -49,8 +49,9 @@ def test_magnet_pull_falls_with_the_air_gap_and_the_curvature():
 
 def test_every_parameter_has_a_unit_a_source_and_a_reason():
     rows = list(describe())
-    n_fields = sum(len(dataclasses.fields(getattr(Params(), g.name)))
-                   for g in dataclasses.fields(Params))
+    n_fields = sum(
+        len(dataclasses.fields(getattr(Params(), g.name))) for g in dataclasses.fields(Params)
+    )
     assert len(rows) == n_fields
     for name, _value, unit, source, why in rows:
         assert unit and why, name

@@ -32,12 +32,33 @@ def test_bad_lines_are_refused_with_their_number(params, text, message):
 
 
 def test_good_stream_parses(params):
-    program = parse_commands(["forward 2  # go", "turn -20", "lateral left 1", "pitch 10",
-                              "pitch 0", "magnet tail off", "magnet tail on", "wait 0.5",
-                              "spin"], params)
-    assert [s.name for s in program.steps] == ["forward", "turn", "turn", "forward", "turn",
-                                               "pitch", "pitch", "magnet", "magnet", "wait",
-                                               "spin"]
+    program = parse_commands(
+        [
+            "forward 2  # go",
+            "turn -20",
+            "lateral left 1",
+            "pitch 10",
+            "pitch 0",
+            "magnet tail off",
+            "magnet tail on",
+            "wait 0.5",
+            "spin",
+        ],
+        params,
+    )
+    assert [s.name for s in program.steps] == [
+        "forward",
+        "turn",
+        "turn",
+        "forward",
+        "turn",
+        "pitch",
+        "pitch",
+        "magnet",
+        "magnet",
+        "wait",
+        "spin",
+    ]
 
 
 def test_stream_drives_the_worm(params):

@@ -20,8 +20,12 @@ def summary(records):
 
 
 def test_summary_has_exactly_the_issues_keys(summary):
-    bending = {"max_displacement_mm", "angle_vs_displacement_r2", "max_angle_error_pct",
-               "max_top_position_error_mm"}
+    bending = {
+        "max_displacement_mm",
+        "angle_vs_displacement_r2",
+        "max_angle_error_pct",
+        "max_top_position_error_mm",
+    }
     assert set(summary) == {"yaw", "pitch", "axial", "precompression_mm"}
     assert set(summary["yaw"]) == bending and set(summary["pitch"]) == bending
     assert set(summary["axial"]) == {"stiffness_n_per_m", "force_vs_displacement_r2"}
@@ -65,8 +69,7 @@ def test_the_loaded_pitch_error_is_the_cantilever_shape(params, summary):
 
 
 def test_the_bare_pitch_meets_the_articles_position_error(records):
-    assert validate.bending_figures(records["pitch_unloaded"])[
-        "max_top_position_error_mm"] <= 2.0
+    assert validate.bending_figures(records["pitch_unloaded"])["max_top_position_error_mm"] <= 2.0
 
 
 def test_precompression_scales_with_the_spring_compliance(params):
@@ -82,13 +85,14 @@ def test_twenty_segments_agree_with_the_default(params, summary):
     """The default segment count is fine enough: a 20-segment chain changes nothing material."""
     fine = replace(params, backbone=replace(params.backbone, segments=20))
     fine_summary = validate.summarise(validate.run_all(fine, progress=False))
-    assert fine_summary["precompression_mm"] == pytest.approx(summary["precompression_mm"],
-                                                              abs=0.5)
+    assert fine_summary["precompression_mm"] == pytest.approx(summary["precompression_mm"], abs=0.5)
     for plane in ("yaw", "pitch"):
         assert fine_summary[plane]["max_top_position_error_mm"] == pytest.approx(
-            summary[plane]["max_top_position_error_mm"], abs=0.3)
+            summary[plane]["max_top_position_error_mm"], abs=0.3
+        )
     assert fine_summary["axial"]["stiffness_n_per_m"] == pytest.approx(
-        summary["axial"]["stiffness_n_per_m"], rel=0.01)
+        summary["axial"]["stiffness_n_per_m"], rel=0.01
+    )
 
 
 def test_checks_flag_a_failing_figure(summary):
@@ -96,4 +100,3 @@ def test_checks_flag_a_failing_figure(summary):
     by_name = {c.figure: c for c in validate.checks(bad)}
     assert not by_name["precompression (mm)"].passed
     assert by_name["yaw max angle error (%)"].passed
-

@@ -175,16 +175,17 @@ class GaitController:
         each swing sags by more than such a correction, and the loop went on for six cycles
         short of the target, sinking 20 mm a cycle. A larger shortfall is tried again."""
         left = self.turn_to - self._heading
-        stalled = (self._left is not None and abs(self._left) < TURN_STEP / 2
-                   and abs(left) > abs(self._left) - ANGLE_RESOLUTION / 2)
-        overshot = (self._left is not None and left * self._left < 0
-                    and abs(left) < TURN_STEP / 2)
+        stalled = (
+            self._left is not None
+            and abs(self._left) < TURN_STEP / 2
+            and abs(left) > abs(self._left) - ANGLE_RESOLUTION / 2
+        )
+        overshot = self._left is not None and left * self._left < 0 and abs(left) < TURN_STEP / 2
         if abs(left) < ANGLE_RESOLUTION or stalled or overshot:
             self._done_turning = True
             return
         self._left = left
-        self.phases = turn_phases(left, TURN_STEP, self.turn_contraction,
-                                  self.turn_min_seated)[:2]
+        self.phases = turn_phases(left, TURN_STEP, self.turn_contraction, self.turn_min_seated)[:2]
         self._index = -1
 
     def _reset_seek(self) -> None:
@@ -211,8 +212,11 @@ class GaitController:
         score = in_range + seated
         if self._best[0] < 0:
             self._held = held
-        if (not phase.land_flat and self._press > self._best[1]
-                and (score < self._best[0] or held < self._held)):
+        if (
+            not phase.land_flat
+            and self._press > self._best[1]
+            and (score < self._best[0] or held < self._held)
+        ):
             self._press, self._seek_over = self._best[1], True
             return True
         if seated >= phase.min_seated or self._press >= phase.seek:
@@ -232,8 +236,13 @@ class GaitController:
         both claws on, the cables pull it ``DRAW_IN`` towards the holding claw; the pull,
         above the steel, levers its trailing magnets down before the other claw lets go."""
         other = OTHER_CLAW.get(phase.anchor)
-        if (other is None or phase.land_flat or self._drawn or self._press <= 0
-                or obs.magnets_seated[other] >= SEEK_MIN_MAGNETS):
+        if (
+            other is None
+            or phase.land_flat
+            or self._drawn
+            or self._press <= 0
+            or obs.magnets_seated[other] >= SEEK_MIN_MAGNETS
+        ):
             return False
         self._drawn = True
         self._head_on = self._tail_on = True
@@ -256,10 +265,14 @@ class GaitController:
         bb, cb = self.params.backbone, self.params.cables
         theta = round(phase.theta / ANGLE_RESOLUTION) * ANGLE_RESOLUTION
         bend = theta * np.array([math.cos(phase.phi), math.sin(phase.phi)]) - [0.0, press]
-        dl = kinematics.arc_to_cable_deltas(bb.rest_length - phase.contraction,
-                                            float(np.hypot(*bend)),
-                                            math.atan2(bend[1], bend[0]), a=cb.hole_x,
-                                            b=cb.hole_y, l0=bb.rest_length)
+        dl = kinematics.arc_to_cable_deltas(
+            bb.rest_length - phase.contraction,
+            float(np.hypot(*bend)),
+            math.atan2(bend[1], bend[0]),
+            a=cb.hole_x,
+            b=cb.hole_y,
+            l0=bb.rest_length,
+        )
         return kinematics.cable_deltas_to_reel_angles(dl, reel_radius=cb.reel_radius)
 
     def _start(self, t: float) -> None:
@@ -280,8 +293,11 @@ class GaitController:
         if self._start_axes is None:
             self._start_axes = obs.tail_axes.copy()
         self._heading = _unwrap(self._heading, yaw_about(obs.tail_axes, self._start_axes))
-        if self.turn_to is not None and self._stage == "done" and (
-                self._index < 0 or self._index >= len(self.phases) - 1):
+        if (
+            self.turn_to is not None
+            and self._stage == "done"
+            and (self._index < 0 or self._index >= len(self.phases) - 1)
+        ):
             self._plan_turn()
         if self._stage == "done" and not self.finished:
             self._start(t)
@@ -301,18 +317,25 @@ class GaitController:
             step = self._target - self._reels
             biggest = np.max(np.abs(step))
             limit = self._rate * dt
-            self._reels = self._target.copy() if biggest <= limit else (
-                self._reels + step * (limit / biggest))
+            self._reels = (
+                self._target.copy()
+                if biggest <= limit
+                else (self._reels + step * (limit / biggest))
+            )
             if biggest <= limit:
                 self._stage, self._timer = "settle", t
-        elif phase is not None and self._stage == "settle" and (
-                t - self._timer >= max(SETTLE_S, phase.dwell)):
+        elif (
+            phase is not None
+            and self._stage == "settle"
+            and (t - self._timer >= max(SETTLE_S, phase.dwell))
+        ):
             if self._seek(phase, obs):
                 self._target = self.reel_targets(phase, self._press)
                 self._stage = "move"
             elif self._draw_in(phase, obs):
                 self._target = self.reel_targets(
-                    replace(phase, contraction=phase.contraction + DRAW_IN), self._press)
+                    replace(phase, contraction=phase.contraction + DRAW_IN), self._press
+                )
                 self._stage = "move"
             else:
                 self._stage = "done"
@@ -365,8 +388,9 @@ def _unwrap(previous: float, angle: float) -> float:
     return angle + 2 * math.pi * round((previous - angle) / (2 * math.pi))
 
 
-def _number(spec: str, options: dict[str, str], key: str, default: float, lo: float,
-            hi: float) -> float:
+def _number(
+    spec: str, options: dict[str, str], key: str, default: float, lo: float, hi: float
+) -> float:
     if key not in options:
         return default
     try:
@@ -391,21 +415,26 @@ def crawl(stride: float, backward: bool = False, lift: float = 0.0) -> list[Phas
         return [Phase(first, stride), Phase(second, 0.0, cycle_end=True)]
     # Lift first, then move: the rising claw clears an edge before it travels towards it.
     seek = lift + SEEK_MAX
-    return [Phase(first, 0.0, lift, PITCH_UP, seek=0.0),
-            Phase(first, stride, lift, PITCH_UP, seek=seek, land_flat=True),
-            Phase(second, stride, lift, PITCH_UP, seek=0.0),
-            Phase(second, 0.0, lift, PITCH_UP, cycle_end=True, seek=seek, land_flat=True)]
+    return [
+        Phase(first, 0.0, lift, PITCH_UP, seek=0.0),
+        Phase(first, stride, lift, PITCH_UP, seek=seek, land_flat=True),
+        Phase(second, stride, lift, PITCH_UP, seek=0.0),
+        Phase(second, 0.0, lift, PITCH_UP, cycle_end=True, seek=seek, land_flat=True),
+    ]
 
 
 def pitch_phases(angle: float) -> list[Phase]:
     """Lift the head by ``angle`` (rad) with the tail holding, then lower it."""
     # No seeking: lifting the head off the surface is the point.
-    return [Phase("tail", 0.0, abs(angle), PITCH_UP if angle > 0 else -PITCH_UP, seek=0.0),
-            Phase("tail", 0.0, 0.0, 0.0, cycle_end=True)]
+    return [
+        Phase("tail", 0.0, abs(angle), PITCH_UP if angle > 0 else -PITCH_UP, seek=0.0),
+        Phase("tail", 0.0, 0.0, 0.0, cycle_end=True),
+    ]
 
 
-def turn_phases(angle: float, step: float, contraction: float,
-                min_seated: int = SEEK_MIN_MAGNETS) -> list[Phase]:
+def turn_phases(
+    angle: float, step: float, contraction: float, min_seated: int = SEEK_MIN_MAGNETS
+) -> list[Phase]:
     """Turn by ``angle`` (rad, + left) in steps: the head swings with the tail holding, then the
     tail follows with the head holding; each landing claw seats ``min_seated`` magnets."""
     n = max(1, math.ceil(abs(angle) / step - 1e-9))
@@ -413,8 +442,10 @@ def turn_phases(angle: float, step: float, contraction: float,
     phi = YAW_LEFT if angle > 0 else YAW_RIGHT
     phases = []
     for _ in range(n):
-        phases += [Phase("tail", contraction, theta, phi, min_seated=min_seated),
-                   Phase("head", contraction, 0.0, 0.0, cycle_end=True, min_seated=min_seated)]
+        phases += [
+            Phase("tail", contraction, theta, phi, min_seated=min_seated),
+            Phase("head", contraction, 0.0, 0.0, cycle_end=True, min_seated=min_seated),
+        ]
     return phases
 
 
@@ -426,25 +457,40 @@ SEAT = Phase("both", 0.0, seat=True)  # press both claws flat on a curved surfac
 
 def _forward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, [SEAT, *crawl(stride)], name="forward", hold_heading=True,
-                          loop_from=1)
+    return GaitController(
+        params, [SEAT, *crawl(stride)], name="forward", hold_heading=True, loop_from=1
+    )
 
 
 def _backward(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
-    return GaitController(params, [SEAT, *crawl(stride, backward=True)], name="backward",
-                          direction="backward", hold_heading=True, loop_from=1)
+    return GaitController(
+        params,
+        [SEAT, *crawl(stride, backward=True)],
+        name="backward",
+        direction="backward",
+        hold_heading=True,
+        loop_from=1,
+    )
 
 
-def _turner(params: Params, spec: str, opts: dict[str, str], angle: float,
-            name: str) -> GaitController:
+def _turner(
+    params: Params, spec: str, opts: dict[str, str], angle: float, name: str
+) -> GaitController:
     """A closed-loop turn by ``angle`` rad, with the turn's options from ``opts``."""
     contraction = _number(spec, opts, "contraction", TURN_CONTRACTION, 0.0, 0.04)
     seated = _number(spec, opts, "min_seated", TURN_MIN_SEATED, 1, names.MAGNETS_PER_CLAW)
     if seated != int(seated):
         raise ParamError(f"--gait {spec}: min_seated must be a whole number, got {seated:g}")
-    return GaitController(params, [], repeat=False, name=name, turn_to=angle,
-                          turn_contraction=contraction, turn_min_seated=int(seated))
+    return GaitController(
+        params,
+        [],
+        repeat=False,
+        name=name,
+        turn_to=angle,
+        turn_contraction=contraction,
+        turn_min_seated=int(seated),
+    )
 
 
 def _turn(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
@@ -463,13 +509,16 @@ def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController 
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
     quarter = math.pi / 2 if side == "left" else -math.pi / 2
     turn = _turner(params, spec, {}, quarter, "turn")
-    return Program([turn, GaitController(params, crawl(stride), name="forward",
-                                         hold_heading=True)],
-                   name="lateral", direction=side)
+    return Program(
+        [turn, GaitController(params, crawl(stride), name="forward", hold_heading=True)],
+        name="lateral",
+        direction=side,
+    )
 
 
-def _climb(params: Params, spec: str, opts: dict[str, str],
-           default_lift_deg: float = 45.0) -> GaitController:
+def _climb(
+    params: Params, spec: str, opts: dict[str, str], default_lift_deg: float = 45.0
+) -> GaitController:
     lift = math.radians(_number(spec, opts, "lift_deg", default_lift_deg, 0.0, 60.0))
     stride = _number(spec, opts, "stride", 0.034, 0.002, 0.05)
     return GaitController(params, crawl(stride, lift=lift), name=spec.split(":")[0])

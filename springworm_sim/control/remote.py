@@ -32,8 +32,9 @@ def _count(lineno: int, word: str, text: str) -> int:
     try:
         n = int(text)
     except ValueError:
-        raise ParamError(f"line {lineno}: {word}: expected a whole number of cycles, "
-                         f"got {text!r}") from None
+        raise ParamError(
+            f"line {lineno}: {word}: expected a whole number of cycles, got {text!r}"
+        ) from None
     if not 1 <= n <= MAX_CYCLES:
         raise ParamError(f"line {lineno}: {word}: cycles must be in [1, {MAX_CYCLES}], got {n}")
     return n
@@ -43,11 +44,13 @@ def _angle(lineno: int, word: str, text: str, limit: float) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise ParamError(f"line {lineno}: {word}: expected an angle in degrees, "
-                         f"got {text!r}") from None
+        raise ParamError(
+            f"line {lineno}: {word}: expected an angle in degrees, got {text!r}"
+        ) from None
     if not (math.isfinite(value) and abs(value) <= limit):
-        raise ParamError(f"line {lineno}: {word}: angle must be in [-{limit:g}, {limit:g}] "
-                         f"degrees, got {text}")
+        raise ParamError(
+            f"line {lineno}: {word}: angle must be in [-{limit:g}, {limit:g}] degrees, got {text}"
+        )
     return math.radians(value)
 
 
@@ -58,22 +61,40 @@ def parse_commands(lines: Iterable[str], params: Params) -> Program:
 
     def add(phases: list[Phase], name: str, turn_to: float | None = None) -> None:
         # A crawl holds the heading it started on, as the automatic gaits do.
-        steps.append(GaitController(params, phases, repeat=False, name=name, turn_to=turn_to,
-                                    hold_heading=name in ("forward", "backward")))
+        steps.append(
+            GaitController(
+                params,
+                phases,
+                repeat=False,
+                name=name,
+                turn_to=turn_to,
+                hold_heading=name in ("forward", "backward"),
+            )
+        )
 
     for lineno, raw in enumerate(lines, start=1):
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
         word, args = words[0].lower(), words[1:]
-        expected = {"forward": 1, "backward": 1, "turn": 1, "spin": 0, "lateral": 2, "pitch": 1,
-                    "magnet": 2, "wait": 1}
+        expected = {
+            "forward": 1,
+            "backward": 1,
+            "turn": 1,
+            "spin": 0,
+            "lateral": 2,
+            "pitch": 1,
+            "magnet": 2,
+            "wait": 1,
+        }
         if word not in expected:
-            raise ParamError(f"line {lineno}: unknown command {word!r}; allowed: "
-                             f"{', '.join(expected)}")
+            raise ParamError(
+                f"line {lineno}: unknown command {word!r}; allowed: {', '.join(expected)}"
+            )
         if len(args) != expected[word]:
-            raise ParamError(f"line {lineno}: {word}: expected {expected[word]} argument(s), "
-                             f"got {len(args)}")
+            raise ParamError(
+                f"line {lineno}: {word}: expected {expected[word]} argument(s), got {len(args)}"
+            )
         if not all(magnets.values()) and word not in ("magnet", "wait"):
             raise ParamError(f"line {lineno}: {word}: switch both claws' magnets on first")
         if word in ("forward", "backward"):
@@ -97,8 +118,9 @@ def parse_commands(lines: Iterable[str], params: Params) -> Program:
         elif word == "magnet":
             claw, state = args[0].lower(), args[1].lower()
             if claw not in magnets or state not in ("on", "off"):
-                raise ParamError(f"line {lineno}: magnet: expected head|tail on|off, "
-                                 f"got {' '.join(args)!r}")
+                raise ParamError(
+                    f"line {lineno}: magnet: expected head|tail on|off, got {' '.join(args)!r}"
+                )
             magnets[claw] = state == "on"
             add([Phase(_anchor(magnets), 0.0, keep_arc=True)], word)
         else:
@@ -107,8 +129,9 @@ def parse_commands(lines: Iterable[str], params: Params) -> Program:
             except ValueError:
                 seconds = -1.0
             if not 0 < seconds <= 3600:
-                raise ParamError(f"line {lineno}: wait: expected seconds in (0, 3600], "
-                                 f"got {args[0]!r}")
+                raise ParamError(
+                    f"line {lineno}: wait: expected seconds in (0, 3600], got {args[0]!r}"
+                )
             add([Phase(_anchor(magnets), 0.0, keep_arc=True, dwell=seconds)], word)
     if not steps:
         raise ParamError("command stream: no commands")

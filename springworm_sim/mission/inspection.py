@@ -50,14 +50,18 @@ class InspectionParams:
     occlusion: bool = True  # hide welds behind other nozzles
 
     def __post_init__(self) -> None:
-        limits = {"max_range": (0.01, 5.0), "max_incidence_deg": (0.0, 90.0),
-                  "min_time": (0.0, 600.0)}
+        limits = {
+            "max_range": (0.01, 5.0),
+            "max_incidence_deg": (0.0, 90.0),
+            "min_time": (0.0, 600.0),
+        }
         for f in fields(self):
             if f.name in limits:
                 value, (lo, hi) = getattr(self, f.name), limits[f.name]
                 if not lo <= value <= hi:
-                    raise ParamError(f"inspection.{f.name}: must be in [{lo:g}, {hi:g}], "
-                                     f"got {value!r}")
+                    raise ParamError(
+                        f"inspection.{f.name}: must be in [{lo:g}, {hi:g}], got {value!r}"
+                    )
 
 
 @dataclass(frozen=True)
@@ -70,9 +74,13 @@ class WeldResult:
     closest_m: float
 
 
-def seen(positions: np.ndarray, frames: np.ndarray, layout: VesselLayout,
-         optics: Optics | None = None,
-         params: InspectionParams | None = None) -> tuple[np.ndarray, np.ndarray]:
+def seen(
+    positions: np.ndarray,
+    frames: np.ndarray,
+    layout: VesselLayout,
+    optics: Optics | None = None,
+    params: InspectionParams | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """For camera positions (n, 3) and frames (n, 3, 3) (columns: the camera's x, y, z axes in
     the world, as ``data.cam_xmat`` gives them), which welds the camera sees (n, k) and how far
     each is from the image centre (n, k; rad)."""
@@ -85,36 +93,56 @@ def seen(positions: np.ndarray, frames: np.ndarray, layout: VesselLayout,
     depth = -local[..., 2]
     half = math.tan(optics.fovy / 2)
     with np.errstate(divide="ignore", invalid="ignore"):
-        in_image = (depth > 0) & (np.abs(local[..., 1]) <= half * depth) & (
-            np.abs(local[..., 0]) <= half * optics.aspect * depth)
+        in_image = (
+            (depth > 0)
+            & (np.abs(local[..., 1]) <= half * depth)
+            & (np.abs(local[..., 0]) <= half * optics.aspect * depth)
+        )
         off_axis = np.arccos(np.clip(depth / distance, -1, 1))
         facing = np.einsum("nki,ki->nk", -to_weld, layout.normals) / distance
-    ok = (in_image & (distance <= params.max_range) & (distance <= optics.lamp_range)
-          & (off_axis <= optics.lamp_cutoff)
-          & (facing >= math.cos(math.radians(params.max_incidence_deg))))
+    ok = (
+        in_image
+        & (distance <= params.max_range)
+        & (distance <= optics.lamp_range)
+        & (off_axis <= optics.lamp_cutoff)
+        & (facing >= math.cos(math.radians(params.max_incidence_deg)))
+    )
     if params.occlusion:
         n, k = np.nonzero(ok)
         ok[n, k] = ~_occluded(layout, positions[n], k)
     return ok, off_axis
 
 
-def inspect_welds(times: np.ndarray, positions: np.ndarray, frames: np.ndarray,
-                  layout: VesselLayout, optics: Optics | None = None,
-                  params: InspectionParams | None = None) -> list[WeldResult]:
+def inspect_welds(
+    times: np.ndarray,
+    positions: np.ndarray,
+    frames: np.ndarray,
+    layout: VesselLayout,
+    optics: Optics | None = None,
+    params: InspectionParams | None = None,
+) -> list[WeldResult]:
     """Each weld's inspection over a recorded camera path; each sample stands for the time to
     the next one."""
     params = params or InspectionParams()
     visible, _ = seen(positions, frames, layout, optics, params)
     dt = np.diff(np.asarray(times, float), append=times[-1])
     seen_s = dt @ visible
-    closest = np.min(np.linalg.norm(layout.feet[None] - np.asarray(positions)[:, None], axis=2),
-                     axis=0)
-    return [WeldResult(name, bool(s >= params.min_time), float(s), float(c))
-            for name, s, c in zip(layout.weld_names, seen_s, closest, strict=True)]
+    closest = np.min(
+        np.linalg.norm(layout.feet[None] - np.asarray(positions)[:, None], axis=2), axis=0
+    )
+    return [
+        WeldResult(name, bool(s >= params.min_time), float(s), float(c))
+        for name, s, c in zip(layout.weld_names, seen_s, closest, strict=True)
+    ]
 
 
-def looked_at(position: np.ndarray, frame: np.ndarray, layout: VesselLayout,
-              optics: Optics | None = None, params: InspectionParams | None = None) -> int | None:
+def looked_at(
+    position: np.ndarray,
+    frame: np.ndarray,
+    layout: VesselLayout,
+    optics: Optics | None = None,
+    params: InspectionParams | None = None,
+) -> int | None:
     """The weld the camera is looking at in one frame (the seen one nearest the image centre),
     as its index in the layout, or None."""
     visible, off_axis = seen(position, frame, layout, optics, params)

@@ -48,8 +48,7 @@ class Pilot:
 
     @property
     def finished(self) -> bool:
-        return self._goal >= len(self._goals) and (
-            self._program is None or self._program.finished)
+        return self._goal >= len(self._goals) and (self._program is None or self._program.finished)
 
     @property
     def cycles(self) -> int:

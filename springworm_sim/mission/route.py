@@ -68,10 +68,17 @@ class RouteParams:
     # the crossing next to the pole's nozzle is 214 mm away
 
     def __post_init__(self) -> None:
-        limits = {"margin": (0.0, 0.2), "worm_length": (0.05, 0.5), "worm_width": (0.02, 0.2),
-                  "worm_height": (0.0, 0.2), "grid_step": (0.002, 0.05),
-                  "centre_weight": (0.0, 100.0), "prefer_spare": (0.001, 0.5),
-                  "corridor_tolerance": (0.0, 0.2), "top_radius": (0.0, 2.0)}
+        limits = {
+            "margin": (0.0, 0.2),
+            "worm_length": (0.05, 0.5),
+            "worm_width": (0.02, 0.2),
+            "worm_height": (0.0, 0.2),
+            "grid_step": (0.002, 0.05),
+            "centre_weight": (0.0, 100.0),
+            "prefer_spare": (0.001, 0.5),
+            "corridor_tolerance": (0.0, 0.2),
+            "top_radius": (0.0, 2.0),
+        }
         for f in fields(self):
             value, (lo, hi) = getattr(self, f.name), limits[f.name]
             if not lo <= value <= hi:
@@ -132,9 +139,14 @@ class Route:
 
     def centreline(self, step: float = SAMPLE_STEP) -> np.ndarray:
         """(n, 3) points every ``step`` or less along the way up (the return retraces them)."""
-        parts = [_walk(leg.start, leg.heading,
-                       np.linspace(0, leg.length, max(2, math.ceil(leg.length / step) + 1)))[0]
-                 for leg in self.legs]
+        parts = [
+            _walk(
+                leg.start,
+                leg.heading,
+                np.linspace(0, leg.length, max(2, math.ceil(leg.length / step) + 1)),
+            )[0]
+            for leg in self.legs
+        ]
         return np.concatenate(parts)
 
     def commands(self) -> list[str]:
@@ -147,8 +159,9 @@ class Route:
         return up + down
 
 
-def clearance(layout: VesselLayout, points: np.ndarray,
-              height: float) -> tuple[np.ndarray, np.ndarray]:
+def clearance(
+    layout: VesselLayout, points: np.ndarray, height: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Free distance (m) from the worm's column at each point on the head (the segment up the
     normal by ``height``) to the nearest nozzle or weld, or the wall, and which it is (nozzle
     index, -1 the wall)."""
@@ -158,8 +171,12 @@ def clearance(layout: VesselLayout, points: np.ndarray,
     bb = np.sum(lean**2, axis=1)[:, None]
     s = np.clip(-np.sum(a * lean[:, None, :], axis=2) / np.where(bb > 0, bb, 1.0), 0.0, 1.0)
     nozzle = np.linalg.norm(a + s[..., None] * lean[:, None, :], axis=2)
-    gaps = np.column_stack([nozzle - (layout.nozzle_radius + layout.weld_size),
-                            layout.wall_radius - np.linalg.norm(p + lean, axis=1)])
+    gaps = np.column_stack(
+        [
+            nozzle - (layout.nozzle_radius + layout.weld_size),
+            layout.wall_radius - np.linalg.norm(p + lean, axis=1),
+        ]
+    )
     which = np.argmin(gaps, axis=1)
     return gaps[np.arange(len(p)), which], np.where(which == len(layout.axes), -1, which)
 
@@ -172,31 +189,43 @@ def plan_route(layout: VesselLayout, params: RouteParams | None = None) -> Route
     x, y = np.meshgrid(ticks, ticks, indexing="ij")
     inside = x**2 + y**2 < layout.wall_radius**2
     nodes = np.stack([x, y, layout.head_z(np.where(inside, x, 0), np.where(inside, y, 0))], -1)
-    room = np.where(inside, clearance(layout, nodes.reshape(-1, 3),
-                                      params.worm_height)[0].reshape(x.shape), -np.inf)
+    room = np.where(
+        inside,
+        clearance(layout, nodes.reshape(-1, 3), params.worm_height)[0].reshape(x.shape),
+        -np.inf,
+    )
     free = room >= params.lane
     start = layout.start
     s0 = np.unravel_index(np.argmin(np.sum((nodes - start) ** 2, axis=-1)), x.shape)
     half = params.worm_length / 2
-    problem = _outline_problem(layout, params, "is", _footprint(
-        start, layout.surface.up(start), -half, half, params.worm_width / 2))
+    problem = _outline_problem(
+        layout,
+        params,
+        "is",
+        _footprint(start, layout.surface.up(start), -half, half, params.worm_width / 2),
+    )
     if problem is not None:
         raise ParamError(f"route: the worm at the start {problem}")
     turnable = (room >= params.turning) & (np.hypot(x, y) <= params.top_radius)
     if not turnable.any():
-        raise ParamError(f"route: nowhere within {params.top_radius * 1e3:.0f} mm of the pole "
-                         f"has room for the worm to turn round ({params.turning * 1e3:.0f} mm "
-                         f"clear of every nozzle, weld and the wall)")
+        raise ParamError(
+            f"route: nowhere within {params.top_radius * 1e3:.0f} mm of the pole "
+            f"has room for the worm to turn round ({params.turning * 1e3:.0f} mm "
+            f"clear of every nozzle, weld and the wall)"
+        )
     rank = np.hypot(x, y) + 1e-3 * np.linalg.norm(nodes - start, axis=-1)
     goal = np.unravel_index(np.argmin(np.where(turnable, rank, np.inf)), x.shape)
     if goal == s0:
         raise ParamError(f"route: the start at {_where(start)} is already the top")
     if not _flood(free, s0)[goal]:
-        raise ParamError(f"route: no way from the start to the top (the free place at "
-                         f"{_where(nodes[goal])}): the gaps between the nozzles on the way are "
-                         f"narrower than the {2 * params.lane * 1e3:.0f} mm the worm needs")
-    factor = 1 + params.centre_weight * np.clip(1 - (room - params.lane) / params.prefer_spare,
-                                                0, 1)
+        raise ParamError(
+            f"route: no way from the start to the top (the free place at "
+            f"{_where(nodes[goal])}): the gaps between the nozzles on the way are "
+            f"narrower than the {2 * params.lane * 1e3:.0f} mm the worm needs"
+        )
+    factor = 1 + params.centre_weight * np.clip(
+        1 - (room - params.lane) / params.prefer_spare, 0, 1
+    )
     path = nodes[tuple(np.array(_astar(nodes, free, factor, s0, goal)).T)]
     path[0] = start
     return _simplify(layout, params, path)
@@ -218,8 +247,13 @@ def _flood(free: np.ndarray, seed: tuple[int, ...]) -> np.ndarray:
         reach = grown
 
 
-def _astar(nodes: np.ndarray, free: np.ndarray, factor: np.ndarray, start: tuple[int, ...],
-           goal: tuple[int, ...]) -> list[tuple[int, int]]:
+def _astar(
+    nodes: np.ndarray,
+    free: np.ndarray,
+    factor: np.ndarray,
+    start: tuple[int, ...],
+    goal: tuple[int, ...],
+) -> list[tuple[int, int]]:
     """Cheapest 8-connected path of free nodes; a step costs its chord times the mean factor."""
     target = nodes[goal]
     best = {start: 0.0}
@@ -238,8 +272,10 @@ def _astar(nodes: np.ndarray, free: np.ndarray, factor: np.ndarray, start: tuple
             nxt = (node[0] + di, node[1] + dj)
             if not (0 <= nxt[0] < shape[0] and 0 <= nxt[1] < shape[1] and free[nxt]):
                 continue
-            cost = best[node] + float(np.linalg.norm(nodes[nxt] - nodes[node])) * (
-                factor[node] + factor[nxt]) / 2
+            cost = (
+                best[node]
+                + float(np.linalg.norm(nodes[nxt] - nodes[node])) * (factor[node] + factor[nxt]) / 2
+            )
             if cost < best.get(nxt, math.inf):
                 best[nxt], came[nxt] = cost, node
                 heapq.heappush(todo, (cost + float(np.linalg.norm(target - nodes[nxt])), nxt))
@@ -264,11 +300,15 @@ def _simplify(layout: VesselLayout, params: RouteParams, path: np.ndarray) -> Ro
                     continue
                 budget[0] -= 1
                 if budget[0] < 0:
-                    raise ParamError(f"route: no chain of clear straight legs found after "
-                                     f"{MAX_LEGS_TRIED} tries; try a smaller margin")
-                least = room[i:j + 1].min() - params.corridor_tolerance
-                if (_room(layout, params, leg) < least
-                        or _problem(layout, params, leg, heading) is not None):
+                    raise ParamError(
+                        f"route: no chain of clear straight legs found after "
+                        f"{MAX_LEGS_TRIED} tries; try a smaller margin"
+                    )
+                least = room[i : j + 1].min() - params.corridor_tolerance
+                if (
+                    _room(layout, params, leg) < least
+                    or _problem(layout, params, leg, heading) is not None
+                ):
                     continue
                 if np.linalg.norm(leg.end - path[last]) <= STRIDE:
                     return [leg]
@@ -279,13 +319,16 @@ def _simplify(layout: VesselLayout, params: RouteParams, path: np.ndarray) -> Ro
 
     legs = search(path[0], layout.surface.up(path[0]), 0, 0)
     if legs is None:
-        raise ParamError(f"route: no chain of at most {MAX_LEGS} clear straight legs from the "
-                         f"start to the top; try a smaller margin")
+        raise ParamError(
+            f"route: no chain of at most {MAX_LEGS} clear straight legs from the "
+            f"start to the top; try a smaller margin"
+        )
     return Route(tuple(legs))
 
 
-def read_route(lines: Iterable[str], layout: VesselLayout,
-               params: RouteParams | None = None) -> Route:
+def read_route(
+    lines: Iterable[str], layout: VesselLayout, params: RouteParams | None = None
+) -> Route:
     """A hand-made route: waypoints after the start, ``polar_deg azimuth_deg`` a line."""
     params = params or RouteParams()
     at, heading = layout.start, layout.surface.up(layout.start)
@@ -295,24 +338,34 @@ def read_route(lines: Iterable[str], layout: VesselLayout,
         if not words:
             continue
         if len(words) != 2:
-            raise ParamError(f"route line {lineno}: expected 'polar_deg azimuth_deg', "
-                             f"got {raw.strip()!r}")
+            raise ParamError(
+                f"route line {lineno}: expected 'polar_deg azimuth_deg', got {raw.strip()!r}"
+            )
         try:
             polar, azimuth = (math.radians(float(w)) for w in words)
         except ValueError:
-            raise ParamError(f"route line {lineno}: expected two numbers in degrees, "
-                             f"got {raw.strip()!r}") from None
+            raise ParamError(
+                f"route line {lineno}: expected two numbers in degrees, got {raw.strip()!r}"
+            ) from None
         if not (0 <= polar < layout.wall_polar and math.isfinite(azimuth)):
-            raise ParamError(f"route line {lineno}: expected a polar angle in [0, "
-                             f"{math.degrees(layout.wall_polar):.1f}) degrees (inside the wall) "
-                             f"and a finite azimuth, got {raw.strip()!r}")
-        target = layout.head_radius * np.array([math.sin(polar) * math.cos(azimuth),
-                                                math.sin(polar) * math.sin(azimuth),
-                                                math.cos(polar)])
+            raise ParamError(
+                f"route line {lineno}: expected a polar angle in [0, "
+                f"{math.degrees(layout.wall_polar):.1f}) degrees (inside the wall) "
+                f"and a finite azimuth, got {raw.strip()!r}"
+            )
+        target = layout.head_radius * np.array(
+            [
+                math.sin(polar) * math.cos(azimuth),
+                math.sin(polar) * math.sin(azimuth),
+                math.cos(polar),
+            ]
+        )
         leg = _leg_to(at, heading, target)
         if leg is None:
-            raise ParamError(f"route line {lineno}: waypoint is less than half a stride "
-                             f"({STRIDE / 2 * 1e3:.0f} mm) from the previous one")
+            raise ParamError(
+                f"route line {lineno}: waypoint is less than half a stride "
+                f"({STRIDE / 2 * 1e3:.0f} mm) from the previous one"
+            )
         problem = _problem(layout, params, leg, heading)
         if problem is not None:
             raise ParamError(f"route line {lineno}: the leg there {problem}")
@@ -323,8 +376,7 @@ def read_route(lines: Iterable[str], layout: VesselLayout,
     return Route(tuple(legs))
 
 
-def _leg_to(at: np.ndarray, heading: np.ndarray, target: np.ndarray,
-            extra: int = 0) -> Leg | None:
+def _leg_to(at: np.ndarray, heading: np.ndarray, target: np.ndarray, extra: int = 0) -> Leg | None:
     """The quantised leg towards ``target``: the turn in 2 degree steps, then the rounded
     number of strides plus ``extra``; None if that is not at least one."""
     normal = at / np.linalg.norm(at)
@@ -337,60 +389,87 @@ def _leg_to(at: np.ndarray, heading: np.ndarray, target: np.ndarray,
     return Leg(at, _rotate(heading, normal, math.radians(turn)), turn, strides)
 
 
-def _problem(layout: VesselLayout, params: RouteParams, leg: Leg,
-             heading: np.ndarray) -> str | None:
+def _problem(
+    layout: VesselLayout, params: RouteParams, leg: Leg, heading: np.ndarray
+) -> str | None:
     """Why the leg is not clear (its turn sweep from ``heading`` or its footprint), or None."""
     half = params.worm_length / 2
     normal = leg.start / np.linalg.norm(leg.start)
-    sweep = np.linspace(0, math.radians(leg.turn_deg),
-                        max(2, math.ceil(abs(math.radians(leg.turn_deg)) / SWEEP_STEP) + 1))
-    checks = [("turns", _footprint(leg.start, _rotate(heading, normal, a), -half, half,
-                                   params.worm_width / 2)) for a in sweep]
-    checks.append(("passes", _footprint(leg.start, leg.heading, -half, leg.length + half,
-                                        params.worm_width / 2)))
-    return next((p for verb, points in checks
-                 if (p := _outline_problem(layout, params, verb, points)) is not None), None)
+    sweep = np.linspace(
+        0,
+        math.radians(leg.turn_deg),
+        max(2, math.ceil(abs(math.radians(leg.turn_deg)) / SWEEP_STEP) + 1),
+    )
+    checks = [
+        (
+            "turns",
+            _footprint(leg.start, _rotate(heading, normal, a), -half, half, params.worm_width / 2),
+        )
+        for a in sweep
+    ]
+    checks.append(
+        (
+            "passes",
+            _footprint(leg.start, leg.heading, -half, leg.length + half, params.worm_width / 2),
+        )
+    )
+    return next(
+        (
+            p
+            for verb, points in checks
+            if (p := _outline_problem(layout, params, verb, points)) is not None
+        ),
+        None,
+    )
 
 
-def _outline_problem(layout: VesselLayout, params: RouteParams, verb: str,
-                     points: np.ndarray) -> str | None:
+def _outline_problem(
+    layout: VesselLayout, params: RouteParams, verb: str, points: np.ndarray
+) -> str | None:
     """Why points of the worm's outline are too close to a nozzle, weld or the wall, or None."""
     gap, which = clearance(layout, points, params.worm_height)
     k = np.argmin(gap)
     if gap[k] >= params.margin:
         return None
-    return (f"{verb} {max(gap[k], 0) * 1e3:.0f} mm from {_obstacle(layout, which[k])} at "
-            f"{_where(points[k])}; the worm's outline needs {params.margin * 1e3:.0f} mm")
+    return (
+        f"{verb} {max(gap[k], 0) * 1e3:.0f} mm from {_obstacle(layout, which[k])} at "
+        f"{_where(points[k])}; the worm's outline needs {params.margin * 1e3:.0f} mm"
+    )
 
 
 def _room(layout: VesselLayout, params: RouteParams, leg: Leg) -> float:
     """Least clearance (m) of the leg's centre line."""
     s = np.linspace(0, leg.length, max(2, math.ceil(leg.length / SAMPLE_STEP) + 1))
-    return float(clearance(layout, _walk(leg.start, leg.heading, s)[0], params.worm_height)[0]
-                 .min())
+    return float(
+        clearance(layout, _walk(leg.start, leg.heading, s)[0], params.worm_height)[0].min()
+    )
 
 
-def _footprint(at: np.ndarray, heading: np.ndarray, s0: float, s1: float,
-               half_width: float) -> np.ndarray:
+def _footprint(
+    at: np.ndarray, heading: np.ndarray, s0: float, s1: float, half_width: float
+) -> np.ndarray:
     """Points on the outline and centre line of the worm's rectangle sliding along the
     geodesic from ``at`` (heading ``heading``), its centre from arc ``s0`` to ``s1``."""
     s = np.linspace(s0, s1, max(2, math.ceil((s1 - s0) / SAMPLE_STEP) + 1))
     centre, tangent = _walk(at, heading, s)
     left = np.cross(centre / np.linalg.norm(at), tangent)
     across = np.linspace(-half_width, half_width, max(2, math.ceil(2 * half_width / SAMPLE_STEP)))
-    points = np.concatenate([centre + w * left for w in (-half_width, 0.0, half_width)]
-                            + [centre[k] + across[:, None] * left[k] for k in (0, -1)])
+    points = np.concatenate(
+        [centre + w * left for w in (-half_width, 0.0, half_width)]
+        + [centre[k] + across[:, None] * left[k] for k in (0, -1)]
+    )
     return np.linalg.norm(at) * points / np.linalg.norm(points, axis=1, keepdims=True)
 
 
-def _walk(at: np.ndarray, heading: np.ndarray,
-          s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _walk(at: np.ndarray, heading: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Points (n, 3) and unit tangents at arc lengths ``s`` along the geodesic from ``at``."""
     radius = np.linalg.norm(at)
     a = np.asarray(s)[:, None] / radius
     normal = at / radius
-    return (radius * (np.cos(a) * normal + np.sin(a) * heading),
-            -np.sin(a) * normal + np.cos(a) * heading)
+    return (
+        radius * (np.cos(a) * normal + np.sin(a) * heading),
+        -np.sin(a) * normal + np.cos(a) * heading,
+    )
 
 
 def _towards(at: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, float]:

@@ -46,8 +46,13 @@ class Views:
     touching: np.ndarray  # (n, k) bool: the worm touches nozzle k (or its weld)
 
 
-def run_mission(scene: Scene, route: Route, params: MissionParams | None = None,
-                progress: bool = True, seed: int = 0) -> tuple[Trajectory, Views]:
+def run_mission(
+    scene: Scene,
+    route: Route,
+    params: MissionParams | None = None,
+    progress: bool = True,
+    seed: int = 0,
+) -> tuple[Trajectory, Views]:
     """Pilot the route on the scene by remote control until the worm is back (or the time is
     up), then replay what the camera saw; ``traj.info["commands"]`` is the stream sent."""
     if scene.vessel is None:
@@ -71,8 +76,9 @@ def replay_views(scene: Scene, traj: Trajectory) -> Views:
             name = model.geom(g).name
             if name == f"nozzle_{label}" or name.startswith(f"weld_{label}_"):
                 nozzle_of[g] = k
-    worm = np.array([model.body(model.geom_bodyid[g]).name.startswith(names.PREFIX)
-                     for g in range(model.ngeom)])
+    worm = np.array(
+        [model.body(model.geom_bodyid[g]).name.startswith(names.PREFIX) for g in range(model.ngeom)]
+    )
     n = len(traj.time)
     positions, frames = np.zeros((n, 3)), np.zeros((n, 3, 3))
     touching = np.zeros((n, len(layout.labels)), bool)
@@ -83,8 +89,9 @@ def replay_views(scene: Scene, traj: Trajectory) -> Views:
         frames[i] = data.cam_xmat[camera].reshape(3, 3)
         if data.ncon:
             g1, g2 = data.contact.geom1, data.contact.geom2
-            hit = (data.contact.dist < 0) & ((worm[g1] & (nozzle_of[g2] >= 0))
-                                             | (worm[g2] & (nozzle_of[g1] >= 0)))
+            hit = (data.contact.dist < 0) & (
+                (worm[g1] & (nozzle_of[g2] >= 0)) | (worm[g2] & (nozzle_of[g1] >= 0))
+            )
             touching[i, np.maximum(nozzle_of[g1[hit]], nozzle_of[g2[hit]])] = True
     return Views(positions, frames, touching)
 
@@ -95,8 +102,9 @@ def surface_point(scene: Scene, points: np.ndarray) -> np.ndarray:
     return points * (radius / np.linalg.norm(points, axis=-1, keepdims=True))
 
 
-def grade(scene: Scene, route: Route, traj: Trajectory, views: Views,
-          params: MissionParams | None = None) -> tuple[dict, list[WeldResult]]:
+def grade(
+    scene: Scene, route: Route, traj: Trajectory, views: Views, params: MissionParams | None = None
+) -> tuple[dict, list[WeldResult]]:
     """The mission metrics (lengths in mm) and each weld's inspection."""
     params = params or MissionParams()
     track = surface_point(scene, metrics.body_centre(traj))
@@ -106,8 +114,7 @@ def grade(scene: Scene, route: Route, traj: Trajectory, views: Views,
     every = max(1, round(PATH_SAMPLE_S / (traj.time[1] - traj.time[0])))
     coarse = np.vstack([track[::every], track[-1:]])
     welds = inspect_welds(traj.time, views.positions, views.frames, scene.vessel)
-    onsets = views.touching & ~np.vstack([np.zeros_like(views.touching[:1]),
-                                          views.touching[:-1]])
+    onsets = views.touching & ~np.vstack([np.zeros_like(views.touching[:1]), views.touching[:-1]])
     fell = metrics.fell(traj, scene.surface)
     reached = bool(to_top.min() <= params.top_tolerance)
     returned = back <= params.return_tolerance
@@ -115,10 +122,14 @@ def grade(scene: Scene, route: Route, traj: Trajectory, views: Views,
     sim_time = float(traj.time[-1])
     result = {
         "completed": finished and reached and returned and not fell,
-        "reached_top": reached, "returned": returned, "fell": fell,
-        "welds_total": len(welds), "welds_inspected": sum(w.inspected for w in welds),
+        "reached_top": reached,
+        "returned": returned,
+        "fell": fell,
+        "welds_total": len(welds),
+        "welds_inspected": sum(w.inspected for w in welds),
         "collisions": int(onsets.sum()),
-        "sim_time_s": sim_time, "wall_time_s": traj.wall_time_s,
+        "sim_time_s": sim_time,
+        "wall_time_s": traj.wall_time_s,
         "real_time_factor": sim_time / traj.wall_time_s if traj.wall_time_s > 0 else None,
         "path_length_mm": float(np.linalg.norm(np.diff(coarse, axis=0), axis=1).sum() * 1e3),
         "planned_path_length_mm": route.length * 1e3,
@@ -126,8 +137,16 @@ def grade(scene: Scene, route: Route, traj: Trajectory, views: Views,
         "return_error_mm": back * 1e3,
         "commands_finished": finished,
         "max_slip_mm": metrics.max_slip(traj, scene.surface) * 1e3,
-        "welds": [{"name": w.name, "inspected": w.inspected, "seen_s": w.seen_s,
-                   "closest_mm": w.closest_m * 1e3} for w in welds if w.seen_s > 0],
+        "welds": [
+            {
+                "name": w.name,
+                "inspected": w.inspected,
+                "seen_s": w.seen_s,
+                "closest_mm": w.closest_m * 1e3,
+            }
+            for w in welds
+            if w.seen_s > 0
+        ],
     }
     return result, welds
 
@@ -137,18 +156,23 @@ def weld_marker(scene: Scene, views: Views) -> Decorate:
     at in each frame."""
     layout = scene.vessel
 
-    def decorate(model: mujoco.MjModel, data: mujoco.MjData, vscene: mujoco.MjvScene,
-                 k: int) -> None:
+    def decorate(
+        model: mujoco.MjModel, data: mujoco.MjData, vscene: mujoco.MjvScene, k: int
+    ) -> None:
         weld = looked_at(views.positions[k], views.frames[k], layout)
         if weld is None or vscene.ngeom >= vscene.maxgeom:
             return
         normal = layout.normals[weld]
         mat = _frame_with_z(normal)
         geom = vscene.geoms[vscene.ngeom]
-        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CYLINDER,
-                            np.array([layout.weld_radius + 0.012, 0.0, 0.004]),
-                            layout.feet[weld] + normal * 0.01, mat.ravel(),
-                            np.array(MARK_RGBA, np.float32))
+        mujoco.mjv_initGeom(
+            geom,
+            mujoco.mjtGeom.mjGEOM_CYLINDER,
+            np.array([layout.weld_radius + 0.012, 0.0, 0.004]),
+            layout.feet[weld] + normal * 0.01,
+            mat.ravel(),
+            np.array(MARK_RGBA, np.float32),
+        )
         geom.emission = 1.0
         vscene.ngeom += 1
 

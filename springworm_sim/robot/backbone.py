@@ -87,8 +87,11 @@ def helix_pieces(bb: Backbone, n_elements: int) -> list[tuple[int, np.ndarray, n
     points = []
     for q in range(quarters + 1):
         frac = min(q, coils * 4) - (q - 1)  # 1 except on a last, partial quarter turn
-        xy = corners[q % 4] if frac >= 1 else corners[(q - 1) % 4] + frac * (
-            corners[q % 4] - corners[(q - 1) % 4])
+        xy = (
+            corners[q % 4]
+            if frac >= 1
+            else corners[(q - 1) % 4] + frac * (corners[q % 4] - corners[(q - 1) % 4])
+        )
         points.append(np.array([xy[0], xy[1], length * min(q / 4.0, coils) / coils]))
     cuts = [(k + 0.5) * h for k in range(n_elements)]
     pieces = []
@@ -105,8 +108,12 @@ def helix_pieces(bb: Backbone, n_elements: int) -> list[tuple[int, np.ndarray, n
     return pieces
 
 
-def set_inertial(body: mujoco.MjsBody, mass: float, inertia: Sequence[float],
-                 com: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
+def set_inertial(
+    body: mujoco.MjsBody,
+    mass: float,
+    inertia: Sequence[float],
+    com: Sequence[float] = (0.0, 0.0, 0.0),
+) -> None:
     """Give a body its own mass, principal inertia and centre of mass; its geoms add none.
 
     The centre of mass is always set: ``MjSpec.to_xml`` (MuJoCo 4.0.1) drops the <inertial>
@@ -123,12 +130,24 @@ def joint_damping(stiffness: float, inertia: float, ratio: float) -> float:
 
 def _add_corner_sites(body: mujoco.MjsBody, name: str, offsets: np.ndarray) -> None:
     for i, (x, y) in enumerate(offsets, start=1):
-        body.add_site(name=names.corner_site(name, i), pos=[x, y, 0.0], size=[0.0015, 0, 0],
-                      rgba=[0.9, 0.3, 0.2, 1.0], group=names.GROUP_COLLISION)
+        body.add_site(
+            name=names.corner_site(name, i),
+            pos=[x, y, 0.0],
+            size=[0.0015, 0, 0],
+            rgba=[0.9, 0.3, 0.2, 1.0],
+            group=names.GROUP_COLLISION,
+        )
 
 
-def _add_element_joints(body: mujoco.MjsBody, k: int, h: float, joint_k: SpringStiffness,
-                        inertia: np.ndarray, mass: float, bb: Backbone) -> None:
+def _add_element_joints(
+    body: mujoco.MjsBody,
+    k: int,
+    h: float,
+    joint_k: SpringStiffness,
+    inertia: np.ndarray,
+    mass: float,
+    bb: Backbone,
+) -> None:
     """Pitch, yaw and twist hinges at the element's midpoint, then the axial slide.
 
     The slide's ``springref`` is the element's share of the precompression: the model's rest
@@ -138,19 +157,36 @@ def _add_element_joints(body: mujoco.MjsBody, k: int, h: float, joint_k: SpringS
     pivot = [0.0, 0.0, -h / 2.0]
     zeta = bb.damping_ratio
     hinge = mujoco.mjtJoint.mjJNT_HINGE
-    for dof, axis, k_rot, i_rot in (("pitch", [1, 0, 0], joint_k.pitch, inertia[0]),
-                                    ("yaw", [0, 1, 0], joint_k.yaw, inertia[1]),
-                                    ("twist", [0, 0, 1], joint_k.twist, inertia[2])):
-        body.add_joint(name=names.backbone_joint(k, dof), type=hinge, axis=axis, pos=pivot,
-                       stiffness=k_rot, damping=joint_damping(k_rot, i_rot, zeta))
-    body.add_joint(name=names.backbone_joint(k, "axial"), type=mujoco.mjtJoint.mjJNT_SLIDE,
-                   axis=[0, 0, 1], stiffness=joint_k.axial,
-                   springref=bb.precompression / (bb.segments + 1),
-                   damping=joint_damping(joint_k.axial, mass, zeta))
+    for dof, axis, k_rot, i_rot in (
+        ("pitch", [1, 0, 0], joint_k.pitch, inertia[0]),
+        ("yaw", [0, 1, 0], joint_k.yaw, inertia[1]),
+        ("twist", [0, 0, 1], joint_k.twist, inertia[2]),
+    ):
+        body.add_joint(
+            name=names.backbone_joint(k, dof),
+            type=hinge,
+            axis=axis,
+            pos=pivot,
+            stiffness=k_rot,
+            damping=joint_damping(k_rot, i_rot, zeta),
+        )
+    body.add_joint(
+        name=names.backbone_joint(k, "axial"),
+        type=mujoco.mjtJoint.mjJNT_SLIDE,
+        axis=[0, 0, 1],
+        stiffness=joint_k.axial,
+        springref=bb.precompression / (bb.segments + 1),
+        damping=joint_damping(joint_k.axial, mass, zeta),
+    )
 
 
-def build_backbone(tail: mujoco.MjsBody, params: Params, head_mass: float,
-                   head_inertia: np.ndarray, head_com: np.ndarray) -> mujoco.MjsBody:
+def build_backbone(
+    tail: mujoco.MjsBody,
+    params: Params,
+    head_mass: float,
+    head_inertia: np.ndarray,
+    head_com: np.ndarray,
+) -> mujoco.MjsBody:
     """Add the spring chain and the head plate below the tail plate body; return the head body.
 
     The tail body's frame is O0 (the tail plate's inner face); the head body's frame is O1.
@@ -162,8 +198,9 @@ def build_backbone(tail: mujoco.MjsBody, params: Params, head_mass: float,
     a, b = bb.section_x / 2.0, bb.section_y / 2.0
     whole = spring_stiffness(bb)
     # Elements in series: each has n_el times the whole spring's stiffness.
-    joint_k = SpringStiffness(*(n_el * v for v in (whole.axial, whole.pitch, whole.yaw,
-                                                   whole.twist)))
+    joint_k = SpringStiffness(
+        *(n_el * v for v in (whole.axial, whole.pitch, whole.yaw, whole.twist))
+    )
     m_node = bb.mass / n_el
     offsets = corner_offsets(params.cables)
     pieces = helix_pieces(bb, n_el)
@@ -171,13 +208,21 @@ def build_backbone(tail: mujoco.MjsBody, params: Params, head_mass: float,
     def dress(body: mujoco.MjsBody, node: int) -> None:
         for owner, p0, p1 in pieces:
             if owner == node:
-                body.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[*p0, *p1],
-                              size=[bb.wire_diameter / 2, 0, 0], rgba=SPRING_RGBA,
-                              contype=0, conaffinity=0, group=names.GROUP_SPRING, mass=0)
+                body.add_geom(
+                    type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                    fromto=[*p0, *p1],
+                    size=[bb.wire_diameter / 2, 0, 0],
+                    rgba=SPRING_RGBA,
+                    contype=0,
+                    conaffinity=0,
+                    group=names.GROUP_SPRING,
+                    mass=0,
+                )
 
     _add_corner_sites(tail, names.TAIL, offsets)
-    tail.add_site(name=names.TAIL_ORIGIN, pos=[0, 0, 0], size=[0.002, 0, 0],
-                  group=names.GROUP_COLLISION)
+    tail.add_site(
+        name=names.TAIL_ORIGIN, pos=[0, 0, 0], size=[0.002, 0, 0], group=names.GROUP_COLLISION
+    )
     dress(tail, 0)
     parent = tail
     for k in range(1, n_el + 1):
@@ -189,28 +234,39 @@ def build_backbone(tail: mujoco.MjsBody, params: Params, head_mass: float,
         else:
             set_inertial(body, m_node, ring_inertia(m_node, a, b, h))
             # A thin box on the wire outline: the belly and flanks touch the terrain.
-            body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX,
-                          size=[a + bb.wire_diameter / 2, b + bb.wire_diameter / 2,
-                                bb.wire_diameter / 2],
-                          contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_COLLISION,
-                          rgba=[0.5, 0.5, 0.9, 0.3])
+            body.add_geom(
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[a + bb.wire_diameter / 2, b + bb.wire_diameter / 2, bb.wire_diameter / 2],
+                contype=names.BODY_BIT,
+                conaffinity=0,
+                group=names.GROUP_COLLISION,
+                rgba=[0.5, 0.5, 0.9, 0.3],
+            )
         ring = ring_inertia(m_node, a, b, h)
         _add_element_joints(body, k, h, joint_k, ring, m_node, bb)
         _add_corner_sites(body, name, offsets)
         dress(body, k)
         parent = body
     head = parent
-    head.add_site(name=names.HEAD_ORIGIN, pos=[0, 0, 0], size=[0.002, 0, 0],
-                  group=names.GROUP_COLLISION)
+    head.add_site(
+        name=names.HEAD_ORIGIN, pos=[0, 0, 0], size=[0.002, 0, 0], group=names.GROUP_COLLISION
+    )
     return head
 
 
 def add_plate(body: mujoco.MjsBody, bb: Backbone, outward: float) -> None:
     """End plate box on the side of its inner face given by ``outward`` (+1 head, -1 tail)."""
     t = bb.plate_thickness
-    body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=[0, 0, outward * t / 2],
-                  size=[bb.plate_x / 2, bb.plate_y / 2, t / 2], rgba=PLATE_RGBA,
-                  contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_BODY, mass=0)
+    body.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        pos=[0, 0, outward * t / 2],
+        size=[bb.plate_x / 2, bb.plate_y / 2, t / 2],
+        rgba=PLATE_RGBA,
+        contype=names.BODY_BIT,
+        conaffinity=0,
+        group=names.GROUP_BODY,
+        mass=0,
+    )
 
 
 # The taut cable's row: stiffer than the reel servo (200 kN/m against 20 kN/m at a 1 ms step;
@@ -242,32 +298,50 @@ def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
     for i, (x, y) in enumerate(corner_offsets(cb), start=1):
         drum = head.add_body(name=names.reel_body(i), pos=[x, y, cb.reel_travel])
         set_inertial(drum, REEL_END_MASS, [1e-12] * 3)
-        drum.add_joint(name=names.reel_joint(i), type=mujoco.mjtJoint.mjJNT_SLIDE,
-                       axis=[0, 0, 1], armature=cb.reel_armature, damping=cb.reel_damping)
+        drum.add_joint(
+            name=names.reel_joint(i),
+            type=mujoco.mjtJoint.mjJNT_SLIDE,
+            axis=[0, 0, 1],
+            armature=cb.reel_armature,
+            damping=cb.reel_damping,
+        )
         drum.add_site(name=names.reel_site(i), size=[0.001, 0, 0], group=names.GROUP_COLLISION)
         # Drawn in the hidden collision group: the leg out to the reel slide is a model
         # artefact (it pokes out of the head as the reel winds), not where the cable goes.
-        tendon = spec.add_tendon(name=names.cable(i), width=max(cb.diameter, 0.0006),
-                                 rgba=CABLE_RGBA, group=names.GROUP_COLLISION,
-                                 limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                                 range=[0.0, bb.rest_length + cb.reel_travel],
-                                 solref_limit=list(CABLE_LIMIT_SOLREF),
-                                 solimp_limit=list(CABLE_LIMIT_SOLIMP))
+        tendon = spec.add_tendon(
+            name=names.cable(i),
+            width=max(cb.diameter, 0.0006),
+            rgba=CABLE_RGBA,
+            group=names.GROUP_COLLISION,
+            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+            range=[0.0, bb.rest_length + cb.reel_travel],
+            solref_limit=list(CABLE_LIMIT_SOLREF),
+            solimp_limit=list(CABLE_LIMIT_SOLIMP),
+        )
         for body in bodies:
             tendon.wrap_site(names.corner_site(body, i))
         tendon.wrap_site(names.reel_site(i))
-        act = spec.add_actuator(name=names.reel(i), target=names.reel_joint(i),
-                                trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        act = spec.add_actuator(
+            name=names.reel(i), target=names.reel_joint(i), trntype=mujoco.mjtTrn.mjTRN_JOINT
+        )
         act.set_to_position(kp=cb.stiffness * r**2, dampratio=1.0)
         act.gear[0] = -1.0 / r
         act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
         act.forcerange = [-cb.force_limit * r, cb.force_limit * r]
         act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
         act.ctrlrange = [-bb.rest_length / r, (cb.reel_travel - 0.002) / r]
-        spec.add_sensor(name=names.cable_length_sensor(i), type=mujoco.mjtSensor.mjSENS_TENDONPOS,
-                        objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=names.cable(i))
-        spec.add_sensor(name=names.reel_torque_sensor(i), type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
-                        objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=names.reel(i))
+        spec.add_sensor(
+            name=names.cable_length_sensor(i),
+            type=mujoco.mjtSensor.mjSENS_TENDONPOS,
+            objtype=mujoco.mjtObj.mjOBJ_TENDON,
+            objname=names.cable(i),
+        )
+        spec.add_sensor(
+            name=names.reel_torque_sensor(i),
+            type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
+            objtype=mujoco.mjtObj.mjOBJ_ACTUATOR,
+            objname=names.reel(i),
+        )
 
 
 def reel_joints(model: mujoco.MjModel) -> list:
@@ -292,7 +366,8 @@ def cable_tensions(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarra
     damping (``cables.reel_damping``) shares while the reel turns."""
     cable = np.full(model.ntendon, -1)
     cable[[model.tendon(names.cable(i)).id for i in range(1, names.N_CABLES + 1)]] = np.arange(
-        names.N_CABLES)
+        names.N_CABLES
+    )
 
     def read(data: mujoco.MjData) -> np.ndarray:
         rows = np.flatnonzero(data.efc_type == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)

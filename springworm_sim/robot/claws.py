@@ -66,8 +66,9 @@ def moving_mass(params: Params) -> float:
     return names.MAGNETS_PER_CLAW * (params.masses.magnet + tab_mass(params))
 
 
-def build_claw(spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: float,
-               params: Params) -> None:
+def build_claw(
+    spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: float, params: Params
+) -> None:
     """Add a claw under ``plate``, centred ``claws.offset`` beyond its outer face.
 
     ``outward`` is +1 for the head (claw ahead of the head plate) and -1 for the tail. The
@@ -76,13 +77,28 @@ def build_claw(spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: f
     c, bb = params.claws, params.backbone
     centre = np.array([0.0, -sheet_depth(params), outward * (bb.plate_thickness + c.offset)])
     # Hub disc and the connector bracket up to the plate: visual, rigid with the plate.
-    plate.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, pos=centre, quat=_Y_AXIS_QUAT,
-                   size=[c.hub_radius, c.sheet_thickness / 2, 0], rgba=SHEET_RGBA,
-                   contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)
+    plate.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        pos=centre,
+        quat=_Y_AXIS_QUAT,
+        size=[c.hub_radius, c.sheet_thickness / 2, 0],
+        rgba=SHEET_RGBA,
+        contype=0,
+        conaffinity=0,
+        group=names.GROUP_BODY,
+        mass=0,
+    )
     bracket_top = np.array([0.0, -bb.plate_y / 2, outward * bb.plate_thickness / 2])
-    plate.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[*bracket_top, *centre],
-                   size=[0.003, 0, 0], rgba=SHEET_RGBA, contype=0, conaffinity=0,
-                   group=names.GROUP_BODY, mass=0)
+    plate.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+        fromto=[*bracket_top, *centre],
+        size=[0.003, 0, 0],
+        rgba=SHEET_RGBA,
+        contype=0,
+        conaffinity=0,
+        group=names.GROUP_BODY,
+        mass=0,
+    )
     k_tab = cantilever_stiffness(params)
     arm = magnet_arm(params)
     r_mag, h_mag = c.magnet_diameter / 2, c.magnet_height
@@ -95,35 +111,70 @@ def build_claw(spec: mujoco.MjSpec, plate: mujoco.MjsBody, claw: str, outward: f
         m_tab = tab_mass(params)
         set_inertial(tab, m_tab, [m_tab * arm**2 / 12 + 1e-9] * 3, radial * arm / 2)
         inertia_hinge = m_mag * arm**2 + m_mag * (3 * r_mag**2 + h_mag**2) / 12
-        tab.add_joint(name=names.claw_tab_joint(claw, j), type=mujoco.mjtJoint.mjJNT_HINGE,
-                      axis=tangent, stiffness=k_tab,
-                      damping=joint_damping(k_tab, inertia_hinge, bb.damping_ratio),
-                      limited=mujoco.mjtLimited.mjLIMITED_TRUE, range=[-TAB_RANGE, TAB_RANGE])
-        tab.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=radial * arm / 2,
-                     quat=_yaw_quat(alpha, outward),
-                     size=[c.cantilever_width / 2, c.sheet_thickness / 2, arm / 2 + r_mag / 2],
-                     rgba=SHEET_RGBA, contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)
+        tab.add_joint(
+            name=names.claw_tab_joint(claw, j),
+            type=mujoco.mjtJoint.mjJNT_HINGE,
+            axis=tangent,
+            stiffness=k_tab,
+            damping=joint_damping(k_tab, inertia_hinge, bb.damping_ratio),
+            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+            range=[-TAB_RANGE, TAB_RANGE],
+        )
+        tab.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            pos=radial * arm / 2,
+            quat=_yaw_quat(alpha, outward),
+            size=[c.cantilever_width / 2, c.sheet_thickness / 2, arm / 2 + r_mag / 2],
+            rgba=SHEET_RGBA,
+            contype=0,
+            conaffinity=0,
+            group=names.GROUP_BODY,
+            mass=0,
+        )
         magnet_pos = radial * arm + np.array([0.0, -(c.sheet_thickness + h_mag) / 2, 0.0])
         housing_pos = magnet_pos + np.array([0.0, HOUSING_LIFT / 2, 0.0])
-        tab.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, pos=housing_pos, quat=_Y_AXIS_QUAT,
-                     size=[r_mag, (h_mag - HOUSING_LIFT) / 2, 0], contype=names.INERT_BIT,
-                     conaffinity=0, group=names.GROUP_COLLISION, mass=0)
+        tab.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+            pos=housing_pos,
+            quat=_Y_AXIS_QUAT,
+            size=[r_mag, (h_mag - HOUSING_LIFT) / 2, 0],
+            contype=names.INERT_BIT,
+            conaffinity=0,
+            group=names.GROUP_COLLISION,
+            mass=0,
+        )
         mag = tab.add_body(name=names.magnet(claw, j), pos=magnet_pos)
         i_mag = m_mag * (3 * r_mag**2 + h_mag**2) / 12
         set_inertial(mag, m_mag, [i_mag, m_mag * r_mag**2 / 2, i_mag])
-        mag.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, quat=_Y_AXIS_QUAT,
-                     size=[r_mag, h_mag / 2, 0], rgba=MAGNET_RGBA, contype=0, conaffinity=0,
-                     group=names.GROUP_BODY, mass=0)
+        mag.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+            quat=_Y_AXIS_QUAT,
+            size=[r_mag, h_mag / 2, 0],
+            rgba=MAGNET_RGBA,
+            contype=0,
+            conaffinity=0,
+            group=names.GROUP_BODY,
+            mass=0,
+        )
         n_pads = c.pads_per_magnet
         for p in range(n_pads):
             beta = 2 * math.pi * p / n_pads + alpha
             reach = 0.55 * r_mag * (n_pads > 1)  # a single pad sits at the face's centre
             pad = [reach * math.cos(beta), -h_mag / 2 + PAD_RADIUS, reach * math.sin(beta)]
-            mag.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=pad, size=[PAD_RADIUS, 0, 0],
-                         contype=names.FERRO_BIT, conaffinity=0, gap=c.contact_gap,
-                         group=names.GROUP_COLLISION, mass=0, rgba=[0.2, 0.2, 0.2, 1])
-        act = spec.add_actuator(name=names.magnet_actuator(claw, j), target=mag.name,
-                                trntype=mujoco.mjtTrn.mjTRN_BODY)
+            mag.add_geom(
+                type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                pos=pad,
+                size=[PAD_RADIUS, 0, 0],
+                contype=names.FERRO_BIT,
+                conaffinity=0,
+                gap=c.contact_gap,
+                group=names.GROUP_COLLISION,
+                mass=0,
+                rgba=[0.2, 0.2, 0.2, 1],
+            )
+        act = spec.add_actuator(
+            name=names.magnet_actuator(claw, j), target=mag.name, trntype=mujoco.mjtTrn.mjTRN_BODY
+        )
         act.set_to_adhesion(gain=c.magnet_force)
         act.ctrlrange = [0.0, 1.0]
         if c.relay_delay > 0:

@@ -23,14 +23,19 @@ CAMERA_TILT = math.radians(20.0)  # inspection camera looks 20 degrees below the
 CAMERA_FOVY_DEG = 70.0  # the inspection camera's vertical field of view
 LAMP_CUTOFF_DEG = 50.0  # the head lamp's cone half-angle, wider than the camera's view
 
-_INTEGRATORS = {"discrete": mujoco.mjtIntegrator.mjINT_DISCRETE,
-                "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
-                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
-                "Euler": mujoco.mjtIntegrator.mjINT_EULER,
-                "RK4": mujoco.mjtIntegrator.mjINT_RK4}
+_INTEGRATORS = {
+    "discrete": mujoco.mjtIntegrator.mjINT_DISCRETE,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+    "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+    "Euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "RK4": mujoco.mjtIntegrator.mjINT_RK4,
+}
 _CONES = {"elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC, "pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL}
-_SOLVERS = {"Newton": mujoco.mjtSolver.mjSOL_NEWTON, "CG": mujoco.mjtSolver.mjSOL_CG,
-            "PGS": mujoco.mjtSolver.mjSOL_PGS}
+_SOLVERS = {
+    "Newton": mujoco.mjtSolver.mjSOL_NEWTON,
+    "CG": mujoco.mjtSolver.mjSOL_CG,
+    "PGS": mujoco.mjtSolver.mjSOL_PGS,
+}
 
 
 def apply_options(spec: mujoco.MjSpec, params: Params) -> None:
@@ -72,8 +77,9 @@ def check_payload(payload: float) -> None:
         raise ParamError(f"payload: must be a mass in [0, {MAX_PAYLOAD:g}] kg, got {payload!r}")
 
 
-def build_worm(params: Params, payload: float = 0.0, bench: bool = False,
-               head_load: bool = True) -> mujoco.MjSpec:
+def build_worm(
+    params: Params, payload: float = 0.0, bench: bool = False, head_load: bool = True
+) -> mujoco.MjSpec:
     """MjSpec of the robot alone, its tail plate frame at the world origin, lying forward."""
     check_payload(payload)
     bb = params.backbone
@@ -97,9 +103,12 @@ def build_worm(params: Params, payload: float = 0.0, bench: bool = False,
         head_com = np.array([0.0, 0.0, t + 0.01])
         head_inertia = box_inertia(head_mass, (bb.plate_x, bb.plate_y, 0.03))
         tail_mass = params.tail_mass - claws.moving_mass(params) + spring_end
-        backbone.set_inertial(tail, tail_mass,
-                              box_inertia(tail_mass, (bb.plate_x, bb.plate_y, 0.03)),
-                              (0.0, 0.0, -(t + 0.01)))
+        backbone.set_inertial(
+            tail,
+            tail_mass,
+            box_inertia(tail_mass, (bb.plate_x, bb.plate_y, 0.03)),
+            (0.0, 0.0, -(t + 0.01)),
+        )
     backbone.add_plate(tail, bb, -1.0)
     head = backbone.build_backbone(tail, params, head_mass, np.array(head_inertia), head_com)
     backbone.add_plate(head, bb, +1.0)
@@ -122,16 +131,33 @@ def build_worm(params: Params, payload: float = 0.0, bench: bool = False,
 def _add_frame_sensors(spec: mujoco.MjSpec) -> None:
     """Head pose in the tail frame (what the backbone does) and an IMU on each plate."""
     site = mujoco.mjtObj.mjOBJ_SITE
-    spec.add_sensor(name="head_pos", type=mujoco.mjtSensor.mjSENS_FRAMEPOS, objtype=site,
-                    objname=names.HEAD_ORIGIN, reftype=site, refname=names.TAIL_ORIGIN)
-    spec.add_sensor(name="head_quat", type=mujoco.mjtSensor.mjSENS_FRAMEQUAT, objtype=site,
-                    objname=names.HEAD_ORIGIN, reftype=site, refname=names.TAIL_ORIGIN)
+    spec.add_sensor(
+        name="head_pos",
+        type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
+        objtype=site,
+        objname=names.HEAD_ORIGIN,
+        reftype=site,
+        refname=names.TAIL_ORIGIN,
+    )
+    spec.add_sensor(
+        name="head_quat",
+        type=mujoco.mjtSensor.mjSENS_FRAMEQUAT,
+        objtype=site,
+        objname=names.HEAD_ORIGIN,
+        reftype=site,
+        refname=names.TAIL_ORIGIN,
+    )
     for plate in (names.TAIL_ORIGIN, names.HEAD_ORIGIN):
         body = plate.split("_")[0]
-        spec.add_sensor(name=f"{body}_accel", type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
-                        objtype=site, objname=plate)
-        spec.add_sensor(name=f"{body}_gyro", type=mujoco.mjtSensor.mjSENS_GYRO, objtype=site,
-                        objname=plate)
+        spec.add_sensor(
+            name=f"{body}_accel",
+            type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+            objtype=site,
+            objname=plate,
+        )
+        spec.add_sensor(
+            name=f"{body}_gyro", type=mujoco.mjtSensor.mjSENS_GYRO, objtype=site, objname=plate
+        )
 
 
 def _add_motors(head: mujoco.MjsBody, params: Params) -> None:
@@ -140,13 +166,26 @@ def _add_motors(head: mujoco.MjsBody, params: Params) -> None:
     t = bb.plate_thickness
     for sx, sy in ((-1, 1), (-1, -1), (1, -1), (1, 1)):
         x, y = sx * bb.section_x * 0.3, sy * bb.section_y * 0.3
-        head.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, pos=[x, y, t + 0.0125],
-                      size=[0.0055, 0.0125, 0], rgba=MOTOR_RGBA, contype=0, conaffinity=0,
-                      group=names.GROUP_BODY, mass=0)
-        head.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, pos=[x, y, t + 0.028],
-                      size=[params.cables.reel_radius + 0.002, 0.003, 0],
-                      rgba=backbone.PLATE_RGBA, contype=0, conaffinity=0,
-                      group=names.GROUP_BODY, mass=0)
+        head.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+            pos=[x, y, t + 0.0125],
+            size=[0.0055, 0.0125, 0],
+            rgba=MOTOR_RGBA,
+            contype=0,
+            conaffinity=0,
+            group=names.GROUP_BODY,
+            mass=0,
+        )
+        head.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+            pos=[x, y, t + 0.028],
+            size=[params.cables.reel_radius + 0.002, 0.003, 0],
+            rgba=backbone.PLATE_RGBA,
+            contype=0,
+            conaffinity=0,
+            group=names.GROUP_BODY,
+            mass=0,
+        )
 
 
 def _add_camera_and_lamp(head: mujoco.MjsBody, params: Params) -> None:
@@ -154,21 +193,47 @@ def _add_camera_and_lamp(head: mujoco.MjsBody, params: Params) -> None:
     bb = params.backbone
     pos = [0.0, bb.plate_y / 2 + 0.002, bb.plate_thickness + 0.012]
     c, s = math.cos(CAMERA_TILT), math.sin(CAMERA_TILT)
-    head.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=pos, size=[0.008, 0.006, 0.008],
-                  rgba=MOTOR_RGBA, contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)
-    head.add_camera(name=names.HEAD_CAMERA, pos=[pos[0], pos[1], pos[2] + 0.009],
-                    xyaxes=[-1, 0, 0, 0, c, s], fovy=CAMERA_FOVY_DEG)
-    head.add_light(name=names.HEAD_LAMP, pos=[pos[0], pos[1] + 0.004, pos[2] + 0.009],
-                   dir=[0.0, -s, c], cutoff=LAMP_CUTOFF_DEG, exponent=4.0, castshadow=False,
-                   diffuse=[0.9, 0.9, 0.85], attenuation=[1.0, 0.0, 0.0])
+    head.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        pos=pos,
+        size=[0.008, 0.006, 0.008],
+        rgba=MOTOR_RGBA,
+        contype=0,
+        conaffinity=0,
+        group=names.GROUP_BODY,
+        mass=0,
+    )
+    head.add_camera(
+        name=names.HEAD_CAMERA,
+        pos=[pos[0], pos[1], pos[2] + 0.009],
+        xyaxes=[-1, 0, 0, 0, c, s],
+        fovy=CAMERA_FOVY_DEG,
+    )
+    head.add_light(
+        name=names.HEAD_LAMP,
+        pos=[pos[0], pos[1] + 0.004, pos[2] + 0.009],
+        dir=[0.0, -s, c],
+        cutoff=LAMP_CUTOFF_DEG,
+        exponent=4.0,
+        castshadow=False,
+        diffuse=[0.9, 0.9, 0.85],
+        attenuation=[1.0, 0.0, 0.0],
+    )
 
 
 def _add_tail_box(tail: mujoco.MjsBody, params: Params) -> None:
     """Cable holder and relay board behind the tail plate (visual; its mass is the tail's)."""
     bb = params.backbone
-    tail.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=[0.0, 0.004, -(bb.plate_thickness + 0.01)],
-                  size=[bb.section_x * 0.35, bb.section_y * 0.3, 0.01], rgba=MOTOR_RGBA,
-                  contype=0, conaffinity=0, group=names.GROUP_BODY, mass=0)
+    tail.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        pos=[0.0, 0.004, -(bb.plate_thickness + 0.01)],
+        size=[bb.section_x * 0.35, bb.section_y * 0.3, 0.01],
+        rgba=MOTOR_RGBA,
+        contype=0,
+        conaffinity=0,
+        group=names.GROUP_BODY,
+        mass=0,
+    )
 
 
 def _add_payload(segment: mujoco.MjsBody, params: Params, mass: float) -> None:
@@ -176,8 +241,16 @@ def _add_payload(segment: mujoco.MjsBody, params: Params, mass: float) -> None:
     weights ride on the robot's body: both claws share it."""
     bb = params.backbone
     side = (mass / 7850.0) ** (1 / 3)
-    body = segment.add_body(name=names.PAYLOAD,
-                            pos=[0.0, bb.section_y / 2 + bb.wire_diameter + side / 2, 0.0])
+    body = segment.add_body(
+        name=names.PAYLOAD, pos=[0.0, bb.section_y / 2 + bb.wire_diameter + side / 2, 0.0]
+    )
     backbone.set_inertial(body, mass, box_inertia(mass, (side, side, side)))
-    body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[side / 2] * 3, rgba=PAYLOAD_RGBA,
-                  contype=names.BODY_BIT, conaffinity=0, group=names.GROUP_BODY, mass=0)
+    body.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[side / 2] * 3,
+        rgba=PAYLOAD_RGBA,
+        contype=names.BODY_BIT,
+        conaffinity=0,
+        group=names.GROUP_BODY,
+        mass=0,
+    )

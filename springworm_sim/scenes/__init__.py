@@ -9,8 +9,15 @@ from springworm_sim.scenes.base import Scene, SceneBuilder, Surface, flat
 from springworm_sim.scenes.rpv import rpv
 from springworm_sim.scenes.terrains import ditch, pipe, sphere, step, wall
 
-SCENES: dict[str, SceneBuilder] = {"flat": flat, "step": step, "ditch": ditch, "wall": wall,
-                                   "pipe": pipe, "sphere": sphere, "rpv": rpv}
+SCENES: dict[str, SceneBuilder] = {
+    "flat": flat,
+    "step": step,
+    "ditch": ditch,
+    "wall": wall,
+    "pipe": pipe,
+    "sphere": sphere,
+    "rpv": rpv,
+}
 """Every scene by name; its keyword arguments (metres, or degrees if named so) are its
 parameters, which must be positive unless ``SIGNED_OPTIONS`` gives their range."""
 
@@ -57,5 +64,12 @@ def build_scene(spec: str, params: Params, payload: float = 0.0) -> Scene:
     return SCENES[name](params, payload=payload, **values)
 
 
-__all__ = ["SCENES", "SIGNED_OPTIONS", "UPPER_BOUNDS", "Scene", "Surface", "build_scene",
-           "scene_options"]
+__all__ = [
+    "SCENES",
+    "SIGNED_OPTIONS",
+    "UPPER_BOUNDS",
+    "Scene",
+    "Surface",
+    "build_scene",
+    "scene_options",
+]

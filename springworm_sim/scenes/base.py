@@ -72,8 +72,12 @@ class Plane(Surface):
         return (np.asarray(points) - self.origin) @ self.plane_normal
 
     def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
-        sideways, sign = {"forward": (False, 1.0), "backward": (False, -1.0),
-                          "left": (True, 1.0), "right": (True, -1.0)}[direction]
+        sideways, sign = {
+            "forward": (False, 1.0),
+            "backward": (False, -1.0),
+            "left": (True, 1.0),
+            "right": (True, -1.0),
+        }[direction]
         return float(sign * ((p1 - p0) @ (self.left(p0) if sideways else self.forward)))
 
 
@@ -182,28 +186,57 @@ def new_world(name: str, params: Params, lit: bool = True) -> mujoco.MjSpec:
     spec.stat.center = [0.1, 0.0, 0.05]
     spec.stat.extent = 0.4
     if lit:
-        spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
-                         builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.75, 0.82, 0.9],
-                         rgb2=[0.25, 0.3, 0.38], width=256, height=256)
-    spec.add_texture(name="steel", type=mujoco.mjtTexture.mjTEXTURE_2D,
-                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, rgb1=[0.46, 0.49, 0.53],
-                     rgb2=[0.40, 0.43, 0.47], width=256, height=256)
+        spec.add_texture(
+            name="sky",
+            type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+            builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+            rgb1=[0.75, 0.82, 0.9],
+            rgb2=[0.25, 0.3, 0.38],
+            width=256,
+            height=256,
+        )
+    spec.add_texture(
+        name="steel",
+        type=mujoco.mjtTexture.mjTEXTURE_2D,
+        builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+        rgb1=[0.46, 0.49, 0.53],
+        rgb2=[0.40, 0.43, 0.47],
+        width=256,
+        height=256,
+    )
     spec.add_material(name="steel", textures=["", "steel"], texrepeat=[20, 20], reflectance=0.0)
     if not lit:
         headlight = spec.visual.headlight
         headlight.ambient = headlight.diffuse = headlight.specular = [0.0, 0.0, 0.0]
         return spec
-    spec.worldbody.add_light(name="sun", pos=[0, 0, 3.0], dir=[0.1, 0.05, -1.0],
-                             type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False,
-                             diffuse=[0.55, 0.55, 0.55], ambient=[0.3, 0.3, 0.3])
-    spec.worldbody.add_light(name="key", pos=[0.4, -0.6, 1.2], dir=[-0.3, 0.45, -1.0],
-                             type=mujoco.mjtLightType.mjLIGHT_SPOT, castshadow=True, cutoff=35,
-                             diffuse=[0.45, 0.45, 0.45])
+    spec.worldbody.add_light(
+        name="sun",
+        pos=[0, 0, 3.0],
+        dir=[0.1, 0.05, -1.0],
+        type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+        castshadow=False,
+        diffuse=[0.55, 0.55, 0.55],
+        ambient=[0.3, 0.3, 0.3],
+    )
+    spec.worldbody.add_light(
+        name="key",
+        pos=[0.4, -0.6, 1.2],
+        dir=[-0.3, 0.45, -1.0],
+        type=mujoco.mjtLightType.mjLIGHT_SPOT,
+        castshadow=True,
+        cutoff=35,
+        diffuse=[0.45, 0.45, 0.45],
+    )
     return spec
 
 
-def add_surface(body: mujoco.MjsBody, params: Params, ferromagnetic: bool,
-                curvature: float = 0.0, **geom: object) -> mujoco.MjsGeom:
+def add_surface(
+    body: mujoco.MjsBody,
+    params: Params,
+    ferromagnetic: bool,
+    curvature: float = 0.0,
+    **geom: object,
+) -> mujoco.MjsGeom:
     """A static terrain geom; magnets pull only on ferromagnetic ones.
 
     ``curvature`` (1/m: 0 flat, 1/R a sphere, 1/(2R) a cylinder) is what a magnet's flat face
@@ -217,8 +250,13 @@ def add_surface(body: mujoco.MjsBody, params: Params, ferromagnetic: bool,
     return surface
 
 
-def attach_worm(world: mujoco.MjSpec, params: Params, payload: float, pos: np.ndarray,
-                quat: np.ndarray | tuple[float, ...] = LYING_QUAT) -> None:
+def attach_worm(
+    world: mujoco.MjSpec,
+    params: Params,
+    payload: float,
+    pos: np.ndarray,
+    quat: np.ndarray | tuple[float, ...] = LYING_QUAT,
+) -> None:
     """Attach the free worm under ``names.PREFIX`` with its tail frame O0 at ``pos``/``quat``."""
     frame = world.worldbody.add_frame(pos=list(pos), quat=list(quat))
     robot = build_worm(params, payload=payload)
@@ -230,8 +268,15 @@ def attach_worm(world: mujoco.MjSpec, params: Params, payload: float, pos: np.nd
 def flat(params: Params, payload: float = 0.0) -> Scene:
     """The worm on a steel floor, magnets just touching it."""
     spec = new_world("flat", params)
-    add_surface(spec.worldbody, params, True, name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
-                size=[2.0, 2.0, 0.05], material="steel")
+    add_surface(
+        spec.worldbody,
+        params,
+        True,
+        name="floor",
+        type=mujoco.mjtGeom.mjGEOM_PLANE,
+        size=[2.0, 2.0, 0.05],
+        material="steel",
+    )
     attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
     floor = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
     return Scene("flat", spec, floor, params)

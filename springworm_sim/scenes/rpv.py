@@ -69,11 +69,17 @@ class RpvGeometry:
     start_deg: float = 29.0  # polar angle of the start: 0.19 m inside the wall
 
     def __post_init__(self) -> None:
-        limits = {"head_radius": (0.5, 10.0), "nozzle_diameter": (0.01, 0.5),
-                  "nozzle_pitch": (0.05, 1.0), "nozzle_rings": (1.0, 6.0),
-                  "nozzle_height": (0.05, 2.0), "weld_size": (0.002, 0.05),
-                  "wall_radius": (0.2, 0.9 * self.head_radius),
-                  "hole_diameter": (0.05, 0.3), "start_deg": (1.0, 60.0)}
+        limits = {
+            "head_radius": (0.5, 10.0),
+            "nozzle_diameter": (0.01, 0.5),
+            "nozzle_pitch": (0.05, 1.0),
+            "nozzle_rings": (1.0, 6.0),
+            "nozzle_height": (0.05, 2.0),
+            "weld_size": (0.002, 0.05),
+            "wall_radius": (0.2, 0.9 * self.head_radius),
+            "hole_diameter": (0.05, 0.3),
+            "start_deg": (1.0, 60.0),
+        }
         for f in fields(self):
             value, (lo, hi) = getattr(self, f.name), limits[f.name]
             if not lo <= value <= hi:
@@ -81,17 +87,23 @@ class RpvGeometry:
         if self.nozzle_rings != int(self.nozzle_rings):
             raise ParamError(f"rpv.nozzle_rings: must be a whole number, got {self.nozzle_rings}")
         if self.nozzle_diameter + self.weld_size >= self.nozzle_pitch:
-            raise ParamError(f"rpv.nozzle_diameter: nozzle and weld ({self.nozzle_diameter:g} + "
-                             f"{self.weld_size:g} m) must be < nozzle_pitch "
-                             f"({self.nozzle_pitch:g} m)")
+            raise ParamError(
+                f"rpv.nozzle_diameter: nozzle and weld ({self.nozzle_diameter:g} + "
+                f"{self.weld_size:g} m) must be < nozzle_pitch "
+                f"({self.nozzle_pitch:g} m)"
+            )
         reach = (self.nozzle_rings + 0.5) * self.nozzle_pitch + self.nozzle_diameter
         if self.wall_radius <= reach:
-            raise ParamError(f"rpv.wall_radius: must be > {reach:g} m to clear the outermost "
-                             f"nozzles, got {self.wall_radius:g}")
+            raise ParamError(
+                f"rpv.wall_radius: must be > {reach:g} m to clear the outermost "
+                f"nozzles, got {self.wall_radius:g}"
+            )
         if self.start_radius >= self.wall_radius:
-            raise ParamError(f"rpv.start_deg: the start must lie inside the wall (< "
-                             f"{math.degrees(math.asin(self.wall_radius / self.head_radius)):.1f}"
-                             f" degrees), got {self.start_deg:g}")
+            raise ParamError(
+                f"rpv.start_deg: the start must lie inside the wall (< "
+                f"{math.degrees(math.asin(self.wall_radius / self.head_radius)):.1f}"
+                f" degrees), got {self.start_deg:g}"
+            )
 
     @property
     def start_radius(self) -> float:
@@ -143,8 +155,12 @@ def vessel_layout(geometry: RpvGeometry) -> VesselLayout:
     """Nozzle lattice, welds, start and hole of a closure head."""
     g = geometry
     rings = int(g.nozzle_rings)
-    lattice = [(i, j) for i in range(-rings, rings + 1) for j in range(-rings, rings + 1)
-               if i * i + j * j <= (rings + 0.5) ** 2]
+    lattice = [
+        (i, j)
+        for i in range(-rings, rings + 1)
+        for j in range(-rings, rings + 1)
+        if i * i + j * j <= (rings + 0.5) ** 2
+    ]
     axes = np.array(lattice, float) * g.nozzle_pitch
     radius = g.head_radius
     feet = np.column_stack([axes, np.sqrt(radius**2 - np.sum(axes**2, axis=1))])
@@ -155,72 +171,131 @@ def vessel_layout(geometry: RpvGeometry) -> VesselLayout:
     out = np.array([x, y, 0.0]) / g.start_radius
     wall_z = math.sqrt(radius**2 - g.wall_radius**2)
     hole = out * g.wall_radius + [0.0, 0.0, wall_z + g.hole_diameter / 2 + 0.005]
-    return VesselLayout(radius, g.nozzle_diameter / 2, g.nozzle_height,
-                        g.nozzle_diameter / 2 + g.weld_size / 2, g.weld_size, g.wall_radius,
-                        tuple(f"{i + rings}_{j + rings}" for i, j in lattice), axes, feet,
-                        feet / radius, start, hole)
+    return VesselLayout(
+        radius,
+        g.nozzle_diameter / 2,
+        g.nozzle_height,
+        g.nozzle_diameter / 2 + g.weld_size / 2,
+        g.weld_size,
+        g.wall_radius,
+        tuple(f"{i + rings}_{j + rings}" for i, j in lattice),
+        axes,
+        feet,
+        feet / radius,
+        start,
+        hole,
+    )
 
 
-def rpv(params: Params, payload: float = 0.0, head_radius: float = RpvGeometry.head_radius,
-        nozzle_diameter: float = RpvGeometry.nozzle_diameter,
-        nozzle_pitch: float = RpvGeometry.nozzle_pitch,
-        nozzle_rings: float = RpvGeometry.nozzle_rings,
-        nozzle_height: float = RpvGeometry.nozzle_height,
-        weld_size: float = RpvGeometry.weld_size, wall_radius: float = RpvGeometry.wall_radius,
-        hole_diameter: float = RpvGeometry.hole_diameter,
-        start_deg: float = RpvGeometry.start_deg) -> Scene:
+def rpv(
+    params: Params,
+    payload: float = 0.0,
+    head_radius: float = RpvGeometry.head_radius,
+    nozzle_diameter: float = RpvGeometry.nozzle_diameter,
+    nozzle_pitch: float = RpvGeometry.nozzle_pitch,
+    nozzle_rings: float = RpvGeometry.nozzle_rings,
+    nozzle_height: float = RpvGeometry.nozzle_height,
+    weld_size: float = RpvGeometry.weld_size,
+    wall_radius: float = RpvGeometry.wall_radius,
+    hole_diameter: float = RpvGeometry.hole_diameter,
+    start_deg: float = RpvGeometry.start_deg,
+) -> Scene:
     """The closure head with its CRDM nozzles, welds and wall, dark; the worm at the start."""
-    layout = vessel_layout(RpvGeometry(head_radius, nozzle_diameter, nozzle_pitch, nozzle_rings,
-                                       nozzle_height, weld_size, wall_radius, hole_diameter,
-                                       start_deg))
+    layout = vessel_layout(
+        RpvGeometry(
+            head_radius,
+            nozzle_diameter,
+            nozzle_pitch,
+            nozzle_rings,
+            nozzle_height,
+            weld_size,
+            wall_radius,
+            hole_diameter,
+            start_deg,
+        )
+    )
     spec = new_world("rpv", params, lit=False)
     spec.stat.center = list((layout.start + np.array([0.0, 0.0, head_radius])) / 2)
     spec.stat.extent = 1.0
     world = spec.worldbody
-    add_surface(world, params, True, 1 / head_radius, name="head",
-                type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[head_radius, 0, 0], material="steel")
+    add_surface(
+        world,
+        params,
+        True,
+        1 / head_radius,
+        name="head",
+        type=mujoco.mjtGeom.mjGEOM_SPHERE,
+        size=[head_radius, 0, 0],
+        material="steel",
+    )
     for k, label in enumerate(layout.labels):
         _add_nozzle(world, params, layout, k, label)
     _add_wall(world, params, layout, hole_diameter)
     top = layout.feet[:, 2].max() + 1.6
     mid = (layout.start[:2] + layout.feet[np.argmax(layout.feet[:, 2]), :2]) / 2
-    world.add_camera(name="overview", pos=[mid[0], mid[1], top], xyaxes=[0, 1, 0, -1, 0, 0],
-                     fovy=45.0)
+    world.add_camera(
+        name="overview", pos=[mid[0], mid[1], top], xyaxes=[0, 1, 0, -1, 0, 0], fovy=45.0
+    )
     start = layout.start
     polar = math.acos(start[2] / head_radius)
-    attach_worm(spec, params, payload,
-                *sphere_pose(params, head_radius, polar, math.atan2(start[1], start[0])))
+    attach_worm(
+        spec,
+        params,
+        payload,
+        *sphere_pose(params, head_radius, polar, math.atan2(start[1], start[0])),
+    )
     return Scene("rpv", spec, layout.surface, params, vessel=layout)
 
 
-def _add_nozzle(world: mujoco.MjsBody, params: Params, layout: VesselLayout, k: int,
-                label: str) -> None:
+def _add_nozzle(
+    world: mujoco.MjsBody, params: Params, layout: VesselLayout, k: int, label: str
+) -> None:
     """Nozzle k, sunk into the head below its lowest contact, its weld ring and weld site."""
     (cx, cy), foot, normal = layout.axes[k], layout.feet[k], layout.normals[k]
     rho = math.hypot(cx, cy)
     bottom = float(layout.head_z(rho + layout.nozzle_radius, 0.0)) - SINK
     top = foot[2] + layout.nozzle_height
-    add_surface(world, params, False, name=f"nozzle_{label}", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                pos=[cx, cy, (top + bottom) / 2],
-                size=[layout.nozzle_radius, (top - bottom) / 2, 0], rgba=NOZZLE_RGBA)
+    add_surface(
+        world,
+        params,
+        False,
+        name=f"nozzle_{label}",
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        pos=[cx, cy, (top + bottom) / 2],
+        size=[layout.nozzle_radius, (top - bottom) / 2, 0],
+        rgba=NOZZLE_RGBA,
+    )
     angles = np.linspace(0.0, 2 * math.pi, WELD_CAPSULES + 1)
     x = cx + layout.weld_radius * np.cos(angles)
     y = cy + layout.weld_radius * np.sin(angles)
     ring = np.column_stack([x, y, layout.head_z(x, y)])
     for n, (a, b) in enumerate(itertools.pairwise(ring)):
-        add_surface(world, params, False, name=f"weld_{label}_{n}",
-                    type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[*a, *b],
-                    size=[layout.weld_size / 2, 0, 0], rgba=WELD_RGBA)
+        add_surface(
+            world,
+            params,
+            False,
+            name=f"weld_{label}_{n}",
+            type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+            fromto=[*a, *b],
+            size=[layout.weld_size / 2, 0, 0],
+            rgba=WELD_RGBA,
+        )
     zaxis = np.array([0.0, 0.0, 1.0])
     xaxis = np.cross(zaxis, normal) if rho > 0 else np.array([1.0, 0.0, 0.0])
     xaxis /= np.linalg.norm(xaxis)
-    world.add_site(name=f"weld_{label}", pos=list(foot),
-                   xyaxes=[*xaxis, *np.cross(normal, xaxis)], size=[layout.weld_radius, 0, 0],
-                   rgba=[1.0, 0.2, 0.2, 0.0], group=3)
+    world.add_site(
+        name=f"weld_{label}",
+        pos=list(foot),
+        xyaxes=[*xaxis, *np.cross(normal, xaxis)],
+        size=[layout.weld_radius, 0, 0],
+        rgba=[1.0, 0.2, 0.2, 0.0],
+        group=3,
+    )
 
 
-def _add_wall(world: mujoco.MjsBody, params: Params, layout: VesselLayout,
-              hole_diameter: float) -> None:
+def _add_wall(
+    world: mujoco.MjsBody, params: Params, layout: VesselLayout, hole_diameter: float
+) -> None:
     """The round wall, one segment facing the start holding the access hole."""
     outer = layout.wall_radius + WALL_THICKNESS
     bottom = float(layout.head_z(outer, 0.0)) - SINK
@@ -242,9 +317,23 @@ def _add_wall(world: mujoco.MjsBody, params: Params, layout: VesselLayout,
         radial = np.array([math.cos(a), math.sin(a), 0.0])
         tangent = np.array([-math.sin(a), math.cos(a), 0.0])
         centre = radial * (layout.wall_radius + WALL_THICKNESS / 2) + tangent * offset
-        add_surface(world, params, True, name=f"wall_{n}", type=mujoco.mjtGeom.mjGEOM_BOX,
-                    pos=[*centre[:2], (z0 + z1) / 2], quat=[math.cos(a / 2), 0, 0, math.sin(a / 2)],
-                    size=[WALL_THICKNESS / 2, half, (z1 - z0) / 2], rgba=STEEL_RGBA)
+        add_surface(
+            world,
+            params,
+            True,
+            name=f"wall_{n}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            pos=[*centre[:2], (z0 + z1) / 2],
+            quat=[math.cos(a / 2), 0, 0, math.sin(a / 2)],
+            size=[WALL_THICKNESS / 2, half, (z1 - z0) / 2],
+            rgba=STEEL_RGBA,
+        )
     inward = -layout.hole[:2] / np.linalg.norm(layout.hole[:2])
-    world.add_site(name="access_hole", pos=list(layout.hole),
-                   zaxis=[*inward, 0.0], size=[r, 0, 0], rgba=[1.0, 1.0, 1.0, 0.0], group=3)
+    world.add_site(
+        name="access_hole",
+        pos=list(layout.hole),
+        zaxis=[*inward, 0.0],
+        size=[r, 0, 0],
+        rgba=[1.0, 1.0, 1.0, 0.0],
+        group=3,
+    )

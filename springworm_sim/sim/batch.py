@@ -44,33 +44,46 @@ def run_job(job: RolloutJob) -> dict:
 
     params = with_overrides(job.params, list(job.overrides))
     scene = build_scene(job.scene, params, job.payload)
-    controller = (parse_commands(list(job.commands), params) if job.commands
-                  else build_gait(job.gait, params))
+    controller = (
+        parse_commands(list(job.commands), params) if job.commands else build_gait(job.gait, params)
+    )
     traj = rollout(scene, controller, job.duration, progress=False, seed=job.seed)
-    return {"scene": job.scene, "gait": "remote" if job.commands else job.gait,
-            "seed": job.seed,
-            **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
-            "payload_kg": job.payload, "mujoco_version": mujoco.__version__,
-            "params": to_dict(params)}
+    return {
+        "scene": job.scene,
+        "gait": "remote" if job.commands else job.gait,
+        "seed": job.seed,
+        **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
+        "payload_kg": job.payload,
+        "mujoco_version": mujoco.__version__,
+        "params": to_dict(params),
+    }
 
 
 def default_workers() -> int:
     """The cores this process may use."""
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (
-        os.cpu_count() or 1)
+    return (
+        len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    )
 
 
 Job = TypeVar("Job")
 
 
-def run_batch(jobs: Sequence[Job], workers: int | None = None, processes: bool = False,
-              progress: bool = True, fn: Callable[[Job], Any] = run_job) -> list[Any]:
+def run_batch(
+    jobs: Sequence[Job],
+    workers: int | None = None,
+    processes: bool = False,
+    progress: bool = True,
+    fn: Callable[[Job], Any] = run_job,
+) -> list[Any]:
     """Run ``fn`` on every job on a pool of ``workers`` threads (or processes), with a
     progress bar; results come back in the order of ``jobs``."""
     workers = min(len(jobs), workers or default_workers()) or 1
     pool: type[Executor] = ProcessPoolExecutor if processes else ThreadPoolExecutor
-    with pool(max_workers=workers) as executor, tqdm(
-            total=len(jobs), unit="rollout", disable=not progress, leave=False) as bar:
+    with (
+        pool(max_workers=workers) as executor,
+        tqdm(total=len(jobs), unit="rollout", disable=not progress, leave=False) as bar,
+    ):
         futures = [executor.submit(fn, job) for job in jobs]
         for future in futures:
             future.add_done_callback(lambda _: bar.update())

@@ -28,15 +28,24 @@ PULL_MAX = 200.0  # N: the rig gives up beyond this
 DETACHED = 1e-3  # m: the claw's centre this far off its seated place has come off
 
 
-def gaps_on_cylinder(params: Params, force_law: bool = False,
-                     radius: float = FIG_1D_RADIUS) -> np.ndarray:
+def gaps_on_cylinder(
+    params: Params, force_law: bool = False, radius: float = FIG_1D_RADIUS
+) -> np.ndarray:
     """Closest distance (m) of each magnet's pads to a steel cylinder the worm lies along, claw
     by claw (head, tail), after ``SETTLE_S`` with the magnets on: each pulling its seated force
     whatever its gap, or, with ``force_law``, what the rollouts' plant sets from the gap."""
     world = new_world("cylinder", params)
-    add_surface(world.worldbody, params, True, 1 / (2 * radius), name="cylinder",
-                pos=[0.1, 0, -radius], type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                quat=[0.7071068, 0, 0.7071068, 0], size=[radius, 0.3, 0])
+    add_surface(
+        world.worldbody,
+        params,
+        True,
+        1 / (2 * radius),
+        name="cylinder",
+        pos=[0.1, 0, -radius],
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        quat=[0.7071068, 0, 0.7071068, 0],
+        size=[radius, 0.3, 0],
+    )
     attach_worm(world, params, 0.0, np.array([0.0, 0.0, standing_height(params) + 0.001]))
     model = world.compile()
     data = mujoco.MjData(model)
@@ -57,8 +66,9 @@ def gaps_on_cylinder(params: Params, force_law: bool = False,
 LOADS = ("drag", "normal")
 
 
-def pull_off_force(params: Params, radius: float | None = ADSORPTION_SPHERE_RADIUS,
-                   load: str = "drag") -> float:
+def pull_off_force(
+    params: Params, radius: float | None = ADSORPTION_SPHERE_RADIUS, load: str = "drag"
+) -> float:
     """Peak force (N) that the tail claw holds, under the force-gap law, on the top of a steel
     sphere of ``radius`` (a plate if None), pulled at ``PULL_RATE`` until it comes off; gravity
     off, the head claw's magnets off (it rests on the plate, without pulling; on a sphere it
@@ -77,12 +87,25 @@ def pull_off_force(params: Params, radius: float | None = ADSORPTION_SPHERE_RADI
     world.option.gravity = [0.0, 0.0, 0.0]
     top, ahead = np.zeros(3), np.array([1.0, 0.0, 0.0])
     if radius is None:
-        add_surface(world.worldbody, params, True, name="plate",
-                    type=mujoco.mjtGeom.mjGEOM_PLANE, size=[1.0, 1.0, 0.05])
+        add_surface(
+            world.worldbody,
+            params,
+            True,
+            name="plate",
+            type=mujoco.mjtGeom.mjGEOM_PLANE,
+            size=[1.0, 1.0, 0.05],
+        )
     else:
-        add_surface(world.worldbody, params, True, 1 / radius, name="sphere",
-                    type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=[0.0, 0.0, -radius],
-                    size=[radius, 0, 0])
+        add_surface(
+            world.worldbody,
+            params,
+            True,
+            1 / radius,
+            name="sphere",
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            pos=[0.0, 0.0, -radius],
+            size=[radius, 0, 0],
+        )
     normal = np.array([0.0, 0.0, 1.0])
     attach_worm(world, params, 0.0, *straddle_pose(params, top, ahead, normal))
     model = world.compile()

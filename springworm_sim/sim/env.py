@@ -43,8 +43,15 @@ class SpringWormEnv(dm_env.Environment):
     simulation's clock, the settle included.
     """
 
-    def __init__(self, scene: str = "flat", params: Params | None = None, payload: float = 0.0,
-                 direction: str = "forward", time_limit: float = 60.0, seed: int = 0) -> None:
+    def __init__(
+        self,
+        scene: str = "flat",
+        params: Params | None = None,
+        payload: float = 0.0,
+        direction: str = "forward",
+        time_limit: float = 60.0,
+        seed: int = 0,
+    ) -> None:
         if direction not in DIRECTIONS:
             raise ParamError(f"direction: {direction!r} is not one of {', '.join(DIRECTIONS)}")
         if not time_limit > 0:
@@ -63,7 +70,8 @@ class SpringWormEnv(dm_env.Environment):
         probe = Simulation(self.scene, model=self.model)
         low, high = self.model.actuator_ctrlrange[probe.plant.reels].T
         self._action_spec = specs.BoundedArray(
-            (REELS + 2,), np.float64, np.r_[low, 0.0, 0.0], np.r_[high, 1.0, 1.0], "action")
+            (REELS + 2,), np.float64, np.r_[low, 0.0, 0.0], np.r_[high, 1.0, 1.0], "action"
+        )
         self.period = probe.control_every * self.model.opt.timestep  # s, the control loop's
         self._limit = max(1, round(time_limit / self.period))  # control steps an episode
         # The most a reel may turn in a control period, with a hair of slack so that a gait
@@ -77,10 +85,14 @@ class SpringWormEnv(dm_env.Environment):
         """A new episode: the perturbed start, settled with both claws on."""
         self._start = time.perf_counter()
         k = self._episodes
-        self.episode_seed = self.seed if k == 0 else int(
-            np.random.SeedSequence([self.seed, k]).generate_state(1)[0])
-        self._sim = sim = Simulation(self.scene, self.episode_seed, model=self.model,
-                                     label=f"{self.scene.name} environment")
+        self.episode_seed = (
+            self.seed
+            if k == 0
+            else int(np.random.SeedSequence([self.seed, k]).generate_state(1)[0])
+        )
+        self._sim = sim = Simulation(
+            self.scene, self.episode_seed, model=self.model, label=f"{self.scene.name} environment"
+        )
         self._episodes += 1
         sim.settle()
         sim.sense()
@@ -100,11 +112,14 @@ class SpringWormEnv(dm_env.Environment):
         sim, spec = self._sim, self._action_spec
         action = np.asarray(action, np.float64)
         if action.shape != spec.shape or not np.all(np.isfinite(action)):
-            raise ValueError(f"action: expected {spec.shape[0]} finite numbers (4 reel angles, "
-                             f"head and tail magnets), got {action!r}")
+            raise ValueError(
+                f"action: expected {spec.shape[0]} finite numbers (4 reel angles, "
+                f"head and tail magnets), got {action!r}"
+            )
         action = np.clip(action, spec.minimum, spec.maximum)
-        self._reels = np.clip(action[:REELS], self._reels - self._max_turn,
-                              self._reels + self._max_turn)
+        self._reels = np.clip(
+            action[:REELS], self._reels - self._max_turn, self._reels + self._max_turn
+        )
         head_on, tail_on = bool(action[REELS] >= 0.5), bool(action[REELS + 1] >= 0.5)
         self._log_phase(head_on, tail_on)
         sim.apply(self._reels, head_on, tail_on)
@@ -136,8 +151,12 @@ class SpringWormEnv(dm_env.Environment):
 
     def _log_phase(self, head_on: bool, tail_on: bool) -> None:
         """A new phase whenever the magnets switch: which claws hold, and where they were."""
-        anchor = {(True, True): "both", (True, False): "head", (False, True): "tail",
-                  (False, False): "none"}[head_on, tail_on]
+        anchor = {
+            (True, True): "both",
+            (True, False): "head",
+            (False, True): "tail",
+            (False, False): "none",
+        }[head_on, tail_on]
         if self._anchor is None or self._anchor[0] != anchor:
             self._phases.append((self._sim.data.time, len(self._phases), anchor, "policy"))
             self._anchor = (anchor, self._sim.plant.claw_positions(self._sim.data))
@@ -148,8 +167,8 @@ class SpringWormEnv(dm_env.Environment):
         surface, claws = self.scene.surface, self._sim.plant.claw_positions(self._sim.data)
         anchor, start = self._anchor
         return bool(both_off(surface, claws.values())) or any(
-            drift_along(surface, start[c], claws[c]) > FALL_SLIP
-            for c in holding(anchor, claws))
+            drift_along(surface, start[c], claws[c]) > FALL_SLIP for c in holding(anchor, claws)
+        )
 
     @property
     def simulation(self) -> Simulation:
@@ -166,34 +185,41 @@ class SpringWormEnv(dm_env.Environment):
     def _observation(self) -> dict[str, np.ndarray]:
         sim = self._sim
         obs, reels = sim.obs, sim.plant.reels
-        return {"time": np.float64(sim.data.time),
-                "tail_axes": obs.tail_axes,
-                "magnets_touching": np.array([obs.magnets_touching[c] for c in names.CLAWS]),
-                "magnets_seated": np.array([obs.magnets_seated[c] for c in names.CLAWS]),
-                "reel_angles": sim.data.actuator_length[reels].copy(),
-                "cable_tension": -sim.data.actuator_force[reels] / self._radius}
+        return {
+            "time": np.float64(sim.data.time),
+            "tail_axes": obs.tail_axes,
+            "magnets_touching": np.array([obs.magnets_touching[c] for c in names.CLAWS]),
+            "magnets_seated": np.array([obs.magnets_seated[c] for c in names.CLAWS]),
+            "reel_angles": sim.data.actuator_length[reels].copy(),
+            "cable_tension": -sim.data.actuator_force[reels] / self._radius,
+        }
 
     def action_spec(self) -> specs.BoundedArray:
         return self._action_spec
 
     def observation_spec(self) -> dict[str, specs.Array]:
-        return {"time": specs.Array((), np.float64, "time"),
-                "tail_axes": specs.Array((3, 3), np.float64, "tail_axes"),
-                "magnets_touching": specs.BoundedArray((2,), np.int64, 0,
-                                                       names.MAGNETS_PER_CLAW,
-                                                       "magnets_touching"),
-                "magnets_seated": specs.BoundedArray((2,), np.int64, 0, names.MAGNETS_PER_CLAW,
-                                                     "magnets_seated"),
-                "reel_angles": specs.Array((REELS,), np.float64, "reel_angles"),
-                "cable_tension": specs.Array((REELS,), np.float64, "cable_tension")}
+        return {
+            "time": specs.Array((), np.float64, "time"),
+            "tail_axes": specs.Array((3, 3), np.float64, "tail_axes"),
+            "magnets_touching": specs.BoundedArray(
+                (2,), np.int64, 0, names.MAGNETS_PER_CLAW, "magnets_touching"
+            ),
+            "magnets_seated": specs.BoundedArray(
+                (2,), np.int64, 0, names.MAGNETS_PER_CLAW, "magnets_seated"
+            ),
+            "reel_angles": specs.Array((REELS,), np.float64, "reel_angles"),
+            "cable_tension": specs.Array((REELS,), np.float64, "cable_tension"),
+        }
 
 
 def gait_observation(observation: dict[str, np.ndarray]) -> Observation:
     """The environment's observation as the gait controllers take it."""
     touching, seated = observation["magnets_touching"], observation["magnets_seated"]
-    return Observation(observation["tail_axes"],
-                       {c: int(touching[k]) for k, c in enumerate(names.CLAWS)},
-                       magnets_seated={c: int(seated[k]) for k, c in enumerate(names.CLAWS)})
+    return Observation(
+        observation["tail_axes"],
+        {c: int(touching[k]) for k, c in enumerate(names.CLAWS)},
+        magnets_seated={c: int(seated[k]) for k, c in enumerate(names.CLAWS)},
+    )
 
 
 def action(command: Command) -> np.ndarray:

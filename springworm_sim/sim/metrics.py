@@ -13,9 +13,17 @@ from springworm_sim.sim.rollout import Trajectory
 
 FALL_HEIGHT = 0.03  # m: both claws this far off the surface means the worm lost its hold
 FALL_SLIP = 0.03  # m: a holding claw that slides this far has lost its hold
-PHASE_COLUMNS = ("gait", "phase", "anchor", "start_s", "duration_s",
-                 *(f"{c}_advance_mm" for c in CLAWS), "slip_mm", "heading_deg",
-                 *(f"{c}_seated_{end}" for c in CLAWS for end in ("start", "end")))
+PHASE_COLUMNS = (
+    "gait",
+    "phase",
+    "anchor",
+    "start_s",
+    "duration_s",
+    *(f"{c}_advance_mm" for c in CLAWS),
+    "slip_mm",
+    "heading_deg",
+    *(f"{c}_seated_{end}" for c in CLAWS for end in ("start", "end")),
+)
 
 
 def body_centre(traj: Trajectory) -> np.ndarray:
@@ -48,8 +56,11 @@ def fell(traj: Trajectory, surface: Surface) -> bool:
     phase, or in the settle before the gait, when both claws hold."""
     off = bool(np.any(both_off(surface, traj.claws.values())))
     settle = traj.time < traj.start_time
-    settle_slip = max((_slip(traj, surface, c, settle) for c in traj.claws),
-                      default=0.0) if settle.sum() >= 2 else 0.0
+    settle_slip = (
+        max((_slip(traj, surface, c, settle) for c in traj.claws), default=0.0)
+        if settle.sum() >= 2
+        else 0.0
+    )
     return off or max(max_slip(traj, surface), settle_slip) > FALL_SLIP
 
 
@@ -92,8 +103,14 @@ def _slip(traj: Trajectory, surface: Surface, claw: str, mask: np.ndarray) -> fl
 
 def max_slip(traj: Trajectory, surface: Surface) -> float:
     """Largest drift (m) of a holding claw, along the surface, over one phase it held alone."""
-    return max((_slip(traj, surface, claw, mask) for _, _, anchor, mask in _phase_spans(traj)
-                for claw in holding(anchor, traj.claws)), default=0.0)
+    return max(
+        (
+            _slip(traj, surface, claw, mask)
+            for _, _, anchor, mask in _phase_spans(traj)
+            for claw in holding(anchor, traj.claws)
+        ),
+        default=0.0,
+    )
 
 
 def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> list[dict]:
@@ -107,14 +124,18 @@ def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> li
     rows = []
     for gait, index, anchor, mask in _phase_spans(traj):
         k0, k1 = np.flatnonzero(mask)[[0, -1]]
-        row = {"gait": gait, "phase": index, "anchor": anchor,
-               "start_s": round(float(traj.time[k0]), 3),
-               "duration_s": round(float(traj.time[k1] - traj.time[k0]), 3)}
+        row = {
+            "gait": gait,
+            "phase": index,
+            "anchor": anchor,
+            "start_s": round(float(traj.time[k0]), 3),
+            "duration_s": round(float(traj.time[k1] - traj.time[k0]), 3),
+        }
         for claw, pos in traj.claws.items():
-            row[f"{claw}_advance_mm"] = round(
-                surface.advance(pos[k0], pos[k1], direction) * 1e3, 2)
-        slip = max((_slip(traj, surface, c, mask) for c in holding(anchor, traj.claws)),
-                   default=0.0)
+            row[f"{claw}_advance_mm"] = round(surface.advance(pos[k0], pos[k1], direction) * 1e3, 2)
+        slip = max(
+            (_slip(traj, surface, c, mask) for c in holding(anchor, traj.claws)), default=0.0
+        )
         row["slip_mm"] = round(slip * 1e3, 2)
         row["heading_deg"] = round(float(np.degrees(head[k1] - head[_gait_start(traj)])), 2)
         for claw, seated in traj.seated.items():
@@ -131,8 +152,7 @@ def stride(traj: Trajectory, surface: Surface, direction: str = "forward") -> fl
     centre = body_centre(traj)
     idx = np.searchsorted(traj.time, traj.cycle_log)
     idx = idx[idx < len(traj.time)]
-    steps = [surface.advance(centre[a], centre[b], direction)
-             for a, b in itertools.pairwise(idx)]
+    steps = [surface.advance(centre[a], centre[b], direction) for a, b in itertools.pairwise(idx)]
     return float(np.mean(steps)) if steps else None
 
 
@@ -141,13 +161,16 @@ def crossed(traj: Trajectory, surface: Surface, crossing: float | None) -> bool 
     end; None where the scene has no obstacle."""
     if crossing is None:
         return None
-    ahead = [(traj.claws[c][-1] - surface.origin) @ surface.up(traj.claws[c][-1]) - crossing
-             for c in traj.claws]
+    ahead = [
+        (traj.claws[c][-1] - surface.origin) @ surface.up(traj.claws[c][-1]) - crossing
+        for c in traj.claws
+    ]
     return bool(min(ahead) > 0 and not fell(traj, surface))
 
 
-def summarise(traj: Trajectory, surface: Surface, direction: str = "forward",
-              crossing: float | None = None) -> dict:
+def summarise(
+    traj: Trajectory, surface: Surface, direction: str = "forward", crossing: float | None = None
+) -> dict:
     """The rollout metrics (lengths in mm, angles in degrees)."""
     start = _gait_start(traj)
     moving = traj.time[-1] - traj.time[start]

@@ -33,8 +33,13 @@ def use_offscreen_gl() -> None:
     gl_context.GLContext = GLContext
 
 
-def tracking_camera(model: mujoco.MjModel, data: mujoco.MjData, distance: float = 0.42,
-                    azimuth: float = 135.0, elevation: float = -25.0) -> mujoco.MjvCamera:
+def tracking_camera(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    distance: float = 0.42,
+    azimuth: float = 135.0,
+    elevation: float = -25.0,
+) -> mujoco.MjvCamera:
     """A free camera looking at the worm's middle segment from a three-quarter view."""
     cam = mujoco.MjvCamera()
     cam.type = mujoco.mjtCamera.mjCAMERA_FREE
@@ -52,8 +57,13 @@ def _middle_body(model: mujoco.MjModel) -> int:
     return segs[len(segs) // 2]
 
 
-def render_frame(model: mujoco.MjModel, data: mujoco.MjData, width: int = 960,
-                 height: int = 720, camera: mujoco.MjvCamera | str | None = None) -> np.ndarray:
+def render_frame(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    width: int = 960,
+    height: int = 720,
+    camera: mujoco.MjvCamera | str | None = None,
+) -> np.ndarray:
     """RGB image (height, width, 3) of the current state from ``camera`` (default: tracking)."""
     use_offscreen_gl()
     cam = tracking_camera(model, data) if camera is None else camera
@@ -70,9 +80,16 @@ def save_png(image: np.ndarray, path: str | Path) -> None:
 Decorate = Callable[[mujoco.MjModel, mujoco.MjData, mujoco.MjvScene, int], None]
 
 
-def render_frames(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
-                  camera: str = "track", width: int = 640, height: int = 480,
-                  fps: int = 25, decorate: Decorate | None = None) -> Iterator[np.ndarray]:
+def render_frames(
+    model: mujoco.MjModel,
+    times: np.ndarray,
+    qpos: np.ndarray,
+    camera: str = "track",
+    width: int = 640,
+    height: int = 480,
+    fps: int = 25,
+    decorate: Decorate | None = None,
+) -> Iterator[np.ndarray]:
     """Replay recorded states as RGB frames at ``fps`` of simulated time (the real pace).
 
     ``camera`` is ``track`` (a free camera that follows the worm) or a model camera's name,
@@ -97,16 +114,32 @@ def render_frames(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
             yield renderer.render().copy()
 
 
-def render_video(model: mujoco.MjModel, times: np.ndarray, qpos: np.ndarray,
-                 path: str | Path, camera: str = "track", width: int = 640, height: int = 480,
-                 fps: int = 25, progress: bool = True, decorate: Decorate | None = None) -> int:
+def render_video(
+    model: mujoco.MjModel,
+    times: np.ndarray,
+    qpos: np.ndarray,
+    path: str | Path,
+    camera: str = "track",
+    width: int = 640,
+    height: int = 480,
+    fps: int = 25,
+    progress: bool = True,
+    decorate: Decorate | None = None,
+) -> int:
     """Write ``render_frames`` to mp4 (or gif, by the extension); returns the frame count."""
     from tqdm import tqdm
 
     n = len(np.arange(times[0], times[-1] + 1e-9, 1.0 / fps))
-    frames = list(tqdm(render_frames(model, times, qpos, camera, width, height, fps, decorate),
-                       total=n,
-                       desc="video", unit="frame", disable=not progress, leave=False))
+    frames = list(
+        tqdm(
+            render_frames(model, times, qpos, camera, width, height, fps, decorate),
+            total=n,
+            desc="video",
+            unit="frame",
+            disable=not progress,
+            leave=False,
+        )
+    )
     path = Path(path)
     if path.suffix.lower() == ".gif":
         iio.imwrite(path, np.stack(frames), duration=1000 / fps, loop=0)

@@ -53,14 +53,27 @@ class Plant:
     """The robot's hardware interface in a compiled scene: reels, magnets and what to record."""
 
     def __init__(self, model: mujoco.MjModel, params: Params) -> None:
-        self.reels = np.array([model.actuator(names.scoped(names.reel(i))).id
-                               for i in range(1, names.N_CABLES + 1)])
-        self.magnets = {c: np.array([model.actuator(names.scoped(names.magnet_actuator(c, j))).id
-                                     for j in range(names.MAGNETS_PER_CLAW)])
-                        for c in names.CLAWS}
-        self.magnet_bodies = {c: np.array([model.body(names.scoped(names.magnet(c, j))).id
-                                           for j in range(names.MAGNETS_PER_CLAW)])
-                              for c in names.CLAWS}
+        self.reels = np.array(
+            [model.actuator(names.scoped(names.reel(i))).id for i in range(1, names.N_CABLES + 1)]
+        )
+        self.magnets = {
+            c: np.array(
+                [
+                    model.actuator(names.scoped(names.magnet_actuator(c, j))).id
+                    for j in range(names.MAGNETS_PER_CLAW)
+                ]
+            )
+            for c in names.CLAWS
+        }
+        self.magnet_bodies = {
+            c: np.array(
+                [
+                    model.body(names.scoped(names.magnet(c, j))).id
+                    for j in range(names.MAGNETS_PER_CLAW)
+                ]
+            )
+            for c in names.CLAWS
+        }
         self.magnet_ids = np.concatenate([self.magnet_bodies[c] for c in names.CLAWS])
         self.tail = model.body(names.scoped(names.TAIL)).id
         # Each geom's magnet slot, claw index * 5 + magnet index (-1: not a magnet's pad).
@@ -68,8 +81,9 @@ class Plant:
         for k, claw in enumerate(names.CLAWS):
             for j, body in enumerate(self.magnet_bodies[claw]):
                 pad_slot[model.geom_bodyid == body] = k * names.MAGNETS_PER_CLAW + j
-        curvature = (model.geom_user[:, names.CURVATURE_USER] if model.nuser_geom
-                     else np.zeros(model.ngeom))
+        curvature = (
+            model.geom_user[:, names.CURVATURE_USER] if model.nuser_geom else np.zeros(model.ngeom)
+        )
         # The air gap (m) a flat magnet face adds on each geom, from its curvature (see
         # pull_fraction); none on a pad, so that a contact's sum over its two geoms gives it.
         self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(curvature))
@@ -81,8 +95,9 @@ class Plant:
         self.pull = np.zeros((len(names.CLAWS), names.MAGNETS_PER_CLAW))
         self.gap = np.full_like(self.pull, np.inf)  # m, each magnet's nearest pad to steel
         self.on = {claw: True for claw in names.CLAWS}
-        self.sites = np.array([model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN,
-                                                                         names.HEAD_ORIGIN)])
+        self.sites = np.array(
+            [model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN, names.HEAD_ORIGIN)]
+        )
 
     def sense(self, data: mujoco.MjData) -> Observation:
         """Update each magnet's pull from its air gap (the force-gap law), and return what the
@@ -108,10 +123,12 @@ class Plant:
         touching, seated = ([g <= limit for g in gaps] for limit in SENSED)
         m = names.MAGNETS_PER_CLAW
         head, tail = names.CLAWS
-        return Observation(data.xmat[self.tail].reshape(3, 3).copy(),
-                           {head: sum(touching[:m]), tail: sum(touching[m:])},
-                           data.site_xpos[self.sites],  # a copy, as fancy indexing makes
-                           {head: sum(seated[:m]), tail: sum(seated[m:])})
+        return Observation(
+            data.xmat[self.tail].reshape(3, 3).copy(),
+            {head: sum(touching[:m]), tail: sum(touching[m:])},
+            data.site_xpos[self.sites],  # a copy, as fancy indexing makes
+            {head: sum(seated[:m]), tail: sum(seated[m:])},
+        )
 
     def claw_positions(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """Each claw's position (world, m): the mean of its magnets, as the metrics take it."""
@@ -120,11 +137,13 @@ class Plant:
     @staticmethod
     def claw_means(magnets: np.ndarray) -> np.ndarray:
         """(..., 2, 3) claw positions from (..., 10, 3) magnet positions, claw by claw."""
-        return magnets.reshape(*magnets.shape[:-2], len(names.CLAWS), names.MAGNETS_PER_CLAW,
-                               3).mean(axis=-2)
+        return magnets.reshape(
+            *magnets.shape[:-2], len(names.CLAWS), names.MAGNETS_PER_CLAW, 3
+        ).mean(axis=-2)
 
-    def apply(self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool,
-              tail_on: bool) -> None:
+    def apply(
+        self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool, tail_on: bool
+    ) -> None:
         self.on = {"head": head_on, "tail": tail_on}
         data.ctrl[self.reels] = reel_angles
         data.ctrl[self.magnets["head"]] = float(head_on) * self.pull[0]
@@ -135,8 +154,9 @@ class Simulation:
     """A compiled scene stepped under the plant's commands and recorded as it goes: the one
     stepping loop that rollouts and the environment (``sim.env``) share."""
 
-    def __init__(self, scene: Scene, seed: int = 0, model: mujoco.MjModel | None = None,
-                 label: str = "") -> None:
+    def __init__(
+        self, scene: Scene, seed: int = 0, model: mujoco.MjModel | None = None, label: str = ""
+    ) -> None:
         if seed < 0:
             raise ParamError(f"seed: must be an integer >= 0, got {seed}")
         self.label = label or scene.name  # names the run in a divergence error
@@ -146,11 +166,11 @@ class Simulation:
         # The seed perturbs the start by what a person placing the robot would: +-0.5 mm,
         # +-0.5 deg.
         adr = self.model.joint(names.scoped(names.ROOT_JOINT)).qposadr[0]
-        data.qpos[adr:adr + 2] += rng.uniform(-5e-4, 5e-4, 2) * (seed != 0)
+        data.qpos[adr : adr + 2] += rng.uniform(-5e-4, 5e-4, 2) * (seed != 0)
         yaw = rng.uniform(-1, 1) * np.radians(0.5) * (seed != 0)
         turn = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
-        quat = data.qpos[adr + 3:adr + 7].copy()
-        mujoco.mju_mulQuat(data.qpos[adr + 3:adr + 7], turn, quat)
+        quat = data.qpos[adr + 3 : adr + 7].copy()
+        mujoco.mju_mulQuat(data.qpos[adr + 3 : adr + 7], turn, quat)
         mujoco.mj_forward(self.model, data)
         self.qpos0 = data.qpos.copy()
         self.plant = Plant(self.model, scene.params)
@@ -198,12 +218,23 @@ class Simulation:
         final state too, which comes after the last sample)."""
         data, plant = self.data, self.plant
         check_stable(self.model, data, f"rollout {self.label}")
-        self.rows.append((data.time, data.qpos.copy(), data.site_xpos[plant.sites],
-                          data.xpos[plant.magnet_ids], tuple(plant.on.values()),
-                          tuple(self.obs.magnets_seated.values())))
+        self.rows.append(
+            (
+                data.time,
+                data.qpos.copy(),
+                data.site_xpos[plant.sites],
+                data.xpos[plant.magnet_ids],
+                tuple(plant.on.values()),
+                tuple(self.obs.magnets_seated.values()),
+            )
+        )
 
-    def trajectory(self, wall_time_s: float, controller: Controller | None = None,
-                   phase_log: list[tuple[float, int, str, str]] | None = None) -> Trajectory:
+    def trajectory(
+        self,
+        wall_time_s: float,
+        controller: Controller | None = None,
+        phase_log: list[tuple[float, int, str, str]] | None = None,
+    ) -> Trajectory:
         """What was recorded, with the controller's phase and cycle logs (without one, the
         ``phase_log`` given, if any)."""
         rows, data = self.rows, self.data
@@ -212,21 +243,34 @@ class Simulation:
         on, seated = np.array([r[4] for r in rows]), np.array([r[5] for r in rows])
         warnings = {int(i): int(w.number) for i, w in enumerate(data.warning) if w.number}
         return Trajectory(
-            time=np.array([r[0] for r in rows]), qpos=np.array([r[1] for r in rows]),
-            tail=plates[:, 0], head=plates[:, 1],
+            time=np.array([r[0] for r in rows]),
+            qpos=np.array([r[1] for r in rows]),
+            tail=plates[:, 0],
+            head=plates[:, 1],
             claws=dict(zip(names.CLAWS, claws.transpose(1, 0, 2), strict=True)),
             magnets_on=dict(zip(names.CLAWS, on.T, strict=True)),
             seated=dict(zip(names.CLAWS, seated.T, strict=True)),
             phase_log=list(controller.phase_log) if controller else list(phase_log or []),
             cycle_log=list(controller.cycle_log) if controller else [],
-            cycles=controller.cycles if controller else 0, start_time=SETTLE_S,
-            wall_time_s=wall_time_s, qpos0=self.qpos0, qpos_final=data.qpos.copy(),
-            controls=np.array(self.controls), control_every=self.control_every,
-            info={"warnings": warnings, "timestep": self.model.opt.timestep})
+            cycles=controller.cycles if controller else 0,
+            start_time=SETTLE_S,
+            wall_time_s=wall_time_s,
+            qpos0=self.qpos0,
+            qpos_final=data.qpos.copy(),
+            controls=np.array(self.controls),
+            control_every=self.control_every,
+            info={"warnings": warnings, "timestep": self.model.opt.timestep},
+        )
 
 
-def rollout(scene: Scene, controller: Controller, duration: float,
-            progress: bool = True, seed: int = 0, until_finished: bool = False) -> Trajectory:
+def rollout(
+    scene: Scene,
+    controller: Controller,
+    duration: float,
+    progress: bool = True,
+    seed: int = 0,
+    until_finished: bool = False,
+) -> Trajectory:
     """Simulate ``duration`` seconds of gait (after a settle with both claws on), in whole
     control periods, as the environment does; with ``until_finished``, stop ``SETTLE_S`` after
     a finite controller (a command stream) ends, ``duration`` being then the most it may take."""
@@ -234,8 +278,13 @@ def rollout(scene: Scene, controller: Controller, duration: float,
     data, every = sim.data, sim.control_every
     period = every * sim.model.opt.timestep
     start = time.perf_counter()
-    bar = tqdm(total=None if until_finished else round(SETTLE_S + duration), unit="sim s",
-               disable=not progress, desc=f"{scene.name} {controller.name}", leave=False)
+    bar = tqdm(
+        total=None if until_finished else round(SETTLE_S + duration),
+        unit="sim s",
+        disable=not progress,
+        desc=f"{scene.name} {controller.name}",
+        leave=False,
+    )
     sim.settle()
     shown = 0
     k, periods = 0, max(1, round(duration / period))

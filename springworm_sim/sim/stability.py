@@ -16,9 +16,12 @@ def check_stable(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
     """Raise ``SimulationError`` if MuJoCo flagged a diverging state in this run."""
     if any(data.warning.number[DIVERGED]):
         integrator = mujoco.mjtIntegrator(model.opt.integrator)
-        advice = ("a smaller sim.timestep, or inputs nearer the defaults"
-                  if integrator == mujoco.mjtIntegrator.mjINT_DISCRETE
-                  else "sim.integrator=discrete or a smaller sim.timestep")
+        advice = (
+            "a smaller sim.timestep, or inputs nearer the defaults"
+            if integrator == mujoco.mjtIntegrator.mjINT_DISCRETE
+            else "sim.integrator=discrete or a smaller sim.timestep"
+        )
         raise SimulationError(
             f"{what}: the simulation diverged (integrator {integrator.name}, timestep "
-            f"{model.opt.timestep:g} s); try {advice}")
+            f"{model.opt.timestep:g} s); try {advice}"
+        )
