@@ -251,6 +251,7 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
 def table(perf: dict) -> str:
     """The speed figures as lines of text, with the targets of the [bench] issue."""
     ff, batch = perf["flat_forward"], perf["batch"]
+    humanoid = perf["yardstick"]["humanoid_real_time_factor"]
     rows = [
         (
             "flat_forward.whole_process_real_time_factor",
@@ -283,7 +284,7 @@ def table(perf: dict) -> str:
         ),
         (
             "worm / humanoid, per simulated second",
-            f"{perf['yardstick']['humanoid_real_time_factor'] / ff['bare_step_real_time_factor']:.1f}",
+            f"{humanoid / ff['bare_step_real_time_factor']:.1f}",
             "the bare steps' ratio",
         ),
         ("compile_ms", f"{perf['compile_ms']:.1f}", ""),

@@ -95,7 +95,8 @@ def test_turn_closes_the_loop_on_heading(params):
         # gains nothing ends the turn (on a wall each swing sags by more than it, and the loop went
         # on for six cycles).
         ([0.0, 20.0, 40.0, 60.0, 80.0, 85.0, 85.0, 90.0], 6),
-        # Still 20 degrees short after a cycle that gained nothing: a large shortfall is tried again.
+        # Still 20 degrees short after a cycle that gained nothing: a large shortfall is tried
+        # again.
         ([0.0, 20.0, 40.0, 60.0, 70.0, 70.0, 90.0], 6),
         # 5 degrees past the target: an overshoot under half a turning step ends the turn (on a
         # pipe the hanging worm twists the holding claw on, and a swing back went the same way).
