@@ -12,7 +12,7 @@ import argparse
 from pathlib import Path
 
 from springworm_sim.outputs import emit
-from springworm_sim.sim.batch import RolloutJob, run_batch
+from springworm_sim.runner.batch import RolloutJob, run_batch
 
 DURATION, SEEDS = 60.0, range(12)
 LIFTS = (0, 5, 10, 15, 20, 30)

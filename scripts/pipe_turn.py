@@ -35,11 +35,12 @@ from springworm_sim.control.gaits import build_gait
 from springworm_sim.outputs import emit
 from springworm_sim.params import Params, with_overrides
 from springworm_sim.robot.claws import PAD_RADIUS
+from springworm_sim.runner.batch import run_batch
+from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
-from springworm_sim.sim.batch import run_batch
 from springworm_sim.sim.claw_rig import gaps_on_cylinder
-from springworm_sim.sim.rollout import SEATED_GAP, Plant, Trajectory, rollout
+from springworm_sim.sim.simulation import SEATED_GAP, Plant, Trajectory
 
 PIPE, TURN_S, OTHER_S, CRAWL_S = "pipe:radius=0.31", 90.0, 60.0, 20.0
 SHORT_REACH = ("claws.air_gap_scale=0.0001",)  # the law fitted before to a normal 16 N

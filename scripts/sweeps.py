@@ -12,7 +12,7 @@ from pathlib import Path
 
 from springworm_sim.benchmarks import REGISTRY
 from springworm_sim.outputs import emit
-from springworm_sim.sim.batch import RolloutJob, run_batch
+from springworm_sim.runner.batch import RolloutJob, run_batch
 
 # (benchmark row, scene override or None, seed, extra overrides)
 VARIANTS: tuple[tuple[str, str | None, int, tuple[str, ...]], ...] = (

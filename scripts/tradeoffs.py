@@ -18,14 +18,15 @@ import numpy as np
 from tqdm import tqdm
 
 from springworm_sim.benchmarks import SCENARIOS, run_suite
+from springworm_sim.benchmarks.perf import bare_replay
 from springworm_sim.control.gaits import build_gait
 from springworm_sim.outputs import emit
 from springworm_sim.params import Params, SimulationError, with_overrides
-from springworm_sim.perf import bare_replay
+from springworm_sim.runner.batch import run_batch
+from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
-from springworm_sim.sim.batch import run_batch
-from springworm_sim.sim.rollout import Trajectory, rollout
+from springworm_sim.sim.simulation import Trajectory
 from springworm_sim.validate import suite_checks
 
 OPTIONS: tuple[tuple[str, tuple[str, ...]], ...] = (

@@ -192,10 +192,10 @@ def cmd_rollout(args: argparse.Namespace) -> None:
 
     from springworm_sim.control.gaits import build_gait
     from springworm_sim.params import to_dict
+    from springworm_sim.runner.rollout import rollout
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim import metrics
     from springworm_sim.sim.render import render_video
-    from springworm_sim.sim.rollout import rollout
 
     params = _params(args)
     _check_run(args)
@@ -247,7 +247,13 @@ def cmd_mission(args: argparse.Namespace) -> None:
     import mujoco
 
     from springworm_sim.mission.route import plan_route, read_route
-    from springworm_sim.mission.run import HEAD_CAMERA, grade, run_mission, weld_marker
+    from springworm_sim.mission.run import (
+        HEAD_CAMERA,
+        grade,
+        reactor_scene,
+        run_mission,
+        weld_marker,
+    )
     from springworm_sim.params import to_dict
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim import metrics
@@ -260,9 +266,7 @@ def cmd_mission(args: argparse.Namespace) -> None:
     if not 1 <= args.fps <= 60:
         raise ParamError(f"--fps {args.fps}: must be in [1, 60]")
     outputs = _trajectory_outputs(args)
-    scene = build_scene(args.scene, params)
-    if scene.vessel is None:
-        raise ParamError(f"--scene {args.scene}: the mission runs on the rpv scene")
+    scene = reactor_scene(build_scene(args.scene, params))
     if args.route is None:
         route = plan_route(scene.vessel)
     elif not args.route:
@@ -331,7 +335,7 @@ def cmd_render(args: argparse.Namespace) -> None:
     from springworm_sim.outputs import write_together
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim.render import render_frame, save_png, tracking_camera
-    from springworm_sim.sim.rollout import Plant
+    from springworm_sim.sim.simulation import Plant
     from springworm_sim.sim.stability import check_stable
 
     params = _params(args)
@@ -378,7 +382,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
     report = _output(args.report, "--report", (".md",))
     plot = report.with_suffix(".png") if report else None  # .json, .md, .png: three files
     if args.perf:
-        from springworm_sim import perf
+        from springworm_sim.benchmarks import perf
 
         result = {"perf": perf.measure(params, 25.0 if args.quick else 45.0)}
         write_together([(json_path, lambda tmp: write_json(tmp, result))])
@@ -390,7 +394,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
     )
     outputs = [(json_path, lambda tmp: write_json(tmp, suite))]
     if report:
-        from springworm_sim.plots import benchmark_figures
+        from springworm_sim.benchmarks.figures import benchmark_figures
 
         outputs += [
             (plot, lambda tmp: benchmark_figures(suite, tmp)),

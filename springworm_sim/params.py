@@ -38,7 +38,7 @@ class SimulationError(RuntimeError):
     """The physics diverged (MuJoCo reset the state); the message is one line."""
 
 
-def _p(
+def param(
     default: Any,
     unit: str,
     source: str,
@@ -77,18 +77,20 @@ def _check_fields(obj: Any, group: str) -> None:
         lo, hi = meta.get("lo"), meta.get("hi")
         if (lo is not None and value < lo) or (hi is not None and value > hi):
             unit = "" if meta["unit"] == "1" else f" {meta['unit']}"  # "1": a pure number
-            raise ParamError(f"{name}: must be in [{_fmt(lo)}, {_fmt(hi)}]{unit}, got {value!r}")
+            span = f"[{_bound(lo, '-inf')}, {_bound(hi, 'inf')}]"
+            raise ParamError(f"{name}: must be in {span}{unit}, got {value!r}")
 
 
-def _fmt(x: float | None) -> str:
-    return "-inf" if x is None else f"{x:g}"
+def _bound(x: float | None, unbounded: str) -> str:
+    """A range's end as the error message writes it (``unbounded`` where there is none)."""
+    return unbounded if x is None else f"{x:g}"
 
 
 @dataclass(frozen=True)
 class Backbone:
     """The rectangular helix spring between the tail and head plates."""
 
-    section_x: float = _p(
+    section_x: float = param(
         0.044,
         "m",
         "assumed",
@@ -97,7 +99,7 @@ class Backbone:
         0.01,
         0.065,
     )
-    section_y: float = _p(
+    section_y: float = param(
         0.040,
         "m",
         "assumed",
@@ -105,7 +107,7 @@ class Backbone:
         0.01,
         0.075,
     )
-    wire_diameter: float = _p(
+    wire_diameter: float = param(
         0.003,
         "m",
         "assumed",
@@ -114,7 +116,7 @@ class Backbone:
         0.0005,
         0.008,
     )
-    active_coils: float = _p(
+    active_coils: float = param(
         7.644,
         "1",
         "calibrated",
@@ -124,7 +126,7 @@ class Backbone:
         1.0,
         40.0,
     )
-    free_length: float = _p(
+    free_length: float = param(
         0.1273,
         "m",
         "assumed",
@@ -133,7 +135,7 @@ class Backbone:
         0.04,
         0.25,
     )
-    youngs_modulus: float = _p(
+    youngs_modulus: float = param(
         206e9,
         "Pa",
         "article",
@@ -141,7 +143,7 @@ class Backbone:
         1e9,
         400e9,
     )
-    shear_modulus: float = _p(
+    shear_modulus: float = param(
         79.3e9,
         "Pa",
         "article",
@@ -149,7 +151,7 @@ class Backbone:
         1e9,
         200e9,
     )
-    density: float = _p(
+    density: float = param(
         7850.0,
         "kg/m^3",
         "article",
@@ -157,7 +159,7 @@ class Backbone:
         1000.0,
         20000.0,
     )
-    segments: int = _p(
+    segments: int = param(
         10,
         "1",
         "assumed",
@@ -167,7 +169,7 @@ class Backbone:
         2,
         60,
     )
-    damping_ratio: float = _p(
+    damping_ratio: float = param(
         0.7,
         "1",
         "assumed",
@@ -176,7 +178,7 @@ class Backbone:
         0.0,
         10.0,
     )
-    precompression: float = _p(
+    precompression: float = param(
         0.0173,
         "m",
         "article",
@@ -185,8 +187,8 @@ class Backbone:
         0.0,
         0.06,
     )
-    plate_thickness: float = _p(0.003, "m", "assumed", "aluminium end plates", 0.0005, 0.02)
-    plate_density: float = _p(
+    plate_thickness: float = param(0.003, "m", "assumed", "aluminium end plates", 0.0005, 0.02)
+    plate_density: float = param(
         2700.0,
         "kg/m^3",
         "assumed",
@@ -194,10 +196,10 @@ class Backbone:
         500.0,
         20000.0,
     )
-    plate_x: float = _p(
+    plate_x: float = param(
         0.056, "m", "assumed", "end plate side along x0, covers the section", 0.01, 0.065
     )
-    plate_y: float = _p(
+    plate_y: float = param(
         0.052, "m", "assumed", "end plate side along y0, covers the section", 0.01, 0.075
     )
 
@@ -240,7 +242,7 @@ class Backbone:
 class Cables:
     """The four braided cables, their reels and motors."""
 
-    hole_x: float = _p(
+    hole_x: float = param(
         0.022,
         "m",
         "assumed",
@@ -248,7 +250,7 @@ class Cables:
         0.002,
         0.0325,
     )
-    hole_y: float = _p(
+    hole_y: float = param(
         0.020,
         "m",
         "assumed",
@@ -256,7 +258,7 @@ class Cables:
         0.002,
         0.0375,
     )
-    reel_radius: float = _p(
+    reel_radius: float = param(
         0.002,
         "m",
         "derived",
@@ -265,8 +267,8 @@ class Cables:
         0.0005,
         0.02,
     )
-    motor_speed_rpm: float = _p(85.0, "rpm", "article", "motor speed at top speed", 1.0, 1000.0)
-    force_limit: float = _p(
+    motor_speed_rpm: float = param(85.0, "rpm", "article", "motor speed at top speed", 1.0, 1000.0)
+    force_limit: float = param(
         40.0,
         "N",
         "assumed",
@@ -275,7 +277,7 @@ class Cables:
         1.0,
         500.0,
     )
-    stiffness: float = _p(
+    stiffness: float = param(
         20000.0,
         "N/m",
         "assumed",
@@ -283,7 +285,7 @@ class Cables:
         100.0,
         1e6,
     )
-    reel_armature: float = _p(
+    reel_armature: float = param(
         0.01,
         "kg",
         "assumed",
@@ -294,7 +296,7 @@ class Cables:
         1e-4,
         10.0,
     )
-    reel_damping: float = _p(
+    reel_damping: float = param(
         0.0,
         "N s/m",
         "assumed",
@@ -306,7 +308,7 @@ class Cables:
         0.0,
         1e4,
     )
-    reel_travel: float = _p(
+    reel_travel: float = param(
         0.06,
         "m",
         "assumed",
@@ -314,7 +316,7 @@ class Cables:
         0.01,
         0.2,
     )
-    passive_tension: float = _p(
+    passive_tension: float = param(
         0.3,
         "N",
         "assumed",
@@ -322,7 +324,7 @@ class Cables:
         0.0,
         5.0,
     )
-    diameter: float = _p(0.0003, "m", "assumed", "braided PE line (drawn only)", 0.0001, 0.002)
+    diameter: float = param(0.0003, "m", "assumed", "braided PE line (drawn only)", 0.0001, 0.002)
 
     def __post_init__(self) -> None:
         _check_fields(self, "cables")
@@ -337,12 +339,12 @@ class Cables:
 class Claws:
     """The two flexible claws: a steel sheet with five cantilevers, one magnet on each."""
 
-    sheet_thickness: float = _p(0.0007, "m", "article", "0.7 mm stainless sheet", 0.0001, 0.005)
-    sheet_modulus: float = _p(
+    sheet_thickness: float = param(0.0007, "m", "article", "0.7 mm stainless sheet", 0.0001, 0.005)
+    sheet_modulus: float = param(
         193e9, "Pa", "article", "stainless steel (article: material); handbook E", 1e9, 400e9
     )
-    hub_radius: float = _p(0.010, "m", "assumed", "bolted centre of the sheet", 0.002, 0.03)
-    cantilever_length: float = _p(
+    hub_radius: float = param(0.010, "m", "assumed", "bolted centre of the sheet", 0.002, 0.03)
+    cantilever_length: float = param(
         0.030,
         "m",
         "assumed",
@@ -350,7 +352,7 @@ class Claws:
         0.005,
         0.08,
     )
-    cantilever_width: float = _p(
+    cantilever_width: float = param(
         0.0045,
         "m",
         "assumed",
@@ -361,7 +363,7 @@ class Claws:
         0.001,
         0.03,
     )
-    magnet_radius_on_claw: float = _p(
+    magnet_radius_on_claw: float = param(
         0.0237,
         "m",
         "assumed",
@@ -370,9 +372,9 @@ class Claws:
         0.005,
         0.05,
     )
-    magnet_diameter: float = _p(0.020, "m", "article", "2 cm micro-electromagnets", 0.005, 0.05)
-    magnet_height: float = _p(0.010, "m", "assumed", "electromagnet body height", 0.002, 0.03)
-    magnet_force: float = _p(
+    magnet_diameter: float = param(0.020, "m", "article", "2 cm micro-electromagnets", 0.005, 0.05)
+    magnet_height: float = param(0.010, "m", "assumed", "electromagnet body height", 0.002, 0.03)
+    magnet_force: float = param(
         12.8,
         "N",
         "calibrated",
@@ -383,7 +385,7 @@ class Claws:
         0.0,
         100.0,
     )
-    air_gap_scale: float = _p(
+    air_gap_scale: float = param(
         0.0005,
         "m",
         "assumed",
@@ -394,7 +396,7 @@ class Claws:
         1e-6,
         0.01,
     )
-    pads_per_magnet: int = _p(
+    pads_per_magnet: int = param(
         3,
         "1",
         "assumed",
@@ -403,7 +405,7 @@ class Claws:
         1,
         3,
     )
-    contact_gap: float = _p(
+    contact_gap: float = param(
         0.004,
         "m",
         "assumed",
@@ -412,7 +414,7 @@ class Claws:
         0.0,
         0.02,
     )
-    relay_delay: float = _p(
+    relay_delay: float = param(
         0.012,
         "s",
         "article",
@@ -421,7 +423,7 @@ class Claws:
         0.0,
         0.2,
     )
-    offset: float = _p(
+    offset: float = param(
         0.0123,
         "m",
         "assumed",
@@ -453,8 +455,8 @@ class Claws:
 class Masses:
     """How the article's 670 g is distributed."""
 
-    total: float = _p(0.670, "kg", "article", "robot mass", 0.1, 5.0)
-    head: float = _p(
+    total: float = param(0.670, "kg", "article", "robot mass", 0.1, 5.0)
+    head: float = param(
         0.283,
         "kg",
         "article",
@@ -462,8 +464,8 @@ class Masses:
         0.05,
         2.0,
     )
-    magnet: float = _p(0.012, "kg", "assumed", "one 2 cm electromagnet", 0.001, 0.1)
-    sheet: float = _p(0.010, "kg", "assumed", "one claw sheet with its connector", 0.001, 0.1)
+    magnet: float = param(0.012, "kg", "assumed", "one 2 cm electromagnet", 0.001, 0.1)
+    sheet: float = param(0.010, "kg", "assumed", "one claw sheet with its connector", 0.001, 0.1)
 
     def __post_init__(self) -> None:
         _check_fields(self, "masses")
@@ -477,8 +479,8 @@ class Masses:
 class Contact:
     """Contact, friction and constraint-solver settings, the same in every scene."""
 
-    friction: float = _p(0.6, "1", "assumed", "dry steel on steel, static", 0.0, 3.0)
-    timeconst: float = _p(
+    friction: float = param(0.6, "1", "assumed", "dry steel on steel, static", 0.0, 3.0)
+    timeconst: float = param(
         0.004,
         "s",
         "assumed",
@@ -488,7 +490,7 @@ class Contact:
         0.0005,
         0.1,
     )
-    solimp_width: float = _p(
+    solimp_width: float = param(
         0.0002,
         "m",
         "assumed",
@@ -496,25 +498,25 @@ class Contact:
         1e-6,
         0.01,
     )
-    cone: str = _p(
+    cone: str = param(
         "elliptic",
         "-",
         "assumed",
         "elliptic cones with impratio stop creep",
         choices=("elliptic", "pyramidal"),
     )
-    impratio: float = _p(
+    impratio: float = param(
         10.0, "1", "assumed", "stiff friction: a held claw does not creep", 1.0, 100.0
     )
-    solver: str = _p(
+    solver: str = param(
         "Newton",
         "-",
         "assumed",
         "fast convergence for a small chain",
         choices=("Newton", "CG", "PGS"),
     )
-    iterations: int = _p(50, "1", "assumed", "solver iterations", 1, 1000)
-    noslip_iterations: int = _p(0, "1", "assumed", "extra no-slip passes", 0, 100)
+    iterations: int = param(50, "1", "assumed", "solver iterations", 1, 1000)
+    noslip_iterations: int = param(0, "1", "assumed", "extra no-slip passes", 0, 100)
 
     def __post_init__(self) -> None:
         _check_fields(self, "contact")
@@ -524,7 +526,7 @@ class Contact:
 class Sim:
     """Time stepping."""
 
-    timestep: float = _p(
+    timestep: float = param(
         0.001,
         "s",
         "assumed",
@@ -534,7 +536,7 @@ class Sim:
         1e-5,
         0.01,
     )
-    integrator: str = _p(
+    integrator: str = param(
         "discrete",
         "-",
         "assumed",

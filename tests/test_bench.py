@@ -8,12 +8,12 @@ import sys
 import numpy as np
 import pytest
 
-from springworm_sim import benchmarks, perf
-from springworm_sim.benchmarks import REGISTRY, Scenario, at_least, equals, within
+from springworm_sim import benchmarks
+from springworm_sim.benchmarks import REGISTRY, Scenario, at_least, equals, perf, within
 from springworm_sim.params import Params, to_dict
+from springworm_sim.runner.batch import RolloutJob, run_batch, run_job
+from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
-from springworm_sim.sim.batch import RolloutJob, run_batch, run_job
-from springworm_sim.sim.rollout import rollout
 
 # Every row of the [locomotion] issue's table: (scene, gait, payload, overrides).
 ISSUE_ROWS = [

@@ -8,10 +8,11 @@ from dm_env import test_utils
 
 from springworm_sim.control.gaits import build_gait
 from springworm_sim.params import ParamError, with_overrides
+from springworm_sim.runner.env import GaitPolicy, SpringWormEnv
+from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
-from springworm_sim.sim.env import GaitPolicy, SpringWormEnv
-from springworm_sim.sim.rollout import SETTLE_S, rollout
+from springworm_sim.sim.simulation import SETTLE_S
 
 
 class DmEnvConformance(test_utils.EnvironmentTestMixin, absltest.TestCase):

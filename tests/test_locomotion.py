@@ -14,9 +14,10 @@ from springworm_sim.control.gaits import (
 )
 from springworm_sim.control.remote import parse_commands
 from springworm_sim.params import ParamError, SimulationError, with_overrides
+from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
-from springworm_sim.sim.rollout import Simulation, rollout
+from springworm_sim.sim.simulation import Simulation
 
 
 def run(params, scene: str, gait: str, seconds: float, seed: int = 0, payload: float = 0.0):

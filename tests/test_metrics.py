@@ -5,7 +5,7 @@ import pytest
 
 from springworm_sim.scenes.base import Plane, Terrace
 from springworm_sim.sim import metrics
-from springworm_sim.sim.rollout import Trajectory
+from springworm_sim.sim.simulation import Trajectory
 
 FLOOR = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
 

@@ -76,7 +76,7 @@ def test_planner_goes_to_the_top_and_back_keeping_clear(params, plug):
     assert len(route.legs) > 1 if plug else len(route.legs) == 1
     commands = route.commands()
     parse_commands(commands, params)
-    steps = _dead_reckon(commands, layout.start, layout.surface.up(layout.start))
+    steps = _dead_reckon(commands, layout.start, layout.surface.forward_at(layout.start))
     n_up = len(route.legs)
     np.testing.assert_allclose(steps[1 : n_up + 1], route.waypoints[1:], atol=1e-9)
     np.testing.assert_allclose(steps[-1], layout.start, atol=1e-9)  # back where it began

@@ -5,9 +5,9 @@ import pytest
 
 from springworm_sim.control.remote import parse_commands
 from springworm_sim.params import ParamError
+from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
-from springworm_sim.sim.rollout import rollout
 
 
 @pytest.mark.parametrize(

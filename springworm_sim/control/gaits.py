@@ -15,11 +15,11 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from functools import partial
-from typing import Protocol
 
 import numpy as np
 
 from springworm_sim import kinematics, names
+from springworm_sim.interfaces import Command, Observation
 from springworm_sim.params import ParamError, Params, parse_spec
 
 ANGLE_RESOLUTION = math.radians(2.0)  # article: angle control with a resolution of 2 degrees
@@ -62,21 +62,6 @@ class Phase:
     min_seated: int = SEEK_MIN_MAGNETS
 
 
-@dataclass(frozen=True)
-class Observation:
-    """What the robot senses: its tail IMU's orientation (the tail plate's axes in the world)
-    and, for each claw, how many of its magnets sense steel within their range."""
-
-    tail_axes: np.ndarray  # (3, 3) columns x0, y0, z0 of the tail plate
-    magnets_touching: dict[str, int] = field(default_factory=lambda: {"head": 5, "tail": 5})
-    # Where the tail and head plates are (world, m), as a camera watching from outside sees
-    # them: the remote operator's view (mission.pilot); the robot's own gaits never use it.
-    overview: np.ndarray | None = None  # (2, 3): the tail plate, then the head plate
-    # Magnets flat on the steel (within 0.1 mm), not merely within range: a claw perched on
-    # an edge or tilted on a tight curve has several in range but few seated.
-    magnets_seated: dict[str, int] = field(default_factory=lambda: {"head": 5, "tail": 5})
-
-
 def yaw_about(axes: np.ndarray, start_axes: np.ndarray) -> float:
     """Heading change (rad, + to the left) of the tail's z0 about the start's y0 (surface up).
     In Python floats: on 3-vectors they are several times quicker than numpy calls, and the
@@ -90,34 +75,6 @@ def yaw_about(axes: np.ndarray, start_axes: np.ndarray) -> float:
 
 def _dot(a: list[float], b: list[float]) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
-@dataclass
-class Command:
-    """What the controller asks of the hardware this step."""
-
-    reel_angles: np.ndarray  # rad paid out from rest, cables 1..4
-    head_on: bool
-    tail_on: bool
-
-
-class Controller(Protocol):
-    """What a rollout drives: a gait, a program of gaits or the mission's pilot."""
-
-    name: str
-    direction: str
-    phase_log: list[tuple[float, int, str, str]]
-
-    @property
-    def finished(self) -> bool: ...
-
-    @property
-    def cycles(self) -> int: ...
-
-    @property
-    def cycle_log(self) -> list[float]: ...
-
-    def __call__(self, t: float, dt: float, obs: Observation) -> Command: ...
 
 
 @dataclass

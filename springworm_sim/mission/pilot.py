@@ -18,8 +18,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from springworm_sim.control.gaits import ANGLE_RESOLUTION, Command, Observation, Program
+from springworm_sim.control.gaits import ANGLE_RESOLUTION, Program
 from springworm_sim.control.remote import STRIDE, parse_commands
+from springworm_sim.interfaces import Command, Observation
 from springworm_sim.mission.route import Route
 from springworm_sim.params import Params
 

@@ -202,7 +202,7 @@ def plan_route(layout: VesselLayout, params: RouteParams | None = None) -> Route
         layout,
         params,
         "is",
-        _footprint(start, layout.surface.up(start), -half, half, params.worm_width / 2),
+        _footprint(start, layout.surface.forward_at(start), -half, half, params.worm_width / 2),
     )
     if problem is not None:
         raise ParamError(f"route: the worm at the start {problem}")
@@ -317,7 +317,7 @@ def _simplify(layout: VesselLayout, params: RouteParams, path: np.ndarray) -> Ro
                     return [leg, *rest]
         return None
 
-    legs = search(path[0], layout.surface.up(path[0]), 0, 0)
+    legs = search(path[0], layout.surface.forward_at(path[0]), 0, 0)
     if legs is None:
         raise ParamError(
             f"route: no chain of at most {MAX_LEGS} clear straight legs from the "
@@ -331,7 +331,7 @@ def read_route(
 ) -> Route:
     """A hand-made route: waypoints after the start, ``polar_deg azimuth_deg`` a line."""
     params = params or RouteParams()
-    at, heading = layout.start, layout.surface.up(layout.start)
+    at, heading = layout.start, layout.surface.forward_at(layout.start)
     legs: list[Leg] = []
     for lineno, raw in enumerate(lines, start=1):
         words = raw.split("#", 1)[0].split()

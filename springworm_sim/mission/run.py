@@ -18,10 +18,12 @@ from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_
 from springworm_sim.mission.pilot import Pilot
 from springworm_sim.mission.route import Route
 from springworm_sim.params import ParamError
+from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import Scene
+from springworm_sim.scenes.rpv import RpvScene
 from springworm_sim.sim import metrics
 from springworm_sim.sim.render import Decorate
-from springworm_sim.sim.rollout import Trajectory, rollout
+from springworm_sim.sim.simulation import Trajectory
 
 HEAD_CAMERA = names.scoped("head_camera")
 PATH_SAMPLE_S = 1.0  # s between the points the path length is summed over (not the gait's sway)
@@ -46,8 +48,15 @@ class Views:
     touching: np.ndarray  # (n, k) bool: the worm touches nozzle k (or its weld)
 
 
+def reactor_scene(scene: Scene) -> RpvScene:
+    """The scene as the reactor head the mission needs, or one clear error."""
+    if not isinstance(scene, RpvScene):
+        raise ParamError(f"--scene {scene.name}: the mission runs on the rpv scene")
+    return scene
+
+
 def run_mission(
-    scene: Scene,
+    scene: RpvScene,
     route: Route,
     params: MissionParams | None = None,
     progress: bool = True,
@@ -55,8 +64,6 @@ def run_mission(
 ) -> tuple[Trajectory, Views]:
     """Pilot the route on the scene by remote control until the worm is back (or the time is
     up), then replay what the camera saw; ``traj.info["commands"]`` is the stream sent."""
-    if scene.vessel is None:
-        raise ParamError(f"--scene {scene.name}: the mission needs the rpv scene")
     params = params or MissionParams()
     pilot = Pilot(scene.params, route)
     traj = rollout(scene, pilot, params.max_duration, progress, seed, until_finished=True)
@@ -64,7 +71,7 @@ def run_mission(
     return traj, replay_views(scene, traj)
 
 
-def replay_views(scene: Scene, traj: Trajectory) -> Views:
+def replay_views(scene: RpvScene, traj: Trajectory) -> Views:
     """Head camera pose and nozzle contacts at every recorded state (positions only)."""
     model = scene.spec.compile()
     data = mujoco.MjData(model)
@@ -96,14 +103,18 @@ def replay_views(scene: Scene, traj: Trajectory) -> Views:
     return Views(positions, frames, touching)
 
 
-def surface_point(scene: Scene, points: np.ndarray) -> np.ndarray:
+def surface_point(scene: RpvScene, points: np.ndarray) -> np.ndarray:
     """Points (n, 3) projected radially onto the head (the worm's track on the surface)."""
     radius = scene.vessel.head_radius
     return points * (radius / np.linalg.norm(points, axis=-1, keepdims=True))
 
 
 def grade(
-    scene: Scene, route: Route, traj: Trajectory, views: Views, params: MissionParams | None = None
+    scene: RpvScene,
+    route: Route,
+    traj: Trajectory,
+    views: Views,
+    params: MissionParams | None = None,
 ) -> tuple[dict, list[WeldResult]]:
     """The mission metrics (lengths in mm) and each weld's inspection."""
     params = params or MissionParams()
@@ -151,7 +162,7 @@ def grade(
     return result, welds
 
 
-def weld_marker(scene: Scene, views: Views) -> Decorate:
+def weld_marker(scene: RpvScene, views: Views) -> Decorate:
     """A ``render_frames`` decoration: a ring of light on the weld the head camera is looking
     at in each frame."""
     layout = scene.vessel

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
@@ -20,17 +19,14 @@ from springworm_sim.robot import build_worm
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.robot.worm import LYING_QUAT, apply_options, set_contact
 
-if TYPE_CHECKING:
-    from springworm_sim.scenes.rpv import VesselLayout
-
 STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
 
 
 class Surface:
     """The surface the worm moves on, for metrics: local frames and distance along it.
 
-    ``up(p)`` is the gait's forward direction at a point (unit, tangent), ``normal(p)`` points
-    away from the surface towards the worm; ``left = normal x up``; each takes one point (3,)
+    ``forward_at(p)`` is the gait's forward direction at a point (unit, tangent), ``normal(p)`` points
+    away from the surface towards the worm; ``left = normal x forward``; each takes one point (3,)
     or many (..., 3). ``advance`` measures how
     far the worm went along the surface between two points.
     """
@@ -38,7 +34,7 @@ class Surface:
     def normal(self, p: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
-    def up(self, p: np.ndarray) -> np.ndarray:
+    def forward_at(self, p: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
     def height(self, points: np.ndarray) -> np.ndarray:
@@ -51,7 +47,7 @@ class Surface:
         raise NotImplementedError
 
     def left(self, p: np.ndarray) -> np.ndarray:
-        return np.cross(self.normal(p), self.up(p))
+        return np.cross(self.normal(p), self.forward_at(p))
 
 
 @dataclass(frozen=True)
@@ -65,7 +61,7 @@ class Plane(Surface):
     def normal(self, p: np.ndarray) -> np.ndarray:
         return self.plane_normal
 
-    def up(self, p: np.ndarray) -> np.ndarray:
+    def forward_at(self, p: np.ndarray) -> np.ndarray:
         return self.forward
 
     def height(self, points: np.ndarray) -> np.ndarray:
@@ -110,7 +106,7 @@ class VerticalCylinder(Surface):
         r = (np.asarray(p, float) - self.centre) * np.array([1.0, 1.0, 0.0])
         return r / np.linalg.norm(r, axis=-1, keepdims=True)
 
-    def up(self, p: np.ndarray) -> np.ndarray:
+    def forward_at(self, p: np.ndarray) -> np.ndarray:
         return np.array([0.0, 0.0, 1.0])
 
     def height(self, points: np.ndarray) -> np.ndarray:
@@ -138,7 +134,7 @@ class Sphere(Surface):
         r = np.asarray(p, float) - self.centre
         return r / np.linalg.norm(r, axis=-1, keepdims=True)
 
-    def up(self, p: np.ndarray) -> np.ndarray:
+    def forward_at(self, p: np.ndarray) -> np.ndarray:
         n = self.normal(p)
         t = np.array([0.0, 0.0, 1.0]) - n[..., 2:] * n  # z less its normal part
         return t / np.linalg.norm(t, axis=-1, keepdims=True)
@@ -162,14 +158,14 @@ class Sphere(Surface):
 
 @dataclass(frozen=True)
 class Scene:
-    """A world with the worm in it, ready to compile, and the surface it starts on."""
+    """A world with the worm in it, ready to compile, and the surface it starts on. Data that
+    only one kind of scene has lives on its own type (``scenes.rpv.RpvScene``)."""
 
     name: str
     spec: mujoco.MjSpec
     surface: Surface
     params: Params
     crossing: float | None = None  # x both claws must pass to have crossed an obstacle
-    vessel: VesselLayout | None = None  # the rpv scene's nozzles, welds, start and hole
 
 
 def new_world(name: str, params: Params, lit: bool = True) -> mujoco.MjSpec:

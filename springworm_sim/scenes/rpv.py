@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 
 import mujoco
 import numpy as np
@@ -151,6 +151,13 @@ class VesselLayout:
         return np.sqrt(self.head_radius**2 - np.asarray(x) ** 2 - np.asarray(y) ** 2)
 
 
+@dataclass(frozen=True)
+class RpvScene(Scene):
+    """The reactor head: a scene with the vessel's nozzles, welds, start and hole."""
+
+    vessel: VesselLayout = field(kw_only=True)
+
+
 def vessel_layout(geometry: RpvGeometry) -> VesselLayout:
     """Nozzle lattice, welds, start and hole of a closure head."""
     g = geometry
@@ -244,7 +251,7 @@ def rpv(
         payload,
         *sphere_pose(params, head_radius, polar, math.atan2(start[1], start[0])),
     )
-    return Scene("rpv", spec, layout.surface, params, vessel=layout)
+    return RpvScene("rpv", spec, layout.surface, params, vessel=layout)
 
 
 def _add_nozzle(

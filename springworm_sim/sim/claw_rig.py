@@ -18,7 +18,7 @@ from springworm_sim.params import Params, SimulationError
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.scenes.base import add_surface, attach_worm, new_world
 from springworm_sim.scenes.terrains import straddle_pose
-from springworm_sim.sim.rollout import Plant
+from springworm_sim.sim.simulation import Plant
 
 FIG_1D_RADIUS = 0.150  # m: the article's cylinder of 300 mm diameter
 SETTLE_S = 1.0  # s with the magnets on before the gaps are read, or the pull starts

@@ -9,7 +9,7 @@ import numpy as np
 
 from springworm_sim.names import CLAWS
 from springworm_sim.scenes import Surface
-from springworm_sim.sim.rollout import Trajectory
+from springworm_sim.sim.simulation import Trajectory
 
 FALL_HEIGHT = 0.03  # m: both claws this far off the surface means the worm lost its hold
 FALL_SLIP = 0.03  # m: a holding claw that slides this far has lost its hold
@@ -36,7 +36,7 @@ def heading(traj: Trajectory, surface: Surface) -> np.ndarray:
     from the surface's local forward direction about its normal (+ = to the left)."""
     axis = traj.head - traj.tail
     centre = body_centre(traj)
-    left, up = surface.left(centre), surface.up(centre)  # (n, 3), or (3,) where constant
+    left, up = surface.left(centre), surface.forward_at(centre)  # (n, 3), or (3,) where constant
     return np.unwrap(np.arctan2((axis * left).sum(axis=-1), (axis * up).sum(axis=-1)))
 
 
@@ -162,7 +162,7 @@ def crossed(traj: Trajectory, surface: Surface, crossing: float | None) -> bool 
     if crossing is None:
         return None
     ahead = [
-        (traj.claws[c][-1] - surface.origin) @ surface.up(traj.claws[c][-1]) - crossing
+        (traj.claws[c][-1] - surface.origin) @ surface.forward_at(traj.claws[c][-1]) - crossing
         for c in traj.claws
     ]
     return bool(min(ahead) > 0 and not fell(traj, surface))

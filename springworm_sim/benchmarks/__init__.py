@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from springworm_sim.params import ParamError, Params, SimulationError, to_dict
-from springworm_sim.sim.batch import RolloutJob, run_batch, run_job
+from springworm_sim.runner.batch import RolloutJob, run_batch, run_job
 from springworm_sim.validate import Check, suite_checks
 
 
@@ -265,10 +265,10 @@ REGISTRY = {s.name: s for s in SCENARIOS}
 def mission_metrics(scene_spec: str, params: Params, seed: int = 0) -> dict:
     """Plan the route on the scene, drive it and grade it (the ``springworm mission`` JSON)."""
     from springworm_sim.mission.route import plan_route
-    from springworm_sim.mission.run import grade, run_mission
+    from springworm_sim.mission.run import grade, reactor_scene, run_mission
     from springworm_sim.scenes import build_scene
 
-    scene = build_scene(scene_spec, params)
+    scene = reactor_scene(build_scene(scene_spec, params))
     route = plan_route(scene.vessel)
     traj, views = run_mission(scene, route, progress=False, seed=seed)
     return {**grade(scene, route, traj, views)[0], "commands": traj.info["commands"]}

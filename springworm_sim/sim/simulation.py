@@ -1,19 +1,19 @@
-"""Headless rollouts: step the physics under a controller and record a trajectory.
+"""The simulated robot: step the physics in control periods, sense what the robot senses,
+and record a trajectory.
 
-Rendering never happens here: ``render.render_video`` replays a recorded trajectory afterwards.
+``runner.rollout`` drives it with a controller; rendering never happens here:
+``render.render_video`` replays a recorded trajectory afterwards.
 """
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
-from tqdm import tqdm
 
 from springworm_sim import names
-from springworm_sim.control.gaits import Controller, Observation
+from springworm_sim.interfaces import Controller, Observation
 from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes import Scene
 from springworm_sim.sim.stability import check_stable
@@ -152,7 +152,7 @@ class Plant:
 
 class Simulation:
     """A compiled scene stepped under the plant's commands and recorded as it goes: the one
-    stepping loop that rollouts and the environment (``sim.env``) share."""
+    stepping loop that rollouts and the environment (``runner.env``) share."""
 
     def __init__(
         self, scene: Scene, seed: int = 0, model: mujoco.MjModel | None = None, label: str = ""
@@ -261,44 +261,3 @@ class Simulation:
             control_every=self.control_every,
             info={"warnings": warnings, "timestep": self.model.opt.timestep},
         )
-
-
-def rollout(
-    scene: Scene,
-    controller: Controller,
-    duration: float,
-    progress: bool = True,
-    seed: int = 0,
-    until_finished: bool = False,
-) -> Trajectory:
-    """Simulate ``duration`` seconds of gait (after a settle with both claws on), in whole
-    control periods, as the environment does; with ``until_finished``, stop ``SETTLE_S`` after
-    a finite controller (a command stream) ends, ``duration`` being then the most it may take."""
-    sim = Simulation(scene, seed, label=f"{scene.name} {controller.name}")
-    data, every = sim.data, sim.control_every
-    period = every * sim.model.opt.timestep
-    start = time.perf_counter()
-    bar = tqdm(
-        total=None if until_finished else round(SETTLE_S + duration),
-        unit="sim s",
-        disable=not progress,
-        desc=f"{scene.name} {controller.name}",
-        leave=False,
-    )
-    sim.settle()
-    shown = 0
-    k, periods = 0, max(1, round(duration / period))
-    while k < periods:
-        cmd = controller(data.time, period, sim.sense())
-        sim.apply(cmd.reel_angles, cmd.head_on, cmd.tail_on)
-        if until_finished and controller.finished:
-            periods = min(periods, k + round(SETTLE_S / period))
-        sim.advance(every)
-        k += 1
-        if int(data.time) > shown:
-            bar.update(int(data.time) - shown)
-            shown = int(data.time)
-    bar.close()
-    sim.sense()
-    sim.record()  # the final state, which comes after the last sample
-    return sim.trajectory(time.perf_counter() - start, controller)

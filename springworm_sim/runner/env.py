@@ -22,11 +22,12 @@ import numpy as np
 from dm_env import specs
 
 from springworm_sim import names
-from springworm_sim.control.gaits import Command, Controller, Observation, build_gait
+from springworm_sim.control.gaits import build_gait
+from springworm_sim.interfaces import Command, Controller, Observation
 from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim.metrics import FALL_SLIP, both_off, drift_along, holding
-from springworm_sim.sim.rollout import Simulation, Trajectory
+from springworm_sim.sim.simulation import Simulation, Trajectory
 
 DIRECTIONS = ("forward", "backward", "left", "right")
 REELS = names.N_CABLES  # action[:4]: reel angles; action[4], action[5]: head, tail magnets

@@ -26,10 +26,11 @@ from mujoco import rollout as mj_rollout
 
 from springworm_sim.control.gaits import build_gait
 from springworm_sim.params import Params, save_params
+from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim import metrics
 from springworm_sim.sim.render import render_frames
-from springworm_sim.sim.rollout import RECORD_S, Trajectory, rollout
+from springworm_sim.sim.simulation import RECORD_S, Trajectory
 
 BATCH_ROLLOUTS = 8  # rollouts per batch measurement: 4 per thread with 2 threads
 BATCH_STEPS = 2000  # physics steps per batched rollout

@@ -16,7 +16,7 @@ import mujoco
 import numpy as np
 from tqdm import tqdm
 
-from springworm_sim import kinematics, plots
+from springworm_sim import kinematics
 from springworm_sim.outputs import write_json
 from springworm_sim.params import GRAVITY, Params, SimulationError
 from springworm_sim.robot import build_worm
@@ -28,6 +28,7 @@ from springworm_sim.robot.backbone import (
 )
 from springworm_sim.sim.claw_rig import pull_off_force
 from springworm_sim.sim.stability import check_stable
+from springworm_sim.validate import plots
 
 MIN_ANGLE_DEG = 5.0  # errors are taken over bending angles of 5 degrees and more (article)
 SPEED = 0.005  # m/s of cable: slow enough that the spring is quasi-static

@@ -38,9 +38,9 @@ def run_job(job: RolloutJob) -> dict:
     """Simulate one job and return its metrics (the ``springworm rollout`` JSON)."""
     from springworm_sim.control.gaits import build_gait
     from springworm_sim.control.remote import parse_commands
+    from springworm_sim.runner.rollout import rollout
     from springworm_sim.scenes import build_scene
     from springworm_sim.sim import metrics
-    from springworm_sim.sim.rollout import rollout
 
     params = with_overrides(job.params, list(job.overrides))
     scene = build_scene(job.scene, params, job.payload)

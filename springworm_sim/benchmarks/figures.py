@@ -1,0 +1,69 @@
+"""The benchmark suite's figure: each scenario's checks against their thresholds (PNG)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+BENCH_PANELS = (
+    ("mm_s", "speed (mm/s)"),
+    ("_mm", "distance (mm)"),
+    ("_deg", "heading change (deg)"),
+)
+
+
+def benchmark_figures(suite: dict, path: Path) -> None:
+    """Each scenario's numeric checks against their thresholds, one panel per unit: a bar for
+    the value (green pass, red fail), whiskers for the allowed band."""
+    rows = [
+        (r["name"], c)
+        for r in suite["scenarios"]
+        for c in r["checks"]
+        if isinstance(c["value"], float) and not isinstance(c["value"], bool)
+    ]
+    groups = [
+        [(n, c) for n, c in rows if c["metric"].endswith(suffix)] for suffix, _ in BENCH_PANELS
+    ]
+    panels = [(g, title) for g, (_, title) in zip(groups, BENCH_PANELS, strict=True) if g]
+    fig, axes = plt.subplots(
+        1,
+        len(panels),
+        figsize=(5.2 * len(panels), 0.45 * max((len(g) for g, _ in panels), default=1) + 1.6),
+        squeeze=False,
+    )
+    for ax, (group, title) in zip(axes[0], panels, strict=True):
+        labels = [f"{n}\n{c['metric']}" for n, c in group]
+        y = np.arange(len(group))
+        ax.barh(
+            y,
+            [c["value"] for _, c in group],
+            color=["tab:green" if c["passed"] else "tab:red" for _, c in group],
+        )
+        for k, (_, c) in enumerate(group):
+            for bound in _bounds(c["threshold"]):
+                ax.plot([bound, bound], [k - 0.4, k + 0.4], color="k", lw=2)
+        ax.set_yticks(y, labels, fontsize=7)
+        ax.invert_yaxis()
+        ax.set_xlabel(title)
+        ax.grid(axis="x", alpha=0.3)
+    fig.suptitle("benchmark figures (black: threshold)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _bounds(threshold: str) -> list[float]:
+    """The numbers of a threshold text: '>= 150' -> [150], '90 +- 10' -> [80, 100]."""
+    parts = threshold.split()
+    if "+-" in parts:
+        mid, tol = float(parts[0]), float(parts[2])
+        return [mid - tol, mid + tol]
+    try:
+        return [float(parts[-1])]
+    except ValueError:
+        return []

@@ -1,0 +1,1 @@
+"""What combines a simulation with a controller: rollouts, batches of them, the environment."""
