@@ -25,10 +25,10 @@ STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
 class Surface:
     """The surface the worm moves on, for metrics: local frames and distance along it.
 
-    ``forward_at(p)`` is the gait's forward direction at a point (unit, tangent), ``normal(p)`` points
-    away from the surface towards the worm; ``left = normal x forward``; each takes one point (3,)
-    or many (..., 3). ``advance`` measures how
-    far the worm went along the surface between two points.
+    ``forward_at(p)`` is the gait's forward direction at a point (unit, tangent), ``normal(p)``
+    points away from the surface towards the worm; ``left = normal x forward``; each takes one
+    point (3,) or many (..., 3). ``advance`` measures how far the worm went along the surface
+    between two points.
     """
 
     def normal(self, p: np.ndarray) -> np.ndarray:
