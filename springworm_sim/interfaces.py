@@ -36,19 +36,33 @@ class Command:
 
 
 class Controller(Protocol):
-    """What a rollout drives: a gait, a program of gaits or the mission's pilot."""
-
-    name: str
-    direction: str
-    phase_log: list[tuple[float, int, str, str]]
+    """What a rollout drives: a gait, a program of gaits or the mission's pilot. The rollout
+    only reads its name, direction and logs."""
 
     @property
-    def finished(self) -> bool: ...
+    def name(self) -> str:
+        """The gait's or program's name, for logs and progress bars."""
 
     @property
-    def cycles(self) -> int: ...
+    def direction(self) -> str:
+        """The direction of travel the metrics measure (forward, backward, left, right)."""
 
     @property
-    def cycle_log(self) -> list[float]: ...
+    def phase_log(self) -> list[tuple[float, int, str, str]]:
+        """(time, phase index, anchoring claw, gait) at each phase's start."""
 
-    def __call__(self, t: float, dt: float, obs: Observation) -> Command: ...
+    @property
+    def finished(self) -> bool:
+        """A finite controller (a command stream) has done its last command."""
+
+    @property
+    def cycles(self) -> int:
+        """Gait cycles completed."""
+
+    @property
+    def cycle_log(self) -> list[float]:
+        """When each gait cycle completed (s)."""
+
+    def __call__(self, t: float, dt: float, obs: Observation) -> Command:
+        """The command for time ``t`` (s), given the control period ``dt`` and what the robot
+        senses."""

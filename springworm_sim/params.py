@@ -444,11 +444,13 @@ class Claws:
     def face_gap(self, curvature: ArrayLike) -> np.ndarray:
         """Mean air gap (m) a flat face of radius r adds on a surface of mean-gap curvature
         ``curvature``: r^2 curvature / 4."""
-        return (self.magnet_diameter / 2) ** 2 * np.asarray(curvature, float) / 4
+        gap: np.ndarray = (self.magnet_diameter / 2) ** 2 * np.asarray(curvature, float) / 4
+        return gap
 
     def pull_at(self, air: ArrayLike) -> np.ndarray:
         """Fraction of ``magnet_force`` across a total air gap ``air`` (m, >= 0; inf: none)."""
-        return 1.0 / (1.0 + np.asarray(air, float) / self.air_gap_scale) ** 2
+        pull: np.ndarray = 1.0 / (1.0 + np.asarray(air, float) / self.air_gap_scale) ** 2
+        return pull
 
 
 @dataclass(frozen=True)

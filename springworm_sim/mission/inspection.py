@@ -169,4 +169,5 @@ def _occluded(layout: VesselLayout, cameras: np.ndarray, welds: np.ndarray) -> n
     tops = layout.feet[:, 2] + layout.nozzle_height
     hit = (disc > 0) & (t1 > t0) & (np.min(z, axis=2) <= tops[None])
     hit[np.arange(len(welds)), welds] = False  # a weld's own nozzle hides only its far side
-    return np.any(hit, axis=1)
+    hidden: np.ndarray = np.any(hit, axis=1)
+    return hidden

@@ -9,6 +9,7 @@ contacts with nozzles), so the physics loop stays what every other rollout runs.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -106,7 +107,8 @@ def replay_views(scene: RpvScene, traj: Trajectory) -> Views:
 def surface_point(scene: RpvScene, points: np.ndarray) -> np.ndarray:
     """Points (n, 3) projected radially onto the head (the worm's track on the surface)."""
     radius = scene.vessel.head_radius
-    return points * (radius / np.linalg.norm(points, axis=-1, keepdims=True))
+    track: np.ndarray = points * (radius / np.linalg.norm(points, axis=-1, keepdims=True))
+    return track
 
 
 def grade(
@@ -115,7 +117,7 @@ def grade(
     traj: Trajectory,
     views: Views,
     params: MissionParams | None = None,
-) -> tuple[dict, list[WeldResult]]:
+) -> tuple[dict[str, Any], list[WeldResult]]:
     """The mission metrics (lengths in mm) and each weld's inspection."""
     params = params or MissionParams()
     track = surface_point(scene, metrics.body_centre(traj))

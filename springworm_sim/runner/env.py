@@ -16,6 +16,7 @@ rollout's does.
 from __future__ import annotations
 
 import time
+from typing import TypedDict
 
 import dm_env
 import numpy as np
@@ -30,6 +31,19 @@ from springworm_sim.sim.metrics import FALL_SLIP, both_off, drift_along, holding
 from springworm_sim.sim.simulation import Simulation, Trajectory
 
 DIRECTIONS = ("forward", "backward", "left", "right")
+
+
+class EnvObservation(TypedDict):
+    """One time step's observation (``SpringWormEnv.observation_spec`` gives shapes, bounds)."""
+
+    time: np.float64  # s, the simulation's clock, the settle included
+    tail_axes: np.ndarray  # (3, 3) the tail IMU: columns x0, y0, z0 of the tail plate
+    magnets_touching: np.ndarray  # (2,) head, tail: magnets sensing steel within range
+    magnets_seated: np.ndarray  # (2,) head, tail: magnets flat on the steel
+    reel_angles: np.ndarray  # (4,) rad, the reels' encoders
+    cable_tension: np.ndarray  # (4,) N
+
+
 REELS = names.N_CABLES  # action[:4]: reel angles; action[4], action[5]: head, tail magnets
 
 
@@ -158,14 +172,18 @@ class SpringWormEnv(dm_env.Environment):
             (False, True): "tail",
             (False, False): "none",
         }[head_on, tail_on]
+        sim = self.simulation
         if self._anchor is None or self._anchor[0] != anchor:
-            self._phases.append((self._sim.data.time, len(self._phases), anchor, "policy"))
-            self._anchor = (anchor, self._sim.plant.claw_positions(self._sim.data))
+            self._phases.append((sim.data.time, len(self._phases), anchor, "policy"))
+            self._anchor = (anchor, sim.plant.claw_positions(sim.data))
 
     def _fell(self) -> bool:
         """The metrics' fall, step by step: both claws off the surface, or a claw whose
         magnets are on sliding ``FALL_SLIP`` along it since the magnets last switched."""
-        surface, claws = self.scene.surface, self._sim.plant.claw_positions(self._sim.data)
+        if self._anchor is None:
+            raise RuntimeError("fell: no phase yet (step logs one before it asks)")
+        sim = self.simulation
+        surface, claws = self.scene.surface, sim.plant.claw_positions(sim.data)
         anchor, start = self._anchor
         return bool(both_off(surface, claws.values())) or any(
             drift_along(surface, start[c], claws[c]) > FALL_SLIP for c in holding(anchor, claws)
@@ -180,11 +198,13 @@ class SpringWormEnv(dm_env.Environment):
 
     def _body_centre(self) -> np.ndarray:
         """Midpoint of the tail and head plates, where the metrics measure the advance."""
-        sites = self._sim.plant.sites
-        return (self._sim.data.site_xpos[sites[0]] + self._sim.data.site_xpos[sites[1]]) / 2
+        sim = self.simulation
+        sites = sim.plant.sites
+        centre: np.ndarray = (sim.data.site_xpos[sites[0]] + sim.data.site_xpos[sites[1]]) / 2
+        return centre
 
-    def _observation(self) -> dict[str, np.ndarray]:
-        sim = self._sim
+    def _observation(self) -> EnvObservation:
+        sim = self.simulation
         obs, reels = sim.obs, sim.plant.reels
         return {
             "time": np.float64(sim.data.time),
@@ -213,7 +233,7 @@ class SpringWormEnv(dm_env.Environment):
         }
 
 
-def gait_observation(observation: dict[str, np.ndarray]) -> Observation:
+def gait_observation(observation: EnvObservation) -> Observation:
     """The environment's observation as the gait controllers take it."""
     touching, seated = observation["magnets_touching"], observation["magnets_seated"]
     return Observation(

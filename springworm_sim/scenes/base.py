@@ -50,6 +50,12 @@ class Surface:
         return np.cross(self.normal(p), self.forward_at(p))
 
 
+def _unit(v: np.ndarray) -> np.ndarray:
+    """Vectors (..., 3) scaled to unit length."""
+    unit: np.ndarray = v / np.linalg.norm(v, axis=-1, keepdims=True)
+    return unit
+
+
 @dataclass(frozen=True)
 class Plane(Surface):
     """A plane through ``origin``; forward is the fixed direction ``forward``."""
@@ -65,7 +71,8 @@ class Plane(Surface):
         return self.forward
 
     def height(self, points: np.ndarray) -> np.ndarray:
-        return (np.asarray(points) - self.origin) @ self.plane_normal
+        above: np.ndarray = (np.asarray(points) - self.origin) @ self.plane_normal
+        return above
 
     def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
         sideways, sign = {
@@ -92,7 +99,8 @@ class Terrace(Plane):
         offset = np.asarray(points) - self.origin
         up, along = offset @ self.plane_normal, offset @ self.forward
         to_step = np.hypot(self.edge - along, np.maximum(up - self.rise, 0.0))
-        return np.where(along > self.edge, up - self.rise, np.minimum(up, to_step))
+        above: np.ndarray = np.where(along > self.edge, up - self.rise, np.minimum(up, to_step))
+        return above
 
 
 @dataclass(frozen=True)
@@ -104,14 +112,15 @@ class VerticalCylinder(Surface):
 
     def normal(self, p: np.ndarray) -> np.ndarray:
         r = (np.asarray(p, float) - self.centre) * np.array([1.0, 1.0, 0.0])
-        return r / np.linalg.norm(r, axis=-1, keepdims=True)
+        return _unit(r)
 
     def forward_at(self, p: np.ndarray) -> np.ndarray:
         return np.array([0.0, 0.0, 1.0])
 
     def height(self, points: np.ndarray) -> np.ndarray:
         r = (np.asarray(points) - self.centre)[..., :2]
-        return np.linalg.norm(r, axis=-1) - self.radius
+        above: np.ndarray = np.linalg.norm(r, axis=-1) - self.radius
+        return above
 
     def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
         if direction in ("forward", "backward"):
@@ -131,16 +140,16 @@ class Sphere(Surface):
     radius: float
 
     def normal(self, p: np.ndarray) -> np.ndarray:
-        r = np.asarray(p, float) - self.centre
-        return r / np.linalg.norm(r, axis=-1, keepdims=True)
+        return _unit(np.asarray(p, float) - self.centre)
 
     def forward_at(self, p: np.ndarray) -> np.ndarray:
         n = self.normal(p)
         t = np.array([0.0, 0.0, 1.0]) - n[..., 2:] * n  # z less its normal part
-        return t / np.linalg.norm(t, axis=-1, keepdims=True)
+        return _unit(t)
 
     def height(self, points: np.ndarray) -> np.ndarray:
-        return np.linalg.norm(np.asarray(points) - self.centre, axis=-1) - self.radius
+        above: np.ndarray = np.linalg.norm(np.asarray(points) - self.centre, axis=-1) - self.radius
+        return above
 
     def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
         n0, n1 = self.normal(p0), self.normal(p1)

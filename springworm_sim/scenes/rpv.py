@@ -32,6 +32,7 @@ from dataclasses import dataclass, field, fields
 
 import mujoco
 import numpy as np
+from numpy.typing import ArrayLike
 
 from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes.base import (
@@ -146,9 +147,10 @@ class VesselLayout:
     def surface(self) -> Sphere:
         return Sphere(np.zeros(3), self.head_radius)
 
-    def head_z(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    def head_z(self, x: ArrayLike, y: ArrayLike) -> np.ndarray:
         """Height of the head's surface above points (x, y) (m)."""
-        return np.sqrt(self.head_radius**2 - np.asarray(x) ** 2 - np.asarray(y) ** 2)
+        z: np.ndarray = np.sqrt(self.head_radius**2 - np.asarray(x) ** 2 - np.asarray(y) ** 2)
+        return z
 
 
 @dataclass(frozen=True)

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Iterable
+from typing import Any
 
 import numpy as np
 
 from springworm_sim.names import CLAWS
 from springworm_sim.scenes import Surface
+from springworm_sim.scenes.base import Plane
 from springworm_sim.sim.simulation import Trajectory
 
 FALL_HEIGHT = 0.03  # m: both claws this far off the surface means the worm lost its hold
@@ -28,7 +30,8 @@ PHASE_COLUMNS = (
 
 def body_centre(traj: Trajectory) -> np.ndarray:
     """Midpoint of the tail and head plates (n, 3)."""
-    return (traj.tail + traj.head) / 2.0
+    centre: np.ndarray = (traj.tail + traj.head) / 2.0
+    return centre
 
 
 def heading(traj: Trajectory, surface: Surface) -> np.ndarray:
@@ -37,7 +40,9 @@ def heading(traj: Trajectory, surface: Surface) -> np.ndarray:
     axis = traj.head - traj.tail
     centre = body_centre(traj)
     left, up = surface.left(centre), surface.forward_at(centre)  # (n, 3), or (3,) where constant
-    return np.unwrap(np.arctan2((axis * left).sum(axis=-1), (axis * up).sum(axis=-1)))
+    angle = np.arctan2((axis * left).sum(axis=-1), (axis * up).sum(axis=-1))
+    unwrapped: np.ndarray = np.unwrap(angle)
+    return unwrapped
 
 
 def advance(traj: Trajectory, surface: Surface, direction: str = "forward") -> float:
@@ -79,7 +84,8 @@ def _phase_spans(traj: Trajectory) -> list[tuple[str, int, str, np.ndarray]]:
 def both_off(surface: Surface, claws: Iterable[np.ndarray]) -> np.ndarray:
     """Whether both claws (positions (..., 3) each) are ``FALL_HEIGHT`` off the surface."""
     heights = np.stack([surface.height(pos) for pos in claws])
-    return np.all(heights > FALL_HEIGHT, axis=0)
+    off: np.ndarray = np.all(heights > FALL_HEIGHT, axis=0)
+    return off
 
 
 def holding(anchor: str, claws: Iterable[str]) -> list[str]:
@@ -92,7 +98,8 @@ def drift_along(surface: Surface, start: np.ndarray, pos: np.ndarray) -> np.ndar
     to each of ``pos`` (..., 3)."""
     drift = pos - start
     normal = surface.normal(start)
-    return np.linalg.norm(drift - np.multiply.outer(drift @ normal, normal), axis=-1)
+    along: np.ndarray = np.linalg.norm(drift - np.multiply.outer(drift @ normal, normal), axis=-1)
+    return along
 
 
 def _slip(traj: Trajectory, surface: Surface, claw: str, mask: np.ndarray) -> float:
@@ -113,7 +120,7 @@ def max_slip(traj: Trajectory, surface: Surface) -> float:
     )
 
 
-def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> list[dict]:
+def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> list[dict[str, Any]]:
     """One row per gait phase (lengths in mm, angles in degrees): the gait (in a command stream,
     the command), which claw held, how far each claw moved along the intended direction, the
     holding claws' largest slide, the heading at the phase's end, and each claw's seated magnets
@@ -161,6 +168,8 @@ def crossed(traj: Trajectory, surface: Surface, crossing: float | None) -> bool 
     end; None where the scene has no obstacle."""
     if crossing is None:
         return None
+    if not isinstance(surface, Plane):
+        raise TypeError(f"an obstacle's crossing is measured on a plane, not a {surface}")
     ahead = [
         (traj.claws[c][-1] - surface.origin) @ surface.forward_at(traj.claws[c][-1]) - crossing
         for c in traj.claws
@@ -170,7 +179,7 @@ def crossed(traj: Trajectory, surface: Surface, crossing: float | None) -> bool 
 
 def summarise(
     traj: Trajectory, surface: Surface, direction: str = "forward", crossing: float | None = None
-) -> dict:
+) -> dict[str, Any]:
     """The rollout metrics (lengths in mm, angles in degrees)."""
     start = _gait_start(traj)
     moving = traj.time[-1] - traj.time[start]

@@ -8,6 +8,7 @@ and record a trajectory.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -24,6 +25,10 @@ SENSE_RANGE = 0.002  # m: a Hall sensor in a magnet senses steel this close
 SENSED = (SENSE_RANGE, SEATED_GAP)  # the gaps under which a magnet counts as each
 CONTROL_S = 0.005  # s between controller updates (200 Hz, a microcontroller's loop)
 SETTLE_S = 0.5  # s with both claws on before the gait starts
+
+# One recorded sample: time, qpos, the plates' sites, the magnets' positions, each claw's
+# magnets on, each claw's seated magnets.
+Record = tuple[float, np.ndarray, np.ndarray, np.ndarray, tuple[bool, ...], tuple[int, ...]]
 
 
 @dataclass
@@ -46,7 +51,7 @@ class Trajectory:
     qpos_final: np.ndarray  # (nq,) the state after the last step
     controls: np.ndarray  # (n_updates, nu) data.ctrl after each controller update, for replay
     control_every: int  # physics steps per controller update
-    info: dict = field(default_factory=dict)
+    info: dict[str, Any] = field(default_factory=dict)
 
 
 class Plant:
@@ -137,9 +142,9 @@ class Plant:
     @staticmethod
     def claw_means(magnets: np.ndarray) -> np.ndarray:
         """(..., 2, 3) claw positions from (..., 10, 3) magnet positions, claw by claw."""
-        return magnets.reshape(
-            *magnets.shape[:-2], len(names.CLAWS), names.MAGNETS_PER_CLAW, 3
-        ).mean(axis=-2)
+        per_claw = magnets.reshape(*magnets.shape[:-2], len(names.CLAWS), names.MAGNETS_PER_CLAW, 3)
+        means: np.ndarray = per_claw.mean(axis=-2)
+        return means
 
     def apply(
         self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool, tail_on: bool
@@ -178,7 +183,7 @@ class Simulation:
         self.record_every = max(1, round(RECORD_S / dt))
         self.control_every = max(1, round(CONTROL_S / dt))
         self.steps = 0
-        self.rows: list[tuple] = []
+        self.rows: list[Record] = []
         self.controls: list[np.ndarray] = []
         self.obs = self.plant.sense(data)
 
