@@ -110,12 +110,15 @@ def _bend_rotation(theta: NDArray[np.float64], phi: NDArray[np.float64]) -> NDAr
         -2,
     )
     versine = 2.0 * np.sin(theta / 2.0) ** 2  # 1 - cos(theta) without cancellation
-    return np.eye(3) + np.sin(theta)[..., None, None] * k + versine[..., None, None] * (k @ k)
+    rotation: NDArray[np.float64] = (
+        np.eye(3) + np.sin(theta)[..., None, None] * k + versine[..., None, None] * (k @ k)
+    )
+    return rotation
 
 
 def cable_offsets(a: float, b: float) -> NDArray[np.float64]:
     """Hole positions (x_i, y_i) of cables 1..4 in the base frame, shape (4, 2)."""
-    return CORNER_SIGNS * np.array([_positive("a", a), _positive("b", b)])
+    return CORNER_SIGNS * np.array([_positive("a", a), _positive("b", b)], dtype=np.float64)
 
 
 def _hole_distances(phi: NDArray[np.float64], a: float, b: float) -> NDArray[np.float64]:
@@ -281,4 +284,5 @@ def chord_cable_lengths(
     )
     d = _hole_distances(ph, a, b)
     chord_factor = np.sinc(th / (2.0 * n_chords * np.pi))  # sin(x)/x with x = theta/(2n)
-    return (length[..., None] - th[..., None] * d) * chord_factor[..., None]
+    lengths: NDArray[np.float64] = (length[..., None] - th[..., None] * d) * chord_factor[..., None]
+    return lengths

@@ -96,7 +96,7 @@ def write_together(outputs: Sequence[tuple[Path, Callable[[Path], None]]]) -> No
             tmp.replace(path)
 
 
-def write_json(path: Path, data: Any) -> None:
+def write_json(path: Path, data: object) -> None:
     """JSON with a stable layout (sorted keys are not used: the order is the schema's)."""
     path.write_text(json.dumps(data, indent=2) + "\n")
 

@@ -12,9 +12,11 @@ import itertools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import mujoco
 import numpy as np
+from numpy.typing import NDArray
 
 from springworm_sim import kinematics, names
 from springworm_sim.params import Backbone, Cables, Params
@@ -56,12 +58,12 @@ def spring_stiffness(bb: Backbone) -> SpringStiffness:
     )
 
 
-def corner_offsets(cables: Cables) -> np.ndarray:
+def corner_offsets(cables: Cables) -> NDArray[np.float64]:
     """Cable hole positions (x_i, y_i) in the section, cables 1..4, as in ``kinematics``."""
     return kinematics.cable_offsets(cables.hole_x, cables.hole_y)
 
 
-def ring_inertia(mass: float, a: float, b: float, length: float) -> np.ndarray:
+def ring_inertia(mass: float, a: float, b: float, length: float) -> NDArray[np.float64]:
     """Principal inertia of wire mass spread over a rectangular loop (half sides a, b) and a
     length along z0, about its centre."""
     m_y = mass * b / (2 * (a + b))  # each of the two bars along y
@@ -73,7 +75,9 @@ def ring_inertia(mass: float, a: float, b: float, length: float) -> np.ndarray:
     return np.array([ixx, iyy, izz])
 
 
-def helix_pieces(bb: Backbone, n_elements: int) -> list[tuple[int, np.ndarray, np.ndarray]]:
+def helix_pieces(
+    bb: Backbone, n_elements: int
+) -> list[tuple[int, NDArray[np.float64], NDArray[np.float64]]]:
     """Straight pieces of the rectangular helix at rest, as (node, start, end) in node frames.
 
     Nodes are 0 (tail plate) .. n_elements (head plate) at z = k h; node k owns the span
@@ -111,8 +115,8 @@ def helix_pieces(bb: Backbone, n_elements: int) -> list[tuple[int, np.ndarray, n
 def set_inertial(
     body: mujoco.MjsBody,
     mass: float,
-    inertia: Sequence[float],
-    com: Sequence[float] = (0.0, 0.0, 0.0),
+    inertia: Sequence[float] | NDArray[np.float64],
+    com: Sequence[float] | NDArray[np.float64] = (0.0, 0.0, 0.0),
 ) -> None:
     """Give a body its own mass, principal inertia and centre of mass; its geoms add none.
 
@@ -128,7 +132,7 @@ def joint_damping(stiffness: float, inertia: float, ratio: float) -> float:
     return 2.0 * ratio * math.sqrt(stiffness * inertia)
 
 
-def _add_corner_sites(body: mujoco.MjsBody, name: str, offsets: np.ndarray) -> None:
+def _add_corner_sites(body: mujoco.MjsBody, name: str, offsets: NDArray[np.float64]) -> None:
     for i, (x, y) in enumerate(offsets, start=1):
         body.add_site(
             name=names.corner_site(name, i),
@@ -144,7 +148,7 @@ def _add_element_joints(
     k: int,
     h: float,
     joint_k: SpringStiffness,
-    inertia: np.ndarray,
+    inertia: NDArray[np.float64],
     mass: float,
     bb: Backbone,
 ) -> None:
@@ -184,8 +188,8 @@ def build_backbone(
     tail: mujoco.MjsBody,
     params: Params,
     head_mass: float,
-    head_inertia: np.ndarray,
-    head_com: np.ndarray,
+    head_inertia: NDArray[np.float64],
+    head_com: NDArray[np.float64],
 ) -> mujoco.MjsBody:
     """Add the spring chain and the head plate below the tail plate body; return the head body.
 
@@ -344,12 +348,12 @@ def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
         )
 
 
-def reel_joints(model: mujoco.MjModel) -> list:
-    """The reel slides of cables 1..4 in a compiled model."""
+def reel_joints(model: mujoco.MjModel) -> list[Any]:
+    """The reel slides of cables 1..4 in a compiled model (MuJoCo's joint views, untyped)."""
     return [model.joint(names.reel_joint(i)) for i in range(1, names.N_CABLES + 1)]
 
 
-def cable_runs(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarray]:
+def cable_runs(model: mujoco.MjModel) -> Callable[[mujoco.MjData], NDArray[np.float64]]:
     """A reader of each cable's run along the backbone (m), cables 1..4: its tendon less the
     leg up to the reel, which is the reel's travel plus what it has wound in (its encoder).
     The indices are looked up once, so the reader can run every sample of a loop."""
@@ -360,7 +364,7 @@ def cable_runs(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarray]:
     return lambda data: data.ten_length[tendons] - travel - data.qpos[wound]
 
 
-def cable_tensions(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarray]:
+def cable_tensions(model: mujoco.MjModel) -> Callable[[mujoco.MjData], NDArray[np.float64]]:
     """A reader of each cable's tension (N), cables 1..4, as a gauge on the line reads it: the
     force in its taut-length row, 0 when slack. Not the reel servo's force, which the motor's
     damping (``cables.reel_damping``) shares while the reel turns."""
@@ -369,7 +373,7 @@ def cable_tensions(model: mujoco.MjModel) -> Callable[[mujoco.MjData], np.ndarra
         names.N_CABLES
     )
 
-    def read(data: mujoco.MjData) -> np.ndarray:
+    def read(data: mujoco.MjData) -> NDArray[np.float64]:
         rows = np.flatnonzero(data.efc_type == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
         out = np.zeros(names.N_CABLES)
         out[cable[data.efc_id[rows]]] = data.efc_force[rows]

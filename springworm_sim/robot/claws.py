@@ -13,6 +13,7 @@ import math
 
 import mujoco
 import numpy as np
+from numpy.typing import NDArray
 
 from springworm_sim import names
 from springworm_sim.params import Params
@@ -183,7 +184,7 @@ def build_claw(
             act.dynprm[0] = c.relay_delay / 3.0
 
 
-def _quat_about(axis: np.ndarray, angle: float) -> list[float]:
+def _quat_about(axis: NDArray[np.float64], angle: float) -> list[float]:
     axis = np.asarray(axis, float) / np.linalg.norm(axis)
     return [math.cos(angle / 2), *(math.sin(angle / 2) * axis)]
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import mujoco
 import numpy as np
+from numpy.typing import NDArray
 
 from springworm_sim import names
 from springworm_sim.params import Params, SimulationError
@@ -30,7 +31,7 @@ DETACHED = 1e-3  # m: the claw's centre this far off its seated place has come o
 
 def gaps_on_cylinder(
     params: Params, force_law: bool = False, radius: float = FIG_1D_RADIUS
-) -> np.ndarray:
+) -> NDArray[np.float64]:
     """Closest distance (m) of each magnet's pads to a steel cylinder the worm lies along, claw
     by claw (head, tail), after ``SETTLE_S`` with the magnets on: each pulling its seated force
     whatever its gap, or, with ``force_law``, what the rollouts' plant sets from the gap."""

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -11,8 +10,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-if TYPE_CHECKING:
-    from springworm_sim.validate import BenchRecord
+from springworm_sim.validate.checks import ARTICLE_PRECOMPRESSION
+from springworm_sim.validate.rig import BenchRecord
 
 SIM_STYLE = {"color": "tab:blue", "lw": 2.0, "label": "simulation"}
 THEORY_STYLE = {
@@ -43,7 +42,8 @@ def bending_angle(records: dict[str, BenchRecord], precompression_mm: float, pat
         ls=":",
         label=f"parallel again: {precompression_mm:.1f} mm",
     )
-    axes[1].axvline(17.3, color="k", lw=1, ls="-.", label="article: 17.3 mm")
+    article_mm = ARTICLE_PRECOMPRESSION * 1e3
+    axes[1].axvline(article_mm, color="k", lw=1, ls="-.", label=f"article: {article_mm:g} mm")
     axes[1].legend(loc="upper left", fontsize=8)
     axes[0].legend(loc="upper left", fontsize=8)
     fig.tight_layout()
