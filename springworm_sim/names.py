@@ -21,6 +21,8 @@ HEAD_CAMERA = "head_camera"
 HEAD_LAMP = "head_lamp"
 PAYLOAD = "payload"
 ROOT_JOINT = "root"
+HEAD_POS_SENSOR = "head_pos"  # framepos of O1 relative to O0, in the tail frame
+HEAD_QUAT_SENSOR = "head_quat"  # framequat of the head plate relative to the tail plate
 
 # Contact bits: a geom pair collides when (contype1 & conaffinity2) or (contype2 & conaffinity1).
 BODY_BIT = 1  # robot collision geoms; every surface has it in conaffinity

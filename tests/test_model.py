@@ -181,7 +181,7 @@ def test_simulated_cables_follow_the_constant_curvature_formula(params, theta_de
     np.testing.assert_allclose(measured, theory, atol=chord)
     assert np.allclose(measured[0] + measured[2], measured[1] + measured[3], atol=chord)
     # The head plate sits where the forward kinematics puts it.
-    head = data.sensor("head_pos").data
+    head = data.sensor(names.HEAD_POS_SENSOR).data
     pose = kinematics.arc_to_head_pose(l, theta, phi)
     np.testing.assert_allclose(head, pose[:3, 3], atol=0.6e-3)
 

@@ -132,7 +132,7 @@ def _add_frame_sensors(spec: mujoco.MjSpec) -> None:
     """Head pose in the tail frame (what the backbone does) and an IMU on each plate."""
     site = mujoco.mjtObj.mjOBJ_SITE
     spec.add_sensor(
-        name="head_pos",
+        name=names.HEAD_POS_SENSOR,
         type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
         objtype=site,
         objname=names.HEAD_ORIGIN,
@@ -140,7 +140,7 @@ def _add_frame_sensors(spec: mujoco.MjSpec) -> None:
         refname=names.TAIL_ORIGIN,
     )
     spec.add_sensor(
-        name="head_quat",
+        name=names.HEAD_QUAT_SENSOR,
         type=mujoco.mjtSensor.mjSENS_FRAMEQUAT,
         objtype=site,
         objname=names.HEAD_ORIGIN,

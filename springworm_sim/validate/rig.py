@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 from tqdm import tqdm
 
-from springworm_sim import kinematics
+from springworm_sim import kinematics, names
 from springworm_sim.params import Params, SimulationError
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.backbone import cable_runs, cable_tensions, reel_joints
@@ -160,8 +160,8 @@ def _pull(
                     data.time,
                     runs(data),
                     tensions(data),
-                    data.sensor("head_pos").data.copy(),
-                    data.sensor("head_quat").data.copy(),
+                    data.sensor(names.HEAD_POS_SENSOR).data.copy(),
+                    data.sensor(names.HEAD_QUAT_SENSOR).data.copy(),
                 )
             )
             check_stable(model, data, f"bench test {test.name}, {bb.segments} segments")
