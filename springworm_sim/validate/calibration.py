@@ -1,5 +1,6 @@
 """Calibration against the bench: the spring's effective active coils, fitted to the article's
-precompression (scripts/calibrate.py runs it; params.py records the fit)."""
+precompression (scripts/calibrate.py runs it; the default ``backbone.active_coils`` records
+the fit)."""
 
 from __future__ import annotations
 
