@@ -1,8 +1,8 @@
 """Fit the spring's effective active coils to the article's 17.3 mm precompression.
 
 Run: python scripts/calibrate.py [--params FILE]. Prints the value for backbone.active_coils;
-the default holds the fit made under the earlier servo cables (source "calibrated";
-docs/validation.md says why it is not refitted).
+the default holds the fit made with the cables as servos on tendon length (source "calibrated";
+docs/model.md (Calibration) says why it is not refitted).
 """
 
 from __future__ import annotations

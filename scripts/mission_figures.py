@@ -1,4 +1,4 @@
-"""The README's mission pictures: the overview of the route and a head-camera frame of a weld.
+"""The mission pictures in docs/mission.md: the route's overview and a head-camera frame of a weld.
 
 Runs the mission (``--scene``, by default the shorter one from 17 degrees), then renders from the
 recording: ``docs/mission_overview.png`` (the planned route in yellow, the worm's track in

@@ -1,7 +1,8 @@
 """Robot and simulation parameters: frozen dataclasses in SI units, each value with its source.
 
 Every field carries metadata (unit, allowed range, source and reason), so that validation, the
-README's parameter table and the error messages all come from one place. A source is one of:
+parameter table (docs/parameters.md) and the error messages all come from one place. A source is
+one of:
 
 - ``article``: a number the article gives;
 - ``derived``: computed from article numbers with a stated formula;

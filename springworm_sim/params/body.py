@@ -44,8 +44,8 @@ class Backbone:
         "1",
         "calibrated",
         "effective active coils; fitted (scripts/calibrate.py) to the "
-        "article's 17.3 mm precompression under the earlier servo cables; "
-        "on the reel cables it gives 17.8 mm (README: Validation)",
+        "article's 17.3 mm precompression with the cables as servos on tendon "
+        "length; on the reel cables it gives 17.8 mm (docs/model.md: Calibration)",
         1.0,
         40.0,
     )
