@@ -5,14 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from springworm_sim.control.gaits import (
-    ANGLE_RESOLUTION,
-    YAW_LEFT,
-    YAW_RIGHT,
-    Observation,
-    build_gait,
-)
+from springworm_sim.control.gaits import ANGLE_RESOLUTION, YAW_LEFT, YAW_RIGHT, build_gait
 from springworm_sim.control.remote import parse_commands
+from springworm_sim.interfaces import Observation
 from springworm_sim.params import ParamError, SimulationError, with_overrides
 from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
@@ -266,9 +261,8 @@ def test_crawl_first_presses_both_claws_until_seated(params, seated, presses):
 
 
 def test_a_turn_takes_its_contraction_and_landing_from_its_options(params):
-    turn = build_gait("turn:angle_deg=45,contraction=0.017,min_seated=3", params)
-    assert (turn.turn_contraction, turn.turn_min_seated) == (0.017, 3)
-    turn.turn_to = math.radians(10.0)
+    turn = build_gait("turn:angle_deg=10,contraction=0.017,min_seated=3", params)
+    assert (turn.config.turn_contraction, turn.config.turn_min_seated) == (0.017, 3)
     turn(0.0, 0.001, Observation(np.eye(3)))
     assert all(p.contraction == 0.017 and p.min_seated == 3 for p in turn.phases)
 

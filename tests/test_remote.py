@@ -1,5 +1,7 @@
 """Remote-control mode: the command stream's parser, and a short stream driving the worm."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -59,6 +61,25 @@ def test_good_stream_parses(params):
         "wait",
         "spin",
     ]
+
+
+def test_magnet_and_wait_hold_with_the_claws_whose_magnets_are_on(params):
+    """A magnet switch or a wait keeps the backbone as it is; it anchors with the claws whose
+    magnets are on (none once both are off), and a wait dwells for its seconds."""
+    program = parse_commands(
+        ["magnet tail off", "wait 2", "magnet head off", "magnet tail on", "magnet head on"],
+        params,
+    )
+    phases = [step.phases[0] for step in program.steps]
+    assert [p.anchor for p in phases] == ["head", "head", "none", "tail", "both"]
+    assert [p.dwell for p in phases] == [0.0, 2.0, 0.0, 0.0, 0.0]
+    assert all(p.keep_arc for p in phases)
+
+
+def test_lateral_turns_a_quarter_crawls_and_turns_back(params):
+    steps = parse_commands(["lateral right 2"], params).steps
+    assert [s.config.turn_to for s in steps] == [-math.pi / 2, None, math.pi / 2]
+    assert len(steps[1].phases) == 4 and steps[1].config.hold_heading  # two cycles
 
 
 def test_stream_drives_the_worm(params):

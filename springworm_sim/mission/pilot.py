@@ -18,8 +18,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from springworm_sim.control.gaits import ANGLE_RESOLUTION, Program
-from springworm_sim.control.remote import STRIDE, parse_commands
+from springworm_sim.control.controller import Program
+from springworm_sim.control.phases import ANGLE_RESOLUTION, STRIDE
+from springworm_sim.control.remote import parse_commands
 from springworm_sim.interfaces import Command, Observation
 from springworm_sim.mission.route import Route
 from springworm_sim.params import Params
@@ -89,13 +90,25 @@ class Pilot:
         return [*lines, f"{'backward' if backward else 'forward'} {strides}"]
 
     def __call__(self, t: float, dt: float, obs: Observation) -> Command:
+        """The running program's command; before it starts and whenever a burst is done, the
+        pilot looks at the worm and sends the next burst."""
         if self._program is None or (self._program.finished and self._goal < len(self._goals)):
-            lines = self.next_commands(*obs.overview)
-            if lines:
-                steps = parse_commands(lines, self.params).steps
-                if self._program is None:
-                    self._program = Program(steps, name=self.name)
-                else:
-                    self._program.steps += steps
-                self.sent += lines
+            self._send_next_burst(obs)
+        if self._program is None:
+            raise RuntimeError("pilot: the route has no stride to send from the start")
         return self._program(t, dt, obs)
+
+    def _send_next_burst(self, obs: Observation) -> None:
+        """The next burst's steps join the program (none when the route is done)."""
+        if obs.overview is None:
+            raise RuntimeError("pilot: the scene gives no overview of the worm to steer by")
+        tail, head = obs.overview
+        lines = self.next_commands(tail, head)
+        if not lines:
+            return
+        steps = parse_commands(lines, self.params).steps
+        if self._program is None:
+            self._program = Program(steps, name=self.name)
+        else:
+            self._program.steps += steps
+        self.sent += lines

@@ -34,13 +34,13 @@ from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, fields
 
 import numpy as np
+from numpy.typing import NDArray
 
-from springworm_sim.control.gaits import ANGLE_RESOLUTION
-from springworm_sim.control.remote import STRIDE
+from springworm_sim.control.phases import ANGLE_RESOLUTION, STRIDE
 from springworm_sim.params import ParamError
 from springworm_sim.scenes.rpv import VesselLayout
 
@@ -110,11 +110,17 @@ class Leg:
 
     @property
     def end(self) -> np.ndarray:
-        return _walk(self.start, self.heading, np.array([self.length]))[0][0]
+        """(3,) where the leg ends, on the head."""
+        return self._end_pose()[0]
 
     @property
     def end_heading(self) -> np.ndarray:
-        return _walk(self.start, self.heading, np.array([self.length]))[1][0]
+        """(3,) unit tangent at the end."""
+        return self._end_pose()[1]
+
+    def _end_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        points, tangents = _walk(self.start, self.heading, np.array([self.length]))
+        return points[0, :], tangents[0, :]
 
 
 @dataclass(frozen=True)
@@ -151,7 +157,8 @@ class Route:
 
     def commands(self) -> list[str]:
         """The remote-control stream: up the legs, back down them backwards."""
-        up, down = [], []
+        up: list[str] = []
+        down: list[str] = []
         for leg in self.legs:
             turn = [f"turn {leg.turn_deg:g}"] if leg.turn_deg else []
             up += [*turn, f"forward {leg.strides}"]
@@ -189,14 +196,14 @@ def plan_route(layout: VesselLayout, params: RouteParams | None = None) -> Route
     x, y = np.meshgrid(ticks, ticks, indexing="ij")
     inside = x**2 + y**2 < layout.wall_radius**2
     nodes = np.stack([x, y, layout.head_z(np.where(inside, x, 0), np.where(inside, y, 0))], -1)
-    room = np.where(
+    node_clearance = np.where(
         inside,
         clearance(layout, nodes.reshape(-1, 3), params.worm_height)[0].reshape(x.shape),
         -np.inf,
     )
-    free = room >= params.lane
+    free = node_clearance >= params.lane
     start = layout.start
-    s0 = np.unravel_index(np.argmin(np.sum((nodes - start) ** 2, axis=-1)), x.shape)
+    start_node = _grid_node(np.argmin(np.sum((nodes - start) ** 2, axis=-1)), x.shape)
     half = params.worm_length / 2
     problem = _outline_problem(
         layout,
@@ -206,7 +213,7 @@ def plan_route(layout: VesselLayout, params: RouteParams | None = None) -> Route
     )
     if problem is not None:
         raise ParamError(f"route: the worm at the start {problem}")
-    turnable = (room >= params.turning) & (np.hypot(x, y) <= params.top_radius)
+    turnable = (node_clearance >= params.turning) & (np.hypot(x, y) <= params.top_radius)
     if not turnable.any():
         raise ParamError(
             f"route: nowhere within {params.top_radius * 1e3:.0f} mm of the pole "
@@ -214,21 +221,28 @@ def plan_route(layout: VesselLayout, params: RouteParams | None = None) -> Route
             f"clear of every nozzle, weld and the wall)"
         )
     rank = np.hypot(x, y) + 1e-3 * np.linalg.norm(nodes - start, axis=-1)
-    goal = np.unravel_index(np.argmin(np.where(turnable, rank, np.inf)), x.shape)
-    if goal == s0:
+    goal = _grid_node(np.argmin(np.where(turnable, rank, np.inf)), x.shape)
+    if goal == start_node:
         raise ParamError(f"route: the start at {_where(start)} is already the top")
-    if not _flood(free, s0)[goal]:
+    if not _flood(free, start_node)[goal]:
         raise ParamError(
             f"route: no way from the start to the top (the free place at "
             f"{_where(nodes[goal])}): the gaps between the nozzles on the way are "
             f"narrower than the {2 * params.lane * 1e3:.0f} mm the worm needs"
         )
     factor = 1 + params.centre_weight * np.clip(
-        1 - (room - params.lane) / params.prefer_spare, 0, 1
+        1 - (node_clearance - params.lane) / params.prefer_spare, 0, 1
     )
-    path = nodes[tuple(np.array(_astar(nodes, free, factor, s0, goal)).T)]
+    path_nodes = np.array(_astar(nodes, free, factor, start_node, goal))
+    path = nodes[tuple(path_nodes.T)]
     path[0] = start
     return _simplify(layout, params, path)
+
+
+def _grid_node(flat_index: np.intp, shape: tuple[int, ...]) -> tuple[int, int]:
+    """The (i, j) node of the grid at a flat index."""
+    i, j = np.unravel_index(flat_index, shape)
+    return int(i), int(j)
 
 
 def _flood(free: np.ndarray, seed: tuple[int, ...]) -> np.ndarray:
@@ -251,8 +265,8 @@ def _astar(
     nodes: np.ndarray,
     free: np.ndarray,
     factor: np.ndarray,
-    start: tuple[int, ...],
-    goal: tuple[int, ...],
+    start: tuple[int, int],
+    goal: tuple[int, int],
 ) -> list[tuple[int, int]]:
     """Cheapest 8-connected path of free nodes; a step costs its chord times the mean factor."""
     target = nodes[goal]
@@ -286,44 +300,67 @@ def _simplify(layout: VesselLayout, params: RouteParams, path: np.ndarray) -> Ro
     """Depth first, the longest leg first: from each waypoint a valid leg along the A* path
     (module docstring), backing up when no leg goes on from where one ends; the top is reached
     within a stride of the path's end."""
-    room = clearance(layout, path, params.worm_height)[0]
-    last = len(path) - 1
-    budget = [MAX_LEGS_TRIED]
-
-    def search(at: np.ndarray, heading: np.ndarray, i: int, depth: int) -> list[Leg] | None:
-        if depth == MAX_LEGS:
-            return None
-        for j in range(last, i, -1):
-            for extra in (0,) if j == last else (0, -1, 1):
-                leg = _leg_to(at, heading, path[j], extra)
-                if leg is None:
-                    continue
-                budget[0] -= 1
-                if budget[0] < 0:
-                    raise ParamError(
-                        f"route: no chain of clear straight legs found after "
-                        f"{MAX_LEGS_TRIED} tries; try a smaller margin"
-                    )
-                least = room[i : j + 1].min() - params.corridor_tolerance
-                if (
-                    _room(layout, params, leg) < least
-                    or _problem(layout, params, leg, heading) is not None
-                ):
-                    continue
-                if np.linalg.norm(leg.end - path[last]) <= STRIDE:
-                    return [leg]
-                rest = search(leg.end, leg.end_heading, j, depth + 1)
-                if rest is not None:
-                    return [leg, *rest]
-        return None
-
-    legs = search(path[0], layout.surface.forward_at(path[0]), 0, 0)
+    search = _LegSearch(layout, params, path, clearance(layout, path, params.worm_height)[0])
+    legs = search.chain(path[0], layout.surface.forward_at(path[0]), 0, 0)
     if legs is None:
         raise ParamError(
             f"route: no chain of at most {MAX_LEGS} clear straight legs from the "
             f"start to the top; try a smaller margin"
         )
     return Route(tuple(legs))
+
+
+@dataclass
+class _LegSearch:
+    """``_simplify``'s search along the A* ``path`` (whose points have ``path_clearance``),
+    trying at most ``MAX_LEGS_TRIED`` legs."""
+
+    layout: VesselLayout
+    params: RouteParams
+    path: np.ndarray
+    path_clearance: np.ndarray
+    tries_left: int = MAX_LEGS_TRIED
+
+    def chain(self, at: np.ndarray, heading: np.ndarray, i: int, depth: int) -> list[Leg] | None:
+        """Legs from ``at`` (heading ``heading``, near path point ``i``) to the top, or None;
+        ``depth`` legs come before them."""
+        if depth == MAX_LEGS:
+            return None
+        top = self.path[-1]
+        for j, leg in self._candidates(at, heading, i):
+            if not self._clear(leg, heading, i, j):
+                continue
+            if np.linalg.norm(leg.end - top) <= STRIDE:
+                return [leg]
+            rest = self.chain(leg.end, leg.end_heading, j, depth + 1)
+            if rest is not None:
+                return [leg, *rest]
+        return None
+
+    def _candidates(self, at: np.ndarray, heading: np.ndarray, i: int) -> Iterator[tuple[int, Leg]]:
+        """The legs to try from path point ``i``, to each later point, the farthest first; to
+        all but the path's end also with a stride less and a stride more."""
+        last = len(self.path) - 1
+        for j in range(last, i, -1):
+            for extra in (0,) if j == last else (0, -1, 1):
+                leg = _leg_to(at, heading, self.path[j], extra)
+                if leg is not None:
+                    yield j, leg
+
+    def _clear(self, leg: Leg, heading: np.ndarray, i: int, j: int) -> bool:
+        """Whether the leg, replacing the path from point ``i`` to ``j``, keeps its clearance
+        (within ``corridor_tolerance`` of the path's) and its turn and footprint are clear."""
+        self.tries_left -= 1
+        if self.tries_left < 0:
+            raise ParamError(
+                f"route: no chain of clear straight legs found after "
+                f"{MAX_LEGS_TRIED} tries; try a smaller margin"
+            )
+        least = self.path_clearance[i : j + 1].min() - self.params.corridor_tolerance
+        return (
+            _centreline_clearance(self.layout, self.params, leg) >= least
+            and _leg_problem(self.layout, self.params, leg, heading) is None
+        )
 
 
 def read_route(
@@ -366,7 +403,7 @@ def read_route(
                 f"route line {lineno}: waypoint is less than half a stride "
                 f"({STRIDE / 2 * 1e3:.0f} mm) from the previous one"
             )
-        problem = _problem(layout, params, leg, heading)
+        problem = _leg_problem(layout, params, leg, heading)
         if problem is not None:
             raise ParamError(f"route line {lineno}: the leg there {problem}")
         legs.append(leg)
@@ -389,7 +426,7 @@ def _leg_to(at: np.ndarray, heading: np.ndarray, target: np.ndarray, extra: int 
     return Leg(at, _rotate(heading, normal, math.radians(turn)), turn, strides)
 
 
-def _problem(
+def _leg_problem(
     layout: VesselLayout, params: RouteParams, leg: Leg, heading: np.ndarray
 ) -> str | None:
     """Why the leg is not clear (its turn sweep from ``heading`` or its footprint), or None."""
@@ -437,7 +474,7 @@ def _outline_problem(
     )
 
 
-def _room(layout: VesselLayout, params: RouteParams, leg: Leg) -> float:
+def _centreline_clearance(layout: VesselLayout, params: RouteParams, leg: Leg) -> float:
     """Least clearance (m) of the leg's centre line."""
     s = np.linspace(0, leg.length, max(2, math.ceil(leg.length / SAMPLE_STEP) + 1))
     return float(
@@ -447,7 +484,7 @@ def _room(layout: VesselLayout, params: RouteParams, leg: Leg) -> float:
 
 def _footprint(
     at: np.ndarray, heading: np.ndarray, s0: float, s1: float, half_width: float
-) -> np.ndarray:
+) -> NDArray[np.float64]:
     """Points on the outline and centre line of the worm's rectangle sliding along the
     geodesic from ``at`` (heading ``heading``), its centre from arc ``s0`` to ``s1``."""
     s = np.linspace(s0, s1, max(2, math.ceil((s1 - s0) / SAMPLE_STEP) + 1))
@@ -458,7 +495,10 @@ def _footprint(
         [centre + w * left for w in (-half_width, 0.0, half_width)]
         + [centre[k] + across[:, None] * left[k] for k in (0, -1)]
     )
-    return np.linalg.norm(at) * points / np.linalg.norm(points, axis=1, keepdims=True)
+    on_head: NDArray[np.float64] = (
+        np.linalg.norm(at) * points / np.linalg.norm(points, axis=1, keepdims=True)
+    )
+    return on_head
 
 
 def _walk(at: np.ndarray, heading: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -479,7 +519,9 @@ def _towards(at: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, float]:
     return t / np.linalg.norm(t), float(np.linalg.norm(at) * np.arccos(np.clip(n @ m, -1, 1)))
 
 
-def _rotate(heading: np.ndarray, normal: np.ndarray, angle: float) -> np.ndarray:
+def _rotate(
+    heading: NDArray[np.float64], normal: NDArray[np.float64], angle: float
+) -> NDArray[np.float64]:
     """``heading`` turned by ``angle`` (rad, + left) about the surface normal."""
     return math.cos(angle) * heading + math.sin(angle) * np.cross(normal, heading)
 
