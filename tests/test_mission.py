@@ -169,12 +169,11 @@ def _look(eye: np.ndarray, target: np.ndarray) -> np.ndarray:
     return np.column_stack([x, np.cross(z, x), z])
 
 
-def test_inspection_counts_the_welds_seen_well_enough():
-    # An extra nozzle stands between weld_4_2 and the last view of it.
-    layout = _with_nozzles(vessel_layout(SMALL), np.array([[2 * SMALL.nozzle_pitch, 0.1]]))
-    names_ = list(layout.weld_names)
-    weld = {name: layout.feet[k] for k, name in enumerate(names_)}
-    n = {name: layout.normals[k] for k, name in enumerate(names_)}
+def _weld_views(layout: VesselLayout) -> list[tuple[np.ndarray, np.ndarray, float]]:
+    """A camera's track past the welds of ``SMALL`` with an extra nozzle by weld_4_2: (camera
+    position, frame, seconds) a segment, each one case of seen well enough or not."""
+    weld = {name: layout.feet[k] for k, name in enumerate(layout.weld_names)}
+    n = {name: layout.normals[k] for k, name in enumerate(layout.weld_names)}
 
     def above(name: str, back: float, up: float) -> np.ndarray:
         """A point ``back`` m from the weld along the head, away from the pole, and ``up``
@@ -198,6 +197,11 @@ def test_inspection_counts_the_welds_seen_well_enough():
     hold(above("weld_3_4", 0.12, 0.08), weld["weld_3_4"], 0.6)
     # Behind the extra nozzle (whose own weld, right below, the camera sees well).
     hold(weld["weld_4_2"] + [0.0, 0.2, 0.08], weld["weld_4_2"], 3.0)
+    return segments
+
+
+def _sampled(segments: list[tuple[np.ndarray, np.ndarray, float]]) -> tuple[list, list, list]:
+    """The track's times, camera positions and frames every 50 ms; at the end, out of sight."""
     rate = 0.05
     times, positions, frames = [], [], []
     t = 0.0
@@ -210,6 +214,15 @@ def test_inspection_counts_the_welds_seen_well_enough():
     times.append(t)
     positions.append(segments[-1][0] + [0, 0, 5.0])  # the end: out of sight
     frames.append(segments[-1][1])
+    return times, positions, frames
+
+
+def test_inspection_counts_the_welds_seen_well_enough():
+    # An extra nozzle stands between weld_4_2 and the last view of it.
+    layout = _with_nozzles(vessel_layout(SMALL), np.array([[2 * SMALL.nozzle_pitch, 0.1]]))
+    names_ = list(layout.weld_names)
+    segments = _weld_views(layout)
+    times, positions, frames = _sampled(segments)
     results = inspect_welds(np.array(times), np.array(positions), np.array(frames), layout)
     by_name = {r.name: r for r in results}
     assert {r.name for r in results if r.inspected} == {"weld_3_2", "weld_3_4", "weld_extra0"}
@@ -237,10 +250,47 @@ def test_inspection_counts_the_welds_seen_well_enough():
     eye, frame, _ = segments[0]
     k = names_.index("weld_3_2")
     assert looked_at(eye, frame, layout) == k
-    turned = _look(eye, weld["weld_3_2"] + np.array([0.0, 0.05, 0.0]))  # 19 deg off
+    turned = _look(eye, layout.feet[k] + np.array([0.0, 0.05, 0.0]))  # 19 deg off
     assert looked_at(eye, turned, layout) == k
     assert looked_at(eye, turned, layout, Optics(lamp_cutoff=math.radians(3.0))) is None
     assert looked_at(segments[6][0], segments[6][1], layout) is None
+
+
+def _check_nozzles_are_where_the_layout_says(model, layout: VesselLayout) -> None:
+    """The nozzles, their welds and sites are where the layout says; the magnets ignore them."""
+    assert len(layout.labels) == 37 and "3_3" in layout.labels  # the pole's nozzle
+    for k, label in enumerate(layout.labels):
+        nozzle = model.geom(f"nozzle_{label}")
+        np.testing.assert_allclose(nozzle.pos[:2], layout.axes[k])
+        assert nozzle.conaffinity[0] == names.INERT_CONAFFINITY
+        weld = model.site(f"weld_{label}")
+        np.testing.assert_allclose(weld.pos, layout.feet[k])
+        ring = model.geom(f"weld_{label}_0")
+        assert ring.conaffinity[0] == names.INERT_CONAFFINITY
+        np.testing.assert_allclose(
+            np.hypot(*(ring.pos[:2] - layout.axes[k])), layout.weld_radius, rtol=0.05
+        )
+
+
+def _check_access_hole_is_open(model, data) -> None:
+    """The access hole is open: a ray along its axis passes the wall, one above or beside it
+    does not."""
+    hole = model.site("access_hole")
+    axis = hole.quat  # the site's z axis points through the hole, inwards
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, axis)
+    inward = mat.reshape(3, 3)[:, 2]
+    geomid = np.zeros(1, np.int32)
+    walls = {k for k in range(model.ngeom) if model.geom(k).name.startswith("wall_")}
+
+    def first_hit(origin: np.ndarray) -> int:
+        mujoco.mj_ray(model, data, origin, inward, None, 1, -1, geomid)
+        return int(geomid[0])
+
+    outside = hole.pos - 0.1 * inward
+    assert first_hit(outside) not in walls
+    assert first_hit(outside + np.array([0, 0, 0.065])) in walls
+    assert first_hit(outside + 0.065 * np.cross(inward, [0, 0, 1.0])) in walls
 
 
 def test_rpv_scene_compiles_steps_and_is_dark(params):
@@ -261,19 +311,7 @@ def test_rpv_scene_compiles_steps_and_is_dark(params):
     assert [model.light(i).name for i in range(model.nlight)] == [names.scoped(names.HEAD_LAMP)]
     assert not model.vis.headlight.diffuse.any() and not model.vis.headlight.ambient.any()
     assert model.ntex == 1  # the steel texture only
-    # The nozzles, their welds and sites are where the layout says; the magnets ignore them.
-    assert len(layout.labels) == 37 and "3_3" in layout.labels  # the pole's nozzle
-    for k, label in enumerate(layout.labels):
-        nozzle = model.geom(f"nozzle_{label}")
-        np.testing.assert_allclose(nozzle.pos[:2], layout.axes[k])
-        assert nozzle.conaffinity[0] == names.INERT_CONAFFINITY
-        weld = model.site(f"weld_{label}")
-        np.testing.assert_allclose(weld.pos, layout.feet[k])
-        ring = model.geom(f"weld_{label}_0")
-        assert ring.conaffinity[0] == names.INERT_CONAFFINITY
-        np.testing.assert_allclose(
-            np.hypot(*(ring.pos[:2] - layout.axes[k])), layout.weld_radius, rtol=0.05
-        )
+    _check_nozzles_are_where_the_layout_says(model, layout)
     assert model.geom("head").conaffinity[0] == names.STEEL_CONAFFINITY
     # The worm lies at the start, heading up: its claws straddle the start point.
     mid = (
@@ -282,23 +320,7 @@ def test_rpv_scene_compiles_steps_and_is_dark(params):
     ) / 2
     foot = mid / np.linalg.norm(mid) * layout.head_radius
     assert np.linalg.norm(foot - layout.start) < 0.01
-    # The access hole is open: a ray along its axis passes the wall, one beside it does not.
-    hole = model.site("access_hole")
-    axis = hole.quat  # the site's z axis points through the hole, inwards
-    mat = np.zeros(9)
-    mujoco.mju_quat2Mat(mat, axis)
-    inward = mat.reshape(3, 3)[:, 2]
-    geomid = np.zeros(1, np.int32)
-    walls = {k for k in range(model.ngeom) if model.geom(k).name.startswith("wall_")}
-
-    def first_hit(origin: np.ndarray) -> int:
-        mujoco.mj_ray(model, data, origin, inward, None, 1, -1, geomid)
-        return int(geomid[0])
-
-    outside = hole.pos - 0.1 * inward
-    assert first_hit(outside) not in walls
-    assert first_hit(outside + np.array([0, 0, 0.065])) in walls
-    assert first_hit(outside + 0.065 * np.cross(inward, [0, 0, 1.0])) in walls
+    _check_access_hole_is_open(model, data)
 
 
 def test_rpv_geometry_is_checked(params):

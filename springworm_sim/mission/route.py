@@ -28,99 +28,31 @@ least room. The worm ends at the start, heading up as it began.
 A route can also be given by hand: a text file of waypoints after the start, one
 ``polar_deg azimuth_deg`` a line (degrees from the pole, and about z from +x), ``#`` comments;
 the last waypoint is the top. Each leg is quantised and checked as the planner's are.
+
+The pieces, one module each: ``geodesic`` (walking on the sphere), ``leg`` (a quantised leg),
+``room`` (the room the worm needs and has), ``grid`` (steps 1 to 3), ``simplify`` (step 4).
 """
 
 from __future__ import annotations
 
-import heapq
 import math
-from collections.abc import Iterable, Iterator
-from dataclasses import dataclass, fields
+from collections.abc import Iterable
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from springworm_sim.control.phases import ANGLE_RESOLUTION, STRIDE
+from springworm_sim.control.phases import STRIDE
+from springworm_sim.mission.geodesic import SAMPLE_STEP, footprint, walk
+from springworm_sim.mission.grid import grid_path
+from springworm_sim.mission.leg import Leg, leg_to
+from springworm_sim.mission.room import RouteParams, leg_problem, outline_problem
+from springworm_sim.mission.simplify import simplify
 from springworm_sim.params import ParamError
 from springworm_sim.scenes.rpv import VesselLayout
 
-SAMPLE_STEP = 0.005  # m between the points checked along a footprint's outline
-SWEEP_STEP = math.radians(5.0)  # heading between the footprints checked through a turn
-TURN_STEP_DEG = math.degrees(ANGLE_RESOLUTION)  # turns are whole multiples of the gait's 2 deg
-MAX_LEGS = 12  # legs in a route, at most
-MAX_LEGS_TRIED = 5000  # candidate legs the planner checks before it gives up
-
-
-@dataclass(frozen=True)
-class RouteParams:
-    """How much room the worm needs and how the planner searches (m)."""
-
-    margin: float = 0.02  # beyond the worm's outline: gait wander, turn pivot, a 2 deg error
-    worm_length: float = 0.206  # article: overall size 206 x 65 x 75 mm
-    worm_width: float = 0.065
-    worm_height: float = 0.075
-    grid_step: float = 0.01  # A* grid: fine against the 47 mm a lattice corridor has to spare
-    centre_weight: float = 2.0  # extra cost factor at the clearance limit, fading out ...
-    prefer_spare: float = 0.04  # ... at this much spare clearance: keeps mid-gap
-    corridor_tolerance: float = 0.01  # how much closer to a nozzle a leg may pass than the A*
-    # path it replaces, which keeps mid-gap
-    top_radius: float = 0.25  # how far from the pole the top may be: on the article's lattice
-    # the crossing next to the pole's nozzle is 214 mm away
-
-    def __post_init__(self) -> None:
-        limits = {
-            "margin": (0.0, 0.2),
-            "worm_length": (0.05, 0.5),
-            "worm_width": (0.02, 0.2),
-            "worm_height": (0.0, 0.2),
-            "grid_step": (0.002, 0.05),
-            "centre_weight": (0.0, 100.0),
-            "prefer_spare": (0.001, 0.5),
-            "corridor_tolerance": (0.0, 0.2),
-            "top_radius": (0.0, 2.0),
-        }
-        for f in fields(self):
-            value, (lo, hi) = getattr(self, f.name), limits[f.name]
-            if not lo <= value <= hi:
-                raise ParamError(f"route.{f.name}: must be in [{lo:g}, {hi:g}], got {value!r}")
-
-    @property
-    def lane(self) -> float:
-        """Clearance (m) the centre line needs: half the worm's width and the margin."""
-        return self.worm_width / 2 + self.margin
-
-    @property
-    def turning(self) -> float:
-        """Clearance (m) a point needs for the worm to turn round there whichever way."""
-        return math.hypot(self.worm_length, self.worm_width) / 2 + self.margin
-
-
-@dataclass(frozen=True)
-class Leg:
-    """A turn on the spot (+ left, degrees), then ``strides`` strides along a geodesic."""
-
-    start: np.ndarray  # (3,) on the head
-    heading: np.ndarray  # (3,) unit tangent at the start, after the turn
-    turn_deg: float
-    strides: int
-
-    @property
-    def length(self) -> float:
-        return self.strides * STRIDE
-
-    @property
-    def end(self) -> np.ndarray:
-        """(3,) where the leg ends, on the head."""
-        return self._end_pose()[0]
-
-    @property
-    def end_heading(self) -> np.ndarray:
-        """(3,) unit tangent at the end."""
-        return self._end_pose()[1]
-
-    def _end_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        points, tangents = _walk(self.start, self.heading, np.array([self.length]))
-        return points[0, :], tangents[0, :]
+# Leg and RouteParams live in their own modules now; they stay importable from here.
+__all__ = ["Leg", "Route", "RouteParams", "plan_route", "read_route"]
 
 
 @dataclass(frozen=True)
@@ -146,7 +78,7 @@ class Route:
     def centreline(self, step: float = SAMPLE_STEP) -> np.ndarray:
         """(n, 3) points every ``step`` or less along the way up (the return retraces them)."""
         parts = [
-            _walk(
+            walk(
                 leg.start,
                 leg.heading,
                 np.linspace(0, leg.length, max(2, math.ceil(leg.length / step) + 1)),
@@ -166,201 +98,20 @@ class Route:
         return up + down
 
 
-def clearance(
-    layout: VesselLayout, points: np.ndarray, height: float
-) -> tuple[np.ndarray, np.ndarray]:
-    """Free distance (m) from the worm's column at each point on the head (the segment up the
-    normal by ``height``) to the nearest nozzle or weld, or the wall, and which it is (nozzle
-    index, -1 the wall)."""
-    p = np.asarray(points, float).reshape(-1, 3)[:, :2]
-    lean = height * p / layout.head_radius  # the column's top, relative to its foot
-    a = p[:, None, :] - layout.axes[None]
-    bb = np.sum(lean**2, axis=1)[:, None]
-    s = np.clip(-np.sum(a * lean[:, None, :], axis=2) / np.where(bb > 0, bb, 1.0), 0.0, 1.0)
-    nozzle = np.linalg.norm(a + s[..., None] * lean[:, None, :], axis=2)
-    gaps = np.column_stack(
-        [
-            nozzle - (layout.nozzle_radius + layout.weld_size),
-            layout.wall_radius - np.linalg.norm(p + lean, axis=1),
-        ]
-    )
-    which = np.argmin(gaps, axis=1)
-    return gaps[np.arange(len(p)), which], np.where(which == len(layout.axes), -1, which)
-
-
 def plan_route(layout: VesselLayout, params: RouteParams | None = None) -> Route:
     """The route from the layout's start to the free place nearest the top, between nozzles."""
     params = params or RouteParams()
-    step = params.grid_step
-    ticks = np.arange(-layout.wall_radius, layout.wall_radius + step / 2, step)
-    x, y = np.meshgrid(ticks, ticks, indexing="ij")
-    inside = x**2 + y**2 < layout.wall_radius**2
-    nodes = np.stack([x, y, layout.head_z(np.where(inside, x, 0), np.where(inside, y, 0))], -1)
-    node_clearance = np.where(
-        inside,
-        clearance(layout, nodes.reshape(-1, 3), params.worm_height)[0].reshape(x.shape),
-        -np.inf,
-    )
-    free = node_clearance >= params.lane
     start = layout.start
-    start_node = _grid_node(np.argmin(np.sum((nodes - start) ** 2, axis=-1)), x.shape)
     half = params.worm_length / 2
-    problem = _outline_problem(
+    problem = outline_problem(
         layout,
         params,
         "is",
-        _footprint(start, layout.surface.forward_at(start), -half, half, params.worm_width / 2),
+        footprint(start, layout.surface.forward_at(start), -half, half, params.worm_width / 2),
     )
     if problem is not None:
         raise ParamError(f"route: the worm at the start {problem}")
-    turnable = (node_clearance >= params.turning) & (np.hypot(x, y) <= params.top_radius)
-    if not turnable.any():
-        raise ParamError(
-            f"route: nowhere within {params.top_radius * 1e3:.0f} mm of the pole "
-            f"has room for the worm to turn round ({params.turning * 1e3:.0f} mm "
-            f"clear of every nozzle, weld and the wall)"
-        )
-    rank = np.hypot(x, y) + 1e-3 * np.linalg.norm(nodes - start, axis=-1)
-    goal = _grid_node(np.argmin(np.where(turnable, rank, np.inf)), x.shape)
-    if goal == start_node:
-        raise ParamError(f"route: the start at {_where(start)} is already the top")
-    if not _flood(free, start_node)[goal]:
-        raise ParamError(
-            f"route: no way from the start to the top (the free place at "
-            f"{_where(nodes[goal])}): the gaps between the nozzles on the way are "
-            f"narrower than the {2 * params.lane * 1e3:.0f} mm the worm needs"
-        )
-    factor = 1 + params.centre_weight * np.clip(
-        1 - (node_clearance - params.lane) / params.prefer_spare, 0, 1
-    )
-    path_nodes = np.array(_astar(nodes, free, factor, start_node, goal))
-    path = nodes[tuple(path_nodes.T)]
-    path[0] = start
-    return _simplify(layout, params, path)
-
-
-def _grid_node(flat_index: np.intp, shape: tuple[int, ...]) -> tuple[int, int]:
-    """The (i, j) node of the grid at a flat index."""
-    i, j = np.unravel_index(flat_index, shape)
-    return int(i), int(j)
-
-
-def _flood(free: np.ndarray, seed: tuple[int, ...]) -> np.ndarray:
-    """Nodes connected to ``seed`` through free nodes (8-connected)."""
-    reach = np.zeros_like(free)
-    reach[seed] = True
-    while True:
-        grown = reach.copy()
-        grown[1:] |= reach[:-1]
-        grown[:-1] |= reach[1:]
-        grown[:, 1:] |= grown[:, :-1].copy()
-        grown[:, :-1] |= grown[:, 1:].copy()
-        grown &= free
-        if np.array_equal(grown, reach):
-            return reach
-        reach = grown
-
-
-def _astar(
-    nodes: np.ndarray,
-    free: np.ndarray,
-    factor: np.ndarray,
-    start: tuple[int, int],
-    goal: tuple[int, int],
-) -> list[tuple[int, int]]:
-    """Cheapest 8-connected path of free nodes; a step costs its chord times the mean factor."""
-    target = nodes[goal]
-    best = {start: 0.0}
-    came: dict[tuple[int, int], tuple[int, int]] = {}
-    todo = [(0.0, start)]
-    moves = [(di, dj) for di in (-1, 0, 1) for dj in (-1, 0, 1) if di or dj]
-    shape = free.shape
-    while todo:
-        _, node = heapq.heappop(todo)
-        if node == goal:
-            path = [node]
-            while path[-1] in came:
-                path.append(came[path[-1]])
-            return path[::-1]
-        for di, dj in moves:
-            nxt = (node[0] + di, node[1] + dj)
-            if not (0 <= nxt[0] < shape[0] and 0 <= nxt[1] < shape[1] and free[nxt]):
-                continue
-            cost = (
-                best[node]
-                + float(np.linalg.norm(nodes[nxt] - nodes[node])) * (factor[node] + factor[nxt]) / 2
-            )
-            if cost < best.get(nxt, math.inf):
-                best[nxt], came[nxt] = cost, node
-                heapq.heappush(todo, (cost + float(np.linalg.norm(target - nodes[nxt])), nxt))
-    raise AssertionError("the goal was chosen among the nodes the start reaches")
-
-
-def _simplify(layout: VesselLayout, params: RouteParams, path: np.ndarray) -> Route:
-    """Depth first, the longest leg first: from each waypoint a valid leg along the A* path
-    (module docstring), backing up when no leg goes on from where one ends; the top is reached
-    within a stride of the path's end."""
-    search = _LegSearch(layout, params, path, clearance(layout, path, params.worm_height)[0])
-    legs = search.chain(path[0], layout.surface.forward_at(path[0]), 0, 0)
-    if legs is None:
-        raise ParamError(
-            f"route: no chain of at most {MAX_LEGS} clear straight legs from the "
-            f"start to the top; try a smaller margin"
-        )
-    return Route(tuple(legs))
-
-
-@dataclass
-class _LegSearch:
-    """``_simplify``'s search along the A* ``path`` (whose points have ``path_clearance``),
-    trying at most ``MAX_LEGS_TRIED`` legs."""
-
-    layout: VesselLayout
-    params: RouteParams
-    path: np.ndarray
-    path_clearance: np.ndarray
-    tries_left: int = MAX_LEGS_TRIED
-
-    def chain(self, at: np.ndarray, heading: np.ndarray, i: int, depth: int) -> list[Leg] | None:
-        """Legs from ``at`` (heading ``heading``, near path point ``i``) to the top, or None;
-        ``depth`` legs come before them."""
-        if depth == MAX_LEGS:
-            return None
-        top = self.path[-1]
-        for j, leg in self._candidates(at, heading, i):
-            if not self._clear(leg, heading, i, j):
-                continue
-            if np.linalg.norm(leg.end - top) <= STRIDE:
-                return [leg]
-            rest = self.chain(leg.end, leg.end_heading, j, depth + 1)
-            if rest is not None:
-                return [leg, *rest]
-        return None
-
-    def _candidates(self, at: np.ndarray, heading: np.ndarray, i: int) -> Iterator[tuple[int, Leg]]:
-        """The legs to try from path point ``i``, to each later point, the farthest first; to
-        all but the path's end also with a stride less and a stride more."""
-        last = len(self.path) - 1
-        for j in range(last, i, -1):
-            for extra in (0,) if j == last else (0, -1, 1):
-                leg = _leg_to(at, heading, self.path[j], extra)
-                if leg is not None:
-                    yield j, leg
-
-    def _clear(self, leg: Leg, heading: np.ndarray, i: int, j: int) -> bool:
-        """Whether the leg, replacing the path from point ``i`` to ``j``, keeps its clearance
-        (within ``corridor_tolerance`` of the path's) and its turn and footprint are clear."""
-        self.tries_left -= 1
-        if self.tries_left < 0:
-            raise ParamError(
-                f"route: no chain of clear straight legs found after "
-                f"{MAX_LEGS_TRIED} tries; try a smaller margin"
-            )
-        least = self.path_clearance[i : j + 1].min() - self.params.corridor_tolerance
-        return (
-            _centreline_clearance(self.layout, self.params, leg) >= least
-            and _leg_problem(self.layout, self.params, leg, heading) is None
-        )
+    return Route(simplify(layout, params, grid_path(layout, params)))
 
 
 def read_route(
@@ -371,39 +122,16 @@ def read_route(
     at, heading = layout.start, layout.surface.forward_at(layout.start)
     legs: list[Leg] = []
     for lineno, raw in enumerate(lines, start=1):
-        words = raw.split("#", 1)[0].split()
-        if not words:
+        target = _waypoint(raw, lineno, layout)
+        if target is None:
             continue
-        if len(words) != 2:
-            raise ParamError(
-                f"route line {lineno}: expected 'polar_deg azimuth_deg', got {raw.strip()!r}"
-            )
-        try:
-            polar, azimuth = (math.radians(float(w)) for w in words)
-        except ValueError:
-            raise ParamError(
-                f"route line {lineno}: expected two numbers in degrees, got {raw.strip()!r}"
-            ) from None
-        if not (0 <= polar < layout.wall_polar and math.isfinite(azimuth)):
-            raise ParamError(
-                f"route line {lineno}: expected a polar angle in [0, "
-                f"{math.degrees(layout.wall_polar):.1f}) degrees (inside the wall) "
-                f"and a finite azimuth, got {raw.strip()!r}"
-            )
-        target = layout.head_radius * np.array(
-            [
-                math.sin(polar) * math.cos(azimuth),
-                math.sin(polar) * math.sin(azimuth),
-                math.cos(polar),
-            ]
-        )
-        leg = _leg_to(at, heading, target)
+        leg = leg_to(at, heading, target)
         if leg is None:
             raise ParamError(
                 f"route line {lineno}: waypoint is less than half a stride "
                 f"({STRIDE / 2 * 1e3:.0f} mm) from the previous one"
             )
-        problem = _leg_problem(layout, params, leg, heading)
+        problem = leg_problem(layout, params, leg, heading)
         if problem is not None:
             raise ParamError(f"route line {lineno}: the leg there {problem}")
         legs.append(leg)
@@ -413,124 +141,32 @@ def read_route(
     return Route(tuple(legs))
 
 
-def _leg_to(at: np.ndarray, heading: np.ndarray, target: np.ndarray, extra: int = 0) -> Leg | None:
-    """The quantised leg towards ``target``: the turn in 2 degree steps, then the rounded
-    number of strides plus ``extra``; None if that is not at least one."""
-    normal = at / np.linalg.norm(at)
-    direction, distance = _towards(at, target)
-    turn = math.degrees(math.atan2(normal @ np.cross(heading, direction), heading @ direction))
-    turn = TURN_STEP_DEG * round(turn / TURN_STEP_DEG) + 0.0
-    strides = round(distance / STRIDE) + extra
-    if strides < 1:
+def _waypoint(raw: str, lineno: int, layout: VesselLayout) -> NDArray[np.float64] | None:
+    """The point on the head a route file's line names, or None for a blank or comment line."""
+    words = raw.split("#", 1)[0].split()
+    if not words:
         return None
-    return Leg(at, _rotate(heading, normal, math.radians(turn)), turn, strides)
-
-
-def _leg_problem(
-    layout: VesselLayout, params: RouteParams, leg: Leg, heading: np.ndarray
-) -> str | None:
-    """Why the leg is not clear (its turn sweep from ``heading`` or its footprint), or None."""
-    half = params.worm_length / 2
-    normal = leg.start / np.linalg.norm(leg.start)
-    sweep = np.linspace(
-        0,
-        math.radians(leg.turn_deg),
-        max(2, math.ceil(abs(math.radians(leg.turn_deg)) / SWEEP_STEP) + 1),
-    )
-    checks = [
-        (
-            "turns",
-            _footprint(leg.start, _rotate(heading, normal, a), -half, half, params.worm_width / 2),
+    if len(words) != 2:
+        raise ParamError(
+            f"route line {lineno}: expected 'polar_deg azimuth_deg', got {raw.strip()!r}"
         )
-        for a in sweep
-    ]
-    checks.append(
-        (
-            "passes",
-            _footprint(leg.start, leg.heading, -half, leg.length + half, params.worm_width / 2),
+    try:
+        polar, azimuth = (math.radians(float(w)) for w in words)
+    except ValueError:
+        raise ParamError(
+            f"route line {lineno}: expected two numbers in degrees, got {raw.strip()!r}"
+        ) from None
+    if not (0 <= polar < layout.wall_polar and math.isfinite(azimuth)):
+        raise ParamError(
+            f"route line {lineno}: expected a polar angle in [0, "
+            f"{math.degrees(layout.wall_polar):.1f}) degrees (inside the wall) "
+            f"and a finite azimuth, got {raw.strip()!r}"
         )
+    point: NDArray[np.float64] = layout.head_radius * np.array(
+        [
+            math.sin(polar) * math.cos(azimuth),
+            math.sin(polar) * math.sin(azimuth),
+            math.cos(polar),
+        ]
     )
-    return next(
-        (
-            p
-            for verb, points in checks
-            if (p := _outline_problem(layout, params, verb, points)) is not None
-        ),
-        None,
-    )
-
-
-def _outline_problem(
-    layout: VesselLayout, params: RouteParams, verb: str, points: np.ndarray
-) -> str | None:
-    """Why points of the worm's outline are too close to a nozzle, weld or the wall, or None."""
-    gap, which = clearance(layout, points, params.worm_height)
-    k = np.argmin(gap)
-    if gap[k] >= params.margin:
-        return None
-    return (
-        f"{verb} {max(gap[k], 0) * 1e3:.0f} mm from {_obstacle(layout, which[k])} at "
-        f"{_where(points[k])}; the worm's outline needs {params.margin * 1e3:.0f} mm"
-    )
-
-
-def _centreline_clearance(layout: VesselLayout, params: RouteParams, leg: Leg) -> float:
-    """Least clearance (m) of the leg's centre line."""
-    s = np.linspace(0, leg.length, max(2, math.ceil(leg.length / SAMPLE_STEP) + 1))
-    return float(
-        clearance(layout, _walk(leg.start, leg.heading, s)[0], params.worm_height)[0].min()
-    )
-
-
-def _footprint(
-    at: np.ndarray, heading: np.ndarray, s0: float, s1: float, half_width: float
-) -> NDArray[np.float64]:
-    """Points on the outline and centre line of the worm's rectangle sliding along the
-    geodesic from ``at`` (heading ``heading``), its centre from arc ``s0`` to ``s1``."""
-    s = np.linspace(s0, s1, max(2, math.ceil((s1 - s0) / SAMPLE_STEP) + 1))
-    centre, tangent = _walk(at, heading, s)
-    left = np.cross(centre / np.linalg.norm(at), tangent)
-    across = np.linspace(-half_width, half_width, max(2, math.ceil(2 * half_width / SAMPLE_STEP)))
-    points = np.concatenate(
-        [centre + w * left for w in (-half_width, 0.0, half_width)]
-        + [centre[k] + across[:, None] * left[k] for k in (0, -1)]
-    )
-    on_head: NDArray[np.float64] = (
-        np.linalg.norm(at) * points / np.linalg.norm(points, axis=1, keepdims=True)
-    )
-    return on_head
-
-
-def _walk(at: np.ndarray, heading: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Points (n, 3) and unit tangents at arc lengths ``s`` along the geodesic from ``at``."""
-    radius = np.linalg.norm(at)
-    a = np.asarray(s)[:, None] / radius
-    normal = at / radius
-    return (
-        radius * (np.cos(a) * normal + np.sin(a) * heading),
-        -np.sin(a) * normal + np.cos(a) * heading,
-    )
-
-
-def _towards(at: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, float]:
-    """Unit tangent at ``at`` of the geodesic to ``target``, and its length (m)."""
-    n, m = at / np.linalg.norm(at), target / np.linalg.norm(target)
-    t = m - (m @ n) * n
-    return t / np.linalg.norm(t), float(np.linalg.norm(at) * np.arccos(np.clip(n @ m, -1, 1)))
-
-
-def _rotate(
-    heading: NDArray[np.float64], normal: NDArray[np.float64], angle: float
-) -> NDArray[np.float64]:
-    """``heading`` turned by ``angle`` (rad, + left) about the surface normal."""
-    return math.cos(angle) * heading + math.sin(angle) * np.cross(normal, heading)
-
-
-def _obstacle(layout: VesselLayout, which: int) -> str:
-    return "the wall" if which < 0 else layout.nozzle_names[which]
-
-
-def _where(p: np.ndarray) -> str:
-    """A point on the head as 'polar, azimuth' in degrees."""
-    polar = math.degrees(math.acos(np.clip(p[2] / np.linalg.norm(p), -1, 1)))
-    return f"({polar:.1f}, {math.degrees(math.atan2(p[1], p[0])):.1f}) deg"
+    return point
