@@ -64,7 +64,7 @@ def main() -> None:
         checks = [t.check(metrics) for t in REGISTRY[name].checks]
         variant = ", ".join(filter(None, [scene, f"seed {seed}" if seed else "", *extra]))
         figures = "; ".join(
-            f"{c.figure} {c.value:.4g}" if isinstance(c.value, float) else f"{c.figure} {c.value}"
+            f"{c.metric} {c.value:.4g}" if isinstance(c.value, float) else f"{c.metric} {c.value}"
             for c in checks
         )
         verdict = "yes" if all(c.passed for c in checks) else "**no**"

@@ -134,9 +134,9 @@ def _cell(row: dict, key: str, fmt: str = ".2f") -> str:
 def quick_suite(overrides: tuple[str, ...]) -> dict:
     """How many scenarios of the quick suite pass under the option, and which fail."""
     suite = run_suite(SCENARIOS, quick=True, params=with_overrides(Params(), list(overrides)))
-    failed = [r["name"] for r in suite["scenarios"] if not r["passed"]]
+    failed = [r.name for r in suite.scenarios if not r.passed]
     return {
-        "suite": f"{len(suite['scenarios']) - len(failed)}/{len(suite['scenarios'])}",
+        "suite": f"{len(suite.scenarios) - len(failed)}/{len(suite.scenarios)}",
         "suite_failed": failed,
     }
 

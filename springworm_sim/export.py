@@ -12,6 +12,7 @@ ROBOT_FILE = "springworm.xml"
 
 
 def scene_file(name: str) -> str:
+    """The file a scene's MJCF is written to."""
     return f"scene_{name}.xml"
 
 

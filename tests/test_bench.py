@@ -70,10 +70,11 @@ def test_suite_fails_on_a_missed_threshold_and_reports_it():
     fixed_bug = dataclasses.replace(
         REGISTRY["wall_magnets_off"], name="fixed_bug", known_failure="issue #0: fixed since"
     )
-    suite = benchmarks.run_suite(
+    result = benchmarks.run_suite(
         [REGISTRY["wall_magnets_off"], hold, known_bug, fixed_bug], workers=2, progress=False
     )
-    json.dumps(suite)  # the JSON file's content
+    suite = result.to_json()  # the JSON file's content, which reads back whole
+    assert benchmarks.SuiteResult.from_json(json.loads(json.dumps(suite))).to_json() == suite
     assert suite["params"] == to_dict(Params())  # every parameter the suite ran with
     assert not suite["passed"]
     # A failure the registry names is not a regression; a named failure that passes is.
@@ -89,8 +90,8 @@ def test_suite_fails_on_a_missed_threshold_and_reports_it():
     }
     assert not second["passed"] and not second["checks"][0]["passed"]
     assert second["real_time_factor"] > 0
-    assert "FAIL" in benchmarks.table(suite)
-    assert "**no**" in benchmarks.report(suite)
+    assert "FAIL" in benchmarks.table(result.scenarios)
+    assert "**no**" in benchmarks.report(result)
 
 
 def test_a_scenario_passes_only_if_it_passes_under_every_seed(params):
@@ -107,8 +108,9 @@ def test_a_scenario_passes_only_if_it_passes_under_every_seed(params):
         (bound("distance_mm", (d0 + d1) / 2, "between the two seeds"),),
         duration=1.5,
     )
-    one = benchmarks.run_suite([split], params=params, workers=2, progress=False)
-    two = benchmarks.run_suite([split], params=params, workers=2, progress=False, seeds=2)
+    one = benchmarks.run_suite([split], params=params, workers=2, progress=False).to_json()
+    result = benchmarks.run_suite([split], params=params, workers=2, progress=False, seeds=2)
+    two = result.to_json()
     assert one["passed"] and one["scenarios"][0]["seeds"] == [
         {"seed": 0, "passed": True, "value": d0}
     ]
@@ -116,7 +118,7 @@ def test_a_scenario_passes_only_if_it_passes_under_every_seed(params):
     assert not two["passed"] and two["regressions"] == ["split_by_seed"]
     assert entry["seed"] == 1 and entry["value"] == d1
     assert [x["passed"] for x in entry["seeds"]] == [True, False]
-    assert "(seed 1; 1/2 seeds pass)" in benchmarks.table(two)
+    assert "(seed 1; 1/2 seeds pass)" in benchmarks.table(result.scenarios)
 
 
 def test_a_diverging_scenario_fails_with_the_reason_and_the_suite_goes_on(params):
@@ -127,10 +129,11 @@ def test_a_diverging_scenario_fails_with_the_reason_and_the_suite_goes_on(params
         duration=1.0,
         overrides=("sim.integrator=Euler", "sim.timestep=0.004"),
     )
-    record = benchmarks._run_task(benchmarks._Task(diverging, False, params))
+    result = benchmarks.run_scenario(diverging, False, params)
+    record = result.to_json()
     assert not record["passed"] and record["regression"]
     assert "diverged" in record["error"] and not record["checks"][0]["passed"]
-    assert "FAIL" in benchmarks.table({"scenarios": [record]})
+    assert "FAIL" in benchmarks.table([result])
 
 
 def test_known_limits_are_shown_but_do_not_fail_the_suite():
@@ -230,7 +233,7 @@ def test_perf_reports_every_figure_and_the_profile(params):
     ruler = result["yardstick"]
     assert ruler["humanoid_nv"] == 27 and ruler["humanoid_timestep"] == 0.005
     assert ruler["humanoid_contacts_at_end"] > 0 and ruler["humanoid_real_time_factor"] > 0
-    text = perf.table(result)
+    text = benchmarks.perf_table(result)
     assert "yardstick.humanoid_real_time_factor" in text
     assert "flat_forward.whole_process_real_time_factor" in text
     assert "flat_forward.real_time_factor" in text and "profile: constraint solve" in text

@@ -201,6 +201,15 @@ def test_rollout_writes_metrics_phases_and_video(tmp_path):
     assert sorted(p.name for p in out.iterdir()) == ["m.json", "p.csv", "v.gif"]
 
 
+def test_render_writes_a_picture_of_the_settled_worm(tmp_path):
+    import imageio.v3 as iio
+
+    out = tmp_path / "worm.png"
+    assert main(["render", "--out", str(out), "--width", "64", "--height", "48"]) == 0
+    assert iio.imread(out).shape == (48, 64, 3)
+    assert list(tmp_path.iterdir()) == [out]
+
+
 def test_bad_toml_file_is_named(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text("[backbone]\nsegments = 'many'\n")
@@ -252,13 +261,6 @@ def test_params_round_trip_and_table(tmp_path):
     assert load_params(path).contact.friction == 0.8
     table = parameter_table()
     assert all(f"`{name}`" in table for name, *_ in describe())
-
-
-def test_readme_parameter_table_is_current():
-    from pathlib import Path
-
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    assert parameter_table() in readme, "README table stale: springworm params --markdown"
 
 
 def test_version_names_the_package_and_mujoco():

@@ -10,6 +10,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from springworm_sim.benchmarks.results import SuiteResult
+
 BENCH_PANELS = (
     ("mm_s", "speed (mm/s)"),
     ("_mm", "distance (mm)"),
@@ -17,18 +19,16 @@ BENCH_PANELS = (
 )
 
 
-def benchmark_figures(suite: dict, path: Path) -> None:
+def benchmark_figures(suite: SuiteResult, path: Path) -> None:
     """Each scenario's numeric checks against their thresholds, one panel per unit: a bar for
     the value (green pass, red fail), whiskers for the allowed band."""
     rows = [
-        (r["name"], c)
-        for r in suite["scenarios"]
-        for c in r["checks"]
-        if isinstance(c["value"], float) and not isinstance(c["value"], bool)
+        (r.name, c, c.value)
+        for r in suite.scenarios
+        for c in r.checks
+        if isinstance(c.value, float) and not isinstance(c.value, bool)
     ]
-    groups = [
-        [(n, c) for n, c in rows if c["metric"].endswith(suffix)] for suffix, _ in BENCH_PANELS
-    ]
+    groups = [[row for row in rows if row[1].metric.endswith(suffix)] for suffix, _ in BENCH_PANELS]
     panels = [(g, title) for g, (_, title) in zip(groups, BENCH_PANELS, strict=True) if g]
     fig, axes = plt.subplots(
         1,
@@ -37,15 +37,15 @@ def benchmark_figures(suite: dict, path: Path) -> None:
         squeeze=False,
     )
     for ax, (group, title) in zip(axes[0], panels, strict=True):
-        labels = [f"{n}\n{c['metric']}" for n, c in group]
+        labels = [f"{n}\n{c.metric}" for n, c, _ in group]
         y = np.arange(len(group))
         ax.barh(
             y,
-            [c["value"] for _, c in group],
-            color=["tab:green" if c["passed"] else "tab:red" for _, c in group],
+            [value for _, _, value in group],
+            color=["tab:green" if c.passed else "tab:red" for _, c, _ in group],
         )
-        for k, (_, c) in enumerate(group):
-            for bound in _bounds(c["threshold"]):
+        for k, (_, c, _) in enumerate(group):
+            for bound in _bounds(c.threshold):
                 ax.plot([bound, bound], [k - 0.4, k + 0.4], color="k", lw=2)
         ax.set_yticks(y, labels, fontsize=7)
         ax.invert_yaxis()

@@ -18,16 +18,25 @@ import tempfile
 import time
 from collections import deque
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import mujoco
 import numpy as np
 from mujoco import rollout as mj_rollout
 
+from springworm_sim.benchmarks.results import (
+    BatchSpeed,
+    ModelSize,
+    Perf,
+    Profile,
+    Yardstick,
+)
 from springworm_sim.control.gaits import build_gait
 from springworm_sim.params import Params, save_params
+from springworm_sim.runner.batch import Metrics
 from springworm_sim.runner.rollout import rollout
-from springworm_sim.scenes import build_scene
+from springworm_sim.scenes import Scene, build_scene
 from springworm_sim.sim import metrics
 from springworm_sim.sim.render import render_frames
 from springworm_sim.sim.simulation import RECORD_S, Trajectory
@@ -50,7 +59,7 @@ def _start(model: mujoco.MjModel, traj: Trajectory) -> mujoco.MjData:
     return data
 
 
-# MuJoCo's stage timers in the profile; the position stage's parts are indented in the table.
+# MuJoCo's stage timers in the profile (``reporting.POSITION_PARTS``: the position stage's parts).
 STAGES = {
     "position": mujoco.mjtTimer.mjTIMER_POSITION,
     "kinematics_and_tendons": mujoco.mjtTimer.mjTIMER_POS_KINEMATICS,
@@ -62,7 +71,6 @@ STAGES = {
     "constraint_solve": mujoco.mjtTimer.mjTIMER_CONSTRAINT,
     "step": mujoco.mjtTimer.mjTIMER_STEP,
 }
-POSITION_PARTS = ("kinematics_and_tendons", "inertia", "collision", "constraint_rows")
 
 
 def _replay(model: mujoco.MjModel, traj: Trajectory) -> Iterator[mujoco.MjData]:
@@ -84,7 +92,7 @@ def bare_replay(model: mujoco.MjModel, traj: Trajectory) -> tuple[float, np.ndar
     return time.perf_counter() - start, data.qpos.copy()
 
 
-def profile_replay(model: mujoco.MjModel, traj: Trajectory) -> dict:
+def profile_replay(model: mujoco.MjModel, traj: Trajectory) -> Profile:
     """Where the step time goes over the same replay (MuJoCo's stage timers, us a step), with
     the mean contacts, constraint rows and solver iterations a step; a pass of its own, so that
     reading them does not slow the bare loop."""
@@ -117,10 +125,11 @@ def batch_steps_per_s(model: mujoco.MjModel, traj: Trajectory, threads: int) -> 
         start = time.perf_counter()
         runner.rollout(model, datas, np.tile(state, (BATCH_ROLLOUTS, 1)), control)
         wall = time.perf_counter() - start
-    return BATCH_ROLLOUTS * control.shape[1] / wall
+    steps: int = control.shape[1]
+    return BATCH_ROLLOUTS * steps / wall
 
 
-def yardstick(passes: int = TIMING_PASSES) -> dict:
+def yardstick(passes: int = TIMING_PASSES) -> Yardstick:
     """The bare ``mj_step`` loop of dm_control's suite humanoid (nv 27, 5 ms), falling from its
     start with zero controls: the median of ``passes`` timings of ``YARDSTICK_STEPS`` steps."""
     from dm_control import suite
@@ -128,7 +137,7 @@ def yardstick(passes: int = TIMING_PASSES) -> dict:
     physics = suite.load("humanoid", "walk", task_kwargs={"random": 0}).physics
     model, data = physics.model.ptr, physics.data.ptr
     start_state = (data.qpos.copy(), data.qvel.copy())
-    times = []
+    times: list[float] = []
     for _ in range(passes):
         mujoco.mj_resetData(model, data)
         data.qpos[:], data.qvel[:] = start_state
@@ -174,11 +183,23 @@ def whole_process(params: Params, duration: float) -> tuple[float, float]:
         return json.loads((Path(tmp) / "m.json").read_text())["sim_time_s"], wall
 
 
-def measure(params: Params | None = None, duration: float = 45.0) -> dict:
-    """Every figure of ``springworm bench --perf``."""
-    params = params or Params()
-    scene = build_scene("flat", params)
-    model = scene.spec.compile()
+@dataclass(frozen=True)
+class _Passes:
+    """The interleaved timing passes of the flat crawl: each pass's pipeline and bare-loop wall
+    times (s), whether its bare replay ended in the pipeline's state, and the last pass's
+    trajectory and metrics."""
+
+    traj: Trajectory
+    summary: Metrics
+    pipeline: list[float]
+    bare: list[float]
+    identical: list[bool]
+
+
+def _timed_passes(scene: Scene, model: mujoco.MjModel, duration: float) -> _Passes:
+    """``TIMING_PASSES`` passes, each the pipeline then the bare loop on its controls, after an
+    untimed warm-up crawl."""
+    params = scene.params
     # An untimed pass first, as benchmark harnesses do: the process's first rollout also pays
     # for first calls (imports inside functions, allocator growth), which is not the loop.
     bare_replay(model, rollout(scene, build_gait("forward", params), WARMUP_S, progress=False))
@@ -191,27 +212,60 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
         bare_pass, bare_qpos = bare_replay(model, traj)
         bare.append(bare_pass)
         identical.append(bool(np.array_equal(bare_qpos, traj.qpos_final)))
-    sim_s = float(len(traj.controls) * traj.control_every * scene.params.sim.timestep)
-    pipeline_s, bare_s = float(np.median(pipeline)), float(np.median(bare))
-    ratios = [p / b for p, b in zip(pipeline, bare, strict=True)]
-    profile = profile_replay(model, traj)
+    return _Passes(traj, summary, pipeline, bare, identical)
+
+
+def compile_ms(params: Params) -> float:
+    """The flat scene's compile time (ms): the median of ``COMPILES`` fresh specs."""
     compile_s = []
     for _ in range(COMPILES):
         spec = build_scene("flat", params).spec
         start = time.perf_counter()
         spec.compile()
         compile_s.append(time.perf_counter() - start)
-    process_sim_s, process_wall_s = whole_process(params, duration)
+    return float(np.median(compile_s) * 1e3)
+
+
+def batch_speed(model: mujoco.MjModel, traj: Trajectory) -> BatchSpeed:
+    """``batch_steps_per_s`` on 1 then 2 threads, ``BATCH_PASSES`` times: the medians."""
     passes = [{n: batch_steps_per_s(model, traj, n) for n in (1, 2)} for _ in range(BATCH_PASSES)]
     scalings = [p[2] / p[1] for p in passes]
     sps = {n: float(np.median([p[n] for p in passes])) for n in (1, 2)}
-    ruler = yardstick()
+    return {
+        "rollouts": BATCH_ROLLOUTS,
+        "steps_each": BATCH_STEPS,
+        "steps_per_s": {str(n): v for n, v in sps.items()},
+        "scaling": float(np.median(scalings)),
+        "scaling_passes": scalings,
+    }
+
+
+def render_fps(model: mujoco.MjModel, traj: Trajectory) -> float:
+    """Offscreen frames per second (640x480) replaying the trajectory's first states."""
     start = time.perf_counter()
     frames = sum(
         1
         for _ in render_frames(model, traj.time[:RENDER_FRAMES], traj.qpos, fps=round(1 / RECORD_S))
     )
-    render_s = time.perf_counter() - start
+    return frames / (time.perf_counter() - start)
+
+
+def measure(params: Params | None = None, duration: float = 45.0) -> Perf:
+    """Every figure of ``springworm bench --perf``."""
+    params = params or Params()
+    scene = build_scene("flat", params)
+    model = scene.spec.compile()
+    timed = _timed_passes(scene, model, duration)
+    traj = timed.traj
+    sim_s = float(len(traj.controls) * traj.control_every * scene.params.sim.timestep)
+    pipeline_s, bare_s = float(np.median(timed.pipeline)), float(np.median(timed.bare))
+    ratios = [p / b for p, b in zip(timed.pipeline, timed.bare, strict=True)]
+    profile = profile_replay(model, traj)
+    compiled_ms = compile_ms(params)
+    process_sim_s, process_wall_s = whole_process(params, duration)
+    batch = batch_speed(model, traj)
+    ruler = yardstick()
+    fps = render_fps(model, traj)
     return {
         "flat_forward": {
             "sim_time_s": sim_s,
@@ -221,94 +275,28 @@ def measure(params: Params | None = None, duration: float = 45.0) -> dict:
             "bare_step_real_time_factor": sim_s / bare_s,
             "overhead_ratio": float(np.median(ratios)),
             "overhead_ratio_passes": ratios,
-            "bare_replay_identical": all(identical),
+            "bare_replay_identical": all(timed.identical),
             "us_per_step": bare_s / (sim_s / scene.params.sim.timestep) * 1e6,
-            "mean_speed_mm_s": summary["mean_speed_mm_s"],
+            "mean_speed_mm_s": timed.summary["mean_speed_mm_s"],
             "profile": profile,
         },
-        "batch": {
-            "rollouts": BATCH_ROLLOUTS,
-            "steps_each": BATCH_STEPS,
-            "steps_per_s": {str(n): v for n, v in sps.items()},
-            "scaling": float(np.median(scalings)),
-            "scaling_passes": scalings,
-        },
+        "batch": batch,
         "yardstick": ruler,
-        "compile_ms": float(np.median(compile_s) * 1e3),
-        "render_fps": frames / render_s,
+        "compile_ms": compiled_ms,
+        "render_fps": fps,
         "render_size": [640, 480],
-        "model": {
-            "nv": model.nv,
-            "ngeom": model.ngeom,
-            "timestep": model.opt.timestep,
-            "integrator": params.sim.integrator,
-            "solver": params.contact.solver,
-            "cone": params.contact.cone,
-            "segments": params.backbone.segments,
-        },
+        "model": model_size(model, params),
     }
 
 
-def table(perf: dict) -> str:
-    """The speed figures as lines of text, with the targets of the [bench] issue."""
-    ff, batch = perf["flat_forward"], perf["batch"]
-    humanoid = perf["yardstick"]["humanoid_real_time_factor"]
-    rows = [
-        (
-            "flat_forward.whole_process_real_time_factor",
-            f"{ff['whole_process_real_time_factor']:.2f}",
-            ">= 10 on one core (a fresh process, timed outside)",
-        ),
-        ("flat_forward.real_time_factor", f"{ff['real_time_factor']:.2f}", "the pipeline"),
-        (
-            "flat_forward.bare_step_real_time_factor",
-            f"{ff['bare_step_real_time_factor']:.2f}",
-            "the limit",
-        ),
-        (
-            "flat_forward.overhead_ratio",
-            f"{ff['overhead_ratio']:.3f}",
-            f"<= 1.10 (median of {', '.join(f'{x:.2f}' for x in ff['overhead_ratio_passes'])})",
-        ),
-        ("flat_forward.us_per_step", f"{ff['us_per_step']:.0f}", ""),
-        ("batch.steps_per_s[1]", f"{batch['steps_per_s']['1']:.0f}", ""),
-        ("batch.steps_per_s[2]", f"{batch['steps_per_s']['2']:.0f}", ""),
-        (
-            "batch.scaling",
-            f"{batch['scaling']:.2f}",
-            f">= 1.5 (median of {', '.join(f'{x:.2f}' for x in batch['scaling_passes'])})",
-        ),
-        (
-            "yardstick.humanoid_real_time_factor",
-            f"{perf['yardstick']['humanoid_real_time_factor']:.1f}",
-            f"dm_control's humanoid, bare, {perf['yardstick']['humanoid_us_per_step']:.0f} us/step",
-        ),
-        (
-            "worm / humanoid, per simulated second",
-            f"{humanoid / ff['bare_step_real_time_factor']:.1f}",
-            "the bare steps' ratio",
-        ),
-        ("compile_ms", f"{perf['compile_ms']:.1f}", ""),
-        ("render_fps (640x480)", f"{perf['render_fps']:.1f}", ""),
-    ]
-    prof = ff["profile"]
-    rows += [
-        (
-            f"profile: {'  ' * (name in POSITION_PARTS)}{name.replace('_', ' ')}",
-            f"{us:.0f}",
-            "us/step",
-        )
-        for name, us in prof["stages_us"].items()
-    ]
-    rows += [
-        (
-            "profile: contacts / constraint rows",
-            f"{prof['contacts']:.1f} / {prof['constraint_rows']:.1f}",
-            "",
-        ),
-        ("profile: solver iterations", f"{prof['solver_iterations']:.2f}", "per step"),
-    ]
-    width = max(len(r[0]) for r in rows)
-    return "\n".join(
-        f"{name:<{width}}  {value:>10}  {target}".rstrip() for name, value, target in rows
-    )
+def model_size(model: mujoco.MjModel, params: Params) -> ModelSize:
+    """The measured model's size and solver options."""
+    return {
+        "nv": model.nv,
+        "ngeom": model.ngeom,
+        "timestep": model.opt.timestep,
+        "integrator": params.sim.integrator,
+        "solver": params.contact.solver,
+        "cone": params.contact.cone,
+        "segments": params.backbone.segments,
+    }

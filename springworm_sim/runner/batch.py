@@ -12,12 +12,22 @@ import os
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 from dataclasses import dataclass, field
-from typing import Any, TypeVar
+from typing import Any, TypeVar, overload
 
 import mujoco
 from tqdm import tqdm
 
+from springworm_sim.control.gaits import build_gait
+from springworm_sim.control.remote import parse_commands
+from springworm_sim.interfaces import Controller
 from springworm_sim.params import Params, to_dict, with_overrides
+from springworm_sim.runner.rollout import rollout
+from springworm_sim.scenes import Scene, build_scene
+from springworm_sim.sim import metrics
+from springworm_sim.sim.simulation import Trajectory
+
+Metrics = dict[str, Any]
+"""A rollout's metrics, as the ``springworm rollout`` JSON holds them."""
 
 
 @dataclass(frozen=True)
@@ -34,29 +44,48 @@ class RolloutJob:
     commands: tuple[str, ...] = ()  # remote-control lines; replaces ``gait`` when given
 
 
-def run_job(job: RolloutJob) -> dict:
-    """Simulate one job and return its metrics (the ``springworm rollout`` JSON)."""
-    from springworm_sim.control.gaits import build_gait
-    from springworm_sim.control.remote import parse_commands
-    from springworm_sim.runner.rollout import rollout
-    from springworm_sim.scenes import build_scene
-    from springworm_sim.sim import metrics
+@dataclass(frozen=True)
+class RolloutRun:
+    """A job's rollout: the trajectory, what it ran on (for videos and phase tables) and its
+    metrics."""
 
+    scene: Scene
+    controller: Controller
+    trajectory: Trajectory
+    metrics: Metrics
+
+
+def run_job(job: RolloutJob) -> Metrics:
+    """Simulate one job and return its metrics (the ``springworm rollout`` JSON)."""
     params = with_overrides(job.params, list(job.overrides))
     scene = build_scene(job.scene, params, job.payload)
     controller = (
         parse_commands(list(job.commands), params) if job.commands else build_gait(job.gait, params)
     )
-    traj = rollout(scene, controller, job.duration, progress=False, seed=job.seed)
-    return {
-        "scene": job.scene,
-        "gait": "remote" if job.commands else job.gait,
-        "seed": job.seed,
-        **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
-        "payload_kg": job.payload,
-        "mujoco_version": mujoco.__version__,
-        "params": to_dict(params),
-    }
+    return run_rollout(job, scene, controller).metrics
+
+
+def run_rollout(
+    job: RolloutJob, scene: Scene, controller: Controller, progress: bool = False
+) -> RolloutRun:
+    """Drive ``scene`` with ``controller`` (both built from ``job``: ``run_job`` builds them,
+    ``springworm rollout`` too, to name its options in errors) for the job's duration and seed;
+    the metrics name the job's scene, gait and payload, and the scene's parameters."""
+    traj = rollout(scene, controller, job.duration, progress=progress, seed=job.seed)
+    return RolloutRun(
+        scene,
+        controller,
+        traj,
+        {
+            "scene": job.scene,
+            "gait": "remote" if job.commands else job.gait,
+            "seed": job.seed,
+            **metrics.summarise(traj, scene.surface, controller.direction, scene.crossing),
+            "payload_kg": job.payload,
+            "mujoco_version": mujoco.__version__,
+            "params": to_dict(scene.params),
+        },
+    )
 
 
 def default_workers() -> int:
@@ -67,21 +96,46 @@ def default_workers() -> int:
 
 
 Job = TypeVar("Job")
+Result = TypeVar("Result")
 
 
+@overload
+def run_batch(
+    jobs: Sequence[RolloutJob],
+    workers: int | None = None,
+    processes: bool = False,
+    progress: bool = True,
+) -> list[Metrics]: ...
+
+
+@overload
 def run_batch(
     jobs: Sequence[Job],
     workers: int | None = None,
     processes: bool = False,
     progress: bool = True,
-    fn: Callable[[Job], Any] = run_job,
+    *,
+    fn: Callable[[Job], Result],
+) -> list[Result]: ...
+
+
+def run_batch(
+    jobs: Sequence[Any],
+    workers: int | None = None,
+    processes: bool = False,
+    progress: bool = True,
+    fn: Callable[[Any], Any] = run_job,
 ) -> list[Any]:
-    """Run ``fn`` on every job on a pool of ``workers`` threads (or processes), with a
-    progress bar; results come back in the order of ``jobs``."""
+    """Run ``fn`` (by default ``run_job``) on every job on a pool of ``workers`` threads (or
+    processes), with a progress bar; results come back in the order of ``jobs``."""
     workers = min(len(jobs), workers or default_workers()) or 1
-    pool: type[Executor] = ProcessPoolExecutor if processes else ThreadPoolExecutor
+    executor: Executor = (
+        ProcessPoolExecutor(max_workers=workers)
+        if processes
+        else ThreadPoolExecutor(max_workers=workers)
+    )
     with (
-        pool(max_workers=workers) as executor,
+        executor,
         tqdm(total=len(jobs), unit="rollout", disable=not progress, leave=False) as bar,
     ):
         futures = [executor.submit(fn, job) for job in jobs]

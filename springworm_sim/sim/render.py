@@ -13,8 +13,12 @@ from pathlib import Path
 import imageio.v3 as iio
 import mujoco
 import numpy as np
+import numpy.typing as npt
 
 from springworm_sim import names
+
+Image = npt.NDArray[np.uint8]
+"""An RGB image, (height, width, 3)."""
 
 
 def use_offscreen_gl() -> None:
@@ -63,16 +67,17 @@ def render_frame(
     width: int = 960,
     height: int = 720,
     camera: mujoco.MjvCamera | str | None = None,
-) -> np.ndarray:
+) -> Image:
     """RGB image (height, width, 3) of the current state from ``camera`` (default: tracking)."""
     use_offscreen_gl()
     cam = tracking_camera(model, data) if camera is None else camera
     with mujoco.Renderer(model, height=height, width=width) as renderer:
         renderer.update_scene(data, camera=cam)
-        return renderer.render().copy()
+        image: Image = renderer.render().copy()
+        return image
 
 
-def save_png(image: np.ndarray, path: str | Path) -> None:
+def save_png(image: Image, path: str | Path) -> None:
     """Write an RGB image as PNG."""
     iio.imwrite(path, image)
 
@@ -82,14 +87,14 @@ Decorate = Callable[[mujoco.MjModel, mujoco.MjData, mujoco.MjvScene, int], None]
 
 def render_frames(
     model: mujoco.MjModel,
-    times: np.ndarray,
-    qpos: np.ndarray,
+    times: npt.NDArray[np.float64],
+    qpos: npt.NDArray[np.float64],
     camera: str = "track",
     width: int = 640,
     height: int = 480,
     fps: int = 25,
     decorate: Decorate | None = None,
-) -> Iterator[np.ndarray]:
+) -> Iterator[Image]:
     """Replay recorded states as RGB frames at ``fps`` of simulated time (the real pace).
 
     ``camera`` is ``track`` (a free camera that follows the worm) or a model camera's name,
@@ -116,8 +121,8 @@ def render_frames(
 
 def render_video(
     model: mujoco.MjModel,
-    times: np.ndarray,
-    qpos: np.ndarray,
+    times: npt.NDArray[np.float64],
+    qpos: npt.NDArray[np.float64],
     path: str | Path,
     camera: str = "track",
     width: int = 640,
