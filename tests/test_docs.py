@@ -41,7 +41,7 @@ def _anchor(heading: str) -> str:
 
 def test_readme_results_table_is_the_committed_suites():
     script = _results_script()
-    table = script.results_table(script.load_suite(ROOT / "docs/results/bench.json"))
+    table = script.results_table(ROOT / "docs/results/bench.json")
     assert script.between_markers(README.read_text()) == table, (
         "README results table stale: python scripts/results_table.py --write"
     )

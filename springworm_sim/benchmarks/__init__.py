@@ -27,6 +27,7 @@ from springworm_sim.benchmarks.registry import (
 )
 from springworm_sim.benchmarks.reporting import (
     format_value,
+    headline_table,
     perf_table,
     report,
     summary_line,
@@ -58,6 +59,7 @@ __all__ = [
     "at_most",
     "equals",
     "format_value",
+    "headline_table",
     "mission_metrics",
     "perf_table",
     "report",

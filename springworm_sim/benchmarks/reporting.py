@@ -123,6 +123,27 @@ def verdict(scenario: ScenarioResult, check: CheckResult, markdown: bool = False
     return "**no**" if markdown else "FAIL"
 
 
+def headline_table(suite: SuiteResult) -> str:
+    """The README's results: one Markdown row a scenario (its headline figure against the
+    article's threshold, and the source), then how many passed and the command that ran them."""
+    rows = [
+        "| scenario | figure | value | threshold | pass | source |",
+        "|---|---|---|---|---|---|",
+    ]
+    for s in suite.scenarios:
+        c = next(c for c in s.checks if c.metric == s.figure)
+        rows.append(
+            f"| `{s.name}` | {c.metric} | {format_value(c.value)} | {c.threshold} "
+            f"| {verdict(s, c, markdown=True)} | {c.source} |"
+        )
+    passed = sum(s.passed for s in suite.scenarios)
+    command = "springworm bench" + (" --quick" if suite.quick else "")
+    if suite.seeds > 1:
+        command += f" --seeds {suite.seeds}"
+    rows += ["", f"{passed} of {len(suite.scenarios)} scenarios pass (`{command}`)."]
+    return "\n".join(rows)
+
+
 def _label(scenario: ScenarioResult) -> str:
     """A scenario's name, with the seed shown and how many seeds passed when it ran several."""
     seeds = scenario.seeds
