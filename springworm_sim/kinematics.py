@@ -153,6 +153,35 @@ def arc_to_cable_deltas(
     return (length - l0)[..., None] - th[..., None] * d
 
 
+def _compatible_deltas(dl: ArrayLike, tol: float) -> NDArray[np.float64]:
+    """``dl`` as a float array (..., 4), checked to be a constant-curvature arc's cable changes:
+    dl1 + dl3 = dl2 + dl4 within ``tol``."""
+    d = _finite("dl", dl)
+    if d.ndim < 1 or d.shape[-1] != 4:
+        raise ValueError(f"dl must have a last dimension of size 4, got shape {d.shape}")
+    d1, d2, d3, d4 = np.moveaxis(d, -1, 0)
+    mismatch = np.abs(d1 + d3 - d2 - d4)
+    if np.any(mismatch > tol):
+        raise ValueError(
+            "dl is incompatible with a constant-curvature arc: |dl1 + dl3 - dl2 - dl4| = "
+            f"{mismatch.max():.6g} m exceeds tol = {tol:.6g} m"
+        )
+    return d
+
+
+def _check_recovered_arc(
+    length: NDArray[np.float64], theta: NDArray[np.float64], l_min: float, l0: float, tol: float
+) -> None:
+    """Refuse a recovered arc bent beyond pi or with its length outside [l_min, l0] (+- tol)."""
+    if np.any(theta > np.pi + _ANGLE_SLACK):
+        raise ValueError(f"dl implies theta = {theta.max():.6g} rad > pi")
+    if np.any((length < l_min - tol) | (length > l0 + tol)):
+        raise ValueError(
+            f"dl implies l in [{length.min():.6g}, {length.max():.6g}] m, outside "
+            f"[l_min, l0] = [{l_min:.6g}, {l0:.6g}] m"
+        )
+
+
 def cable_deltas_to_arc(
     dl: ArrayLike,
     *,
@@ -176,27 +205,13 @@ def cable_deltas_to_arc(
     if l_min > l0:
         raise ValueError(f"l_min = {l_min:.6g} must not exceed l0 = {l0:.6g}")
     tol = _non_negative("tol", tol)
-    d = _finite("dl", dl)
-    if d.ndim < 1 or d.shape[-1] != 4:
-        raise ValueError(f"dl must have a last dimension of size 4, got shape {d.shape}")
+    d = _compatible_deltas(dl, tol)
     d1, d2, d3, d4 = np.moveaxis(d, -1, 0)
-    mismatch = np.abs(d1 + d3 - d2 - d4)
-    if np.any(mismatch > tol):
-        raise ValueError(
-            "dl is incompatible with a constant-curvature arc: |dl1 + dl3 - dl2 - dl4| = "
-            f"{mismatch.max():.6g} m exceeds tol = {tol:.6g} m"
-        )
     length = l0 + d.sum(axis=-1) / 4.0
     theta_cos = (d1 + d2 - d3 - d4) / (4.0 * a)
     theta_sin = (d2 + d3 - d1 - d4) / (4.0 * b)
     theta = np.hypot(theta_cos, theta_sin)
-    if np.any(theta > np.pi + _ANGLE_SLACK):
-        raise ValueError(f"dl implies theta = {theta.max():.6g} rad > pi")
-    if np.any((length < l_min - tol) | (length > l0 + tol)):
-        raise ValueError(
-            f"dl implies l in [{length.min():.6g}, {length.max():.6g}] m, outside "
-            f"[l_min, l0] = [{l_min:.6g}, {l0:.6g}] m"
-        )
+    _check_recovered_arc(length, theta, l_min, l0, tol)
     phi = np.where(theta == 0.0, 0.0, _wrap_angle(np.arctan2(theta_sin, theta_cos)))
     return np.asarray(np.clip(length, l_min, l0)), np.asarray(np.minimum(theta, np.pi)), phi
 

@@ -25,7 +25,7 @@ import numpy as np
 
 from springworm_sim.params import ParamError
 from springworm_sim.robot.worm import CAMERA_FOVY_DEG, LAMP_CUTOFF_DEG
-from springworm_sim.scenes.rpv import VesselLayout
+from springworm_sim.scenes.vessel import VesselLayout
 
 
 @dataclass(frozen=True)

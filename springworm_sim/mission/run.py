@@ -121,18 +121,13 @@ def grade(
     """The mission metrics (lengths in mm) and each weld's inspection."""
     params = params or MissionParams()
     track = surface_point(scene, metrics.body_centre(traj))
-    start = scene.vessel.start
     to_top = np.linalg.norm(track - route.top, axis=1)
-    back = float(np.linalg.norm(track[-1] - start))
-    every = max(1, round(PATH_SAMPLE_S / (traj.time[1] - traj.time[0])))
-    coarse = np.vstack([track[::every], track[-1:]])
+    back = float(np.linalg.norm(track[-1] - scene.vessel.start))
     welds = inspect_welds(traj.time, views.positions, views.frames, scene.vessel)
-    onsets = views.touching & ~np.vstack([np.zeros_like(views.touching[:1]), views.touching[:-1]])
     fell = metrics.fell(traj, scene.surface)
     reached = bool(to_top.min() <= params.top_tolerance)
     returned = back <= params.return_tolerance
     finished = bool(traj.info.get("finished", False))
-    sim_time = float(traj.time[-1])
     result = {
         "completed": finished and reached and returned and not fell,
         "reached_top": reached,
@@ -140,28 +135,51 @@ def grade(
         "fell": fell,
         "welds_total": len(welds),
         "welds_inspected": sum(w.inspected for w in welds),
-        "collisions": int(onsets.sum()),
-        "sim_time_s": sim_time,
-        "wall_time_s": traj.wall_time_s,
-        "real_time_factor": sim_time / traj.wall_time_s if traj.wall_time_s > 0 else None,
-        "path_length_mm": float(np.linalg.norm(np.diff(coarse, axis=0), axis=1).sum() * 1e3),
+        "collisions": _collisions(views.touching),
+        **_timing(traj),
+        "path_length_mm": _path_length_mm(traj, track),
         "planned_path_length_mm": route.length * 1e3,
         "closest_to_top_mm": float(to_top.min() * 1e3),
         "return_error_mm": back * 1e3,
         "commands_finished": finished,
         "max_slip_mm": metrics.max_slip(traj, scene.surface) * 1e3,
-        "welds": [
-            {
-                "name": w.name,
-                "inspected": w.inspected,
-                "seen_s": w.seen_s,
-                "closest_mm": w.closest_m * 1e3,
-            }
-            for w in welds
-            if w.seen_s > 0
-        ],
+        "welds": [_weld_row(w) for w in welds if w.seen_s > 0],
     }
     return result, welds
+
+
+def _collisions(touching: np.ndarray) -> int:
+    """How many times the worm came to touch a nozzle: the samples where a touch begins."""
+    onsets = touching & ~np.vstack([np.zeros_like(touching[:1]), touching[:-1]])
+    return int(onsets.sum())
+
+
+def _timing(traj: Trajectory) -> dict[str, float | None]:
+    """Simulated and wall-clock time (s), and how many times faster than real time it ran."""
+    sim_time = float(traj.time[-1])
+    return {
+        "sim_time_s": sim_time,
+        "wall_time_s": traj.wall_time_s,
+        "real_time_factor": sim_time / traj.wall_time_s if traj.wall_time_s > 0 else None,
+    }
+
+
+def _path_length_mm(traj: Trajectory, track: np.ndarray) -> float:
+    """Length (mm) of the track summed over points ``PATH_SAMPLE_S`` apart, and its end: the
+    route the worm took, not its gait's sway."""
+    every = max(1, round(PATH_SAMPLE_S / (traj.time[1] - traj.time[0])))
+    coarse = np.vstack([track[::every], track[-1:]])
+    return float(np.linalg.norm(np.diff(coarse, axis=0), axis=1).sum() * 1e3)
+
+
+def _weld_row(weld: WeldResult) -> dict[str, Any]:
+    """A weld's inspection as the metrics list it (lengths in mm)."""
+    return {
+        "name": weld.name,
+        "inspected": weld.inspected,
+        "seen_s": weld.seen_s,
+        "closest_mm": weld.closest_m * 1e3,
+    }
 
 
 def weld_marker(scene: RpvScene, views: Views) -> Decorate:

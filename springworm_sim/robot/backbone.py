@@ -3,27 +3,29 @@
 The spring is a chain of ``segments`` rigid bodies between the tail and head plates, joined by
 ``segments + 1`` elastic elements of equal length. Each element is a pivot at its midpoint with
 pitch, yaw and twist hinges and an axial slide, whose stiffness is the spring's over the
-element's share of the coils. Four corner sites on every body carry the cables.
+element's share of the coils. Four corner sites on every body carry the cables; the cable drive
+is ``robot.cables``, whose readers ``cable_runs`` and ``cable_tensions`` import from here too.
 """
 
 from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from springworm_sim import kinematics, names
-from springworm_sim.params import Backbone, Cables, Params
+from springworm_sim import names
+from springworm_sim.params import Backbone, Params
+from springworm_sim.robot.cables import cable_runs as cable_runs
+from springworm_sim.robot.cables import cable_tensions as cable_tensions
+from springworm_sim.robot.cables import corner_offsets
+from springworm_sim.robot.inertial import joint_damping, set_inertial
 
 SPRING_RGBA = (0.62, 0.64, 0.68, 1.0)
 PLATE_RGBA = (0.78, 0.78, 0.80, 1.0)
-CABLE_RGBA = (0.95, 0.95, 0.85, 1.0)
 MIN_PIECE = 1e-4  # m, helix pieces shorter than this (a cut at a corner) are not drawn
 
 
@@ -56,11 +58,6 @@ def spring_stiffness(bb: Backbone) -> SpringStiffness:
         yaw=1.0 / (4 * n * (a / ei + b / gj)),
         twist=ei / (4 * n * (a + b)),
     )
-
-
-def corner_offsets(cables: Cables) -> NDArray[np.float64]:
-    """Cable hole positions (x_i, y_i) in the section, cables 1..4, as in ``kinematics``."""
-    return kinematics.cable_offsets(cables.hole_x, cables.hole_y)
 
 
 def ring_inertia(mass: float, a: float, b: float, length: float) -> NDArray[np.float64]:
@@ -112,27 +109,41 @@ def helix_pieces(
     return pieces
 
 
-def set_inertial(
-    body: mujoco.MjsBody,
-    mass: float,
-    inertia: Sequence[float] | NDArray[np.float64],
-    com: Sequence[float] | NDArray[np.float64] = (0.0, 0.0, 0.0),
-) -> None:
-    """Give a body its own mass, principal inertia and centre of mass; its geoms add none.
-
-    The centre of mass is always set: ``MjSpec.to_xml`` (MuJoCo 4.0.1) drops the <inertial>
-    of a body whose ``ipos`` was never assigned, and the written file would lose its mass.
-    """
-    body.mass, body.inertia, body.ipos = mass, list(inertia), list(com)
-    body.explicitinertial = True
+def element_stiffness(bb: Backbone) -> SpringStiffness:
+    """Stiffness of each of the chain's ``segments + 1`` elastic elements: in series, each is
+    ``segments + 1`` times as stiff as the whole spring."""
+    n_el = bb.segments + 1
+    whole = spring_stiffness(bb)
+    return SpringStiffness(*(n_el * v for v in (whole.axial, whole.pitch, whole.yaw, whole.twist)))
 
 
-def joint_damping(stiffness: float, inertia: float, ratio: float) -> float:
-    """Damping that gives a joint's local mode (stiffness on one body's inertia) this ratio."""
-    return 2.0 * ratio * math.sqrt(stiffness * inertia)
+@dataclass(frozen=True)
+class _Chain:
+    """What the chain's nodes share: the element's length, stiffness and wire mass, a segment's
+    inertia, the cable holes, and the helix pieces, each on the node it rides on."""
+
+    bb: Backbone
+    h: float
+    joint_k: SpringStiffness
+    m_node: float
+    ring: NDArray[np.float64]
+    offsets: NDArray[np.float64]
+    pieces: list[tuple[int, NDArray[np.float64], NDArray[np.float64]]]
+
+
+def _chain(params: Params) -> _Chain:
+    """The chain's layout from the backbone and cable parameters."""
+    bb = params.backbone
+    n_el = bb.segments + 1
+    h = bb.rest_length / n_el
+    m_node = bb.mass / n_el
+    ring = ring_inertia(m_node, bb.section_x / 2.0, bb.section_y / 2.0, h)
+    offsets = corner_offsets(params.cables)
+    return _Chain(bb, h, element_stiffness(bb), m_node, ring, offsets, helix_pieces(bb, n_el))
 
 
 def _add_corner_sites(body: mujoco.MjsBody, name: str, offsets: NDArray[np.float64]) -> None:
+    """The sites of the four cable holes in a body, cables 1..4, which the tendons run through."""
     for i, (x, y) in enumerate(offsets, start=1):
         body.add_site(
             name=names.corner_site(name, i),
@@ -143,22 +154,36 @@ def _add_corner_sites(body: mujoco.MjsBody, name: str, offsets: NDArray[np.float
         )
 
 
-def _add_element_joints(
-    body: mujoco.MjsBody,
-    k: int,
-    h: float,
-    joint_k: SpringStiffness,
-    inertia: NDArray[np.float64],
-    mass: float,
-    bb: Backbone,
-) -> None:
+def _add_origin_site(body: mujoco.MjsBody, name: str) -> None:
+    """A plate's frame origin (O0 or O1), which the head pose sensors read."""
+    body.add_site(name=name, pos=[0, 0, 0], size=[0.002, 0, 0], group=names.GROUP_COLLISION)
+
+
+def _dress(body: mujoco.MjsBody, chain: _Chain, node: int) -> None:
+    """Draw the helix pieces that ride on ``node`` (visual, massless)."""
+    for owner, p0, p1 in chain.pieces:
+        if owner == node:
+            body.add_geom(
+                type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+                fromto=[*p0, *p1],
+                size=[chain.bb.wire_diameter / 2, 0, 0],
+                rgba=SPRING_RGBA,
+                contype=0,
+                conaffinity=0,
+                group=names.GROUP_SPRING,
+                mass=0,
+            )
+
+
+def _add_element_joints(body: mujoco.MjsBody, k: int, chain: _Chain) -> None:
     """Pitch, yaw and twist hinges at the element's midpoint, then the axial slide.
 
     The slide's ``springref`` is the element's share of the precompression: the model's rest
     pose is the assembled, precompressed spring and the free length is where the slide is at
     rest. Damping is ``damping_ratio`` of each joint's local mode (critical = 2 sqrt(k I)).
     """
-    pivot = [0.0, 0.0, -h / 2.0]
+    bb, joint_k, inertia = chain.bb, chain.joint_k, chain.ring
+    pivot = [0.0, 0.0, -chain.h / 2.0]
     zeta = bb.damping_ratio
     hinge = mujoco.mjtJoint.mjJNT_HINGE
     for dof, axis, k_rot, i_rot in (
@@ -180,8 +205,42 @@ def _add_element_joints(
         axis=[0, 0, 1],
         stiffness=joint_k.axial,
         springref=bb.precompression / (bb.segments + 1),
-        damping=joint_damping(joint_k.axial, mass, zeta),
+        damping=joint_damping(joint_k.axial, chain.m_node, zeta),
     )
+
+
+def _add_belly(body: mujoco.MjsBody, bb: Backbone) -> None:
+    """A thin box on a segment's wire outline: the belly and flanks touch the terrain."""
+    a, b, r = bb.section_x / 2.0, bb.section_y / 2.0, bb.wire_diameter / 2
+    body.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[a + r, b + r, r],
+        contype=names.BODY_BIT,
+        conaffinity=0,
+        group=names.GROUP_COLLISION,
+        rgba=[0.5, 0.5, 0.9, 0.3],
+    )
+
+
+def _add_node(
+    parent: mujoco.MjsBody,
+    k: int,
+    chain: _Chain,
+    inertial: tuple[float, NDArray[np.float64], NDArray[np.float64]] | None = None,
+) -> mujoco.MjsBody:
+    """Node k of the chain, one element beyond ``parent``: a wire segment, or the head plate
+    with its own ``inertial`` (mass, inertia, centre of mass)."""
+    name = names.segment(k) if inertial is None else names.HEAD
+    body = parent.add_body(name=name, pos=[0, 0, chain.h])
+    if inertial is None:
+        set_inertial(body, chain.m_node, chain.ring)
+        _add_belly(body, chain.bb)
+    else:
+        set_inertial(body, *inertial)
+    _add_element_joints(body, k, chain)
+    _add_corner_sites(body, name, chain.offsets)
+    _dress(body, chain, k)
+    return body
 
 
 def build_backbone(
@@ -196,65 +255,16 @@ def build_backbone(
     The tail body's frame is O0 (the tail plate's inner face); the head body's frame is O1.
     ``head_mass``, ``head_inertia`` and ``head_com`` describe everything rigid on the head plate.
     """
-    bb = params.backbone
-    n_el = bb.segments + 1
-    h = bb.rest_length / n_el
-    a, b = bb.section_x / 2.0, bb.section_y / 2.0
-    whole = spring_stiffness(bb)
-    # Elements in series: each has n_el times the whole spring's stiffness.
-    joint_k = SpringStiffness(
-        *(n_el * v for v in (whole.axial, whole.pitch, whole.yaw, whole.twist))
-    )
-    m_node = bb.mass / n_el
-    offsets = corner_offsets(params.cables)
-    pieces = helix_pieces(bb, n_el)
-
-    def dress(body: mujoco.MjsBody, node: int) -> None:
-        for owner, p0, p1 in pieces:
-            if owner == node:
-                body.add_geom(
-                    type=mujoco.mjtGeom.mjGEOM_CAPSULE,
-                    fromto=[*p0, *p1],
-                    size=[bb.wire_diameter / 2, 0, 0],
-                    rgba=SPRING_RGBA,
-                    contype=0,
-                    conaffinity=0,
-                    group=names.GROUP_SPRING,
-                    mass=0,
-                )
-
-    _add_corner_sites(tail, names.TAIL, offsets)
-    tail.add_site(
-        name=names.TAIL_ORIGIN, pos=[0, 0, 0], size=[0.002, 0, 0], group=names.GROUP_COLLISION
-    )
-    dress(tail, 0)
+    chain = _chain(params)
+    n_el = chain.bb.segments + 1
+    _add_corner_sites(tail, names.TAIL, chain.offsets)
+    _add_origin_site(tail, names.TAIL_ORIGIN)
+    _dress(tail, chain, 0)
     parent = tail
-    for k in range(1, n_el + 1):
-        is_head = k == n_el
-        name = names.HEAD if is_head else names.segment(k)
-        body = parent.add_body(name=name, pos=[0, 0, h])
-        if is_head:
-            set_inertial(body, head_mass + m_node / 2, head_inertia, head_com)
-        else:
-            set_inertial(body, m_node, ring_inertia(m_node, a, b, h))
-            # A thin box on the wire outline: the belly and flanks touch the terrain.
-            body.add_geom(
-                type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=[a + bb.wire_diameter / 2, b + bb.wire_diameter / 2, bb.wire_diameter / 2],
-                contype=names.BODY_BIT,
-                conaffinity=0,
-                group=names.GROUP_COLLISION,
-                rgba=[0.5, 0.5, 0.9, 0.3],
-            )
-        ring = ring_inertia(m_node, a, b, h)
-        _add_element_joints(body, k, h, joint_k, ring, m_node, bb)
-        _add_corner_sites(body, name, offsets)
-        dress(body, k)
-        parent = body
-    head = parent
-    head.add_site(
-        name=names.HEAD_ORIGIN, pos=[0, 0, 0], size=[0.002, 0, 0], group=names.GROUP_COLLISION
-    )
+    for k in range(1, n_el):
+        parent = _add_node(parent, k, chain)
+    head = _add_node(parent, n_el, chain, (head_mass + chain.m_node / 2, head_inertia, head_com))
+    _add_origin_site(head, names.HEAD_ORIGIN)
     return head
 
 
@@ -271,112 +281,3 @@ def add_plate(body: mujoco.MjsBody, bb: Backbone, outward: float) -> None:
         group=names.GROUP_BODY,
         mass=0,
     )
-
-
-# The taut cable's row: stiffer than the reel servo (200 kN/m against 20 kN/m at a 1 ms step;
-# at longer steps MuJoCo stretches the 2 ms time constant to two steps, about 89 kN/m at 1.5
-# ms; at least 8x, as tests/test_model.py checks), so the servo sets the cable's compliance.
-CABLE_LIMIT_SOLREF = (0.002, 1.0)
-CABLE_LIMIT_SOLIMP = (0.99, 0.999, 1e-4, 0.5, 2.0)
-REEL_END_MASS = 1e-9  # kg: the cable's end on the reel carries no mass of its own (armature)
-
-
-def add_cables(spec: mujoco.MjSpec, params: Params) -> None:
-    """Four spatial tendons through every corner site, each ending on a reel driven by a
-    position servo; a cable pulls when taut and goes slack, never pushes.
-
-    Each reel is a slide on the head plate along its normal, carrying the cable's end
-    ``reel_travel`` above the hole at rest: winding in moves it out by s = reel angle x r.
-    The tendon runs tail to head and up to the reel; its length limit (the cable's fixed
-    length) is a one-sided constraint, so the taut cable pulls. The servo acts on the reel's
-    own joint: its stiffness sits on one degree of freedom, not across the chain, which keeps
-    the discrete integrator's solve as cheap as the chain alone (a servo on tendon length
-    couples every joint the cable crosses and cost 2x the step time). Control: the reel angle
-    paid out from rest (rad), so a taut cable's backbone run is rest_length + ctrl r.
-    """
-    bb, cb = params.backbone, params.cables
-    n_el = bb.segments + 1
-    bodies = [names.TAIL] + [names.segment(k) for k in range(1, n_el)] + [names.HEAD]
-    r = cb.reel_radius
-    head = spec.body(names.HEAD)
-    for i, (x, y) in enumerate(corner_offsets(cb), start=1):
-        drum = head.add_body(name=names.reel_body(i), pos=[x, y, cb.reel_travel])
-        set_inertial(drum, REEL_END_MASS, [1e-12] * 3)
-        drum.add_joint(
-            name=names.reel_joint(i),
-            type=mujoco.mjtJoint.mjJNT_SLIDE,
-            axis=[0, 0, 1],
-            armature=cb.reel_armature,
-            damping=cb.reel_damping,
-        )
-        drum.add_site(name=names.reel_site(i), size=[0.001, 0, 0], group=names.GROUP_COLLISION)
-        # Drawn in the hidden collision group: the leg out to the reel slide is a model
-        # artefact (it pokes out of the head as the reel winds), not where the cable goes.
-        tendon = spec.add_tendon(
-            name=names.cable(i),
-            width=max(cb.diameter, 0.0006),
-            rgba=CABLE_RGBA,
-            group=names.GROUP_COLLISION,
-            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-            range=[0.0, bb.rest_length + cb.reel_travel],
-            solref_limit=list(CABLE_LIMIT_SOLREF),
-            solimp_limit=list(CABLE_LIMIT_SOLIMP),
-        )
-        for body in bodies:
-            tendon.wrap_site(names.corner_site(body, i))
-        tendon.wrap_site(names.reel_site(i))
-        act = spec.add_actuator(
-            name=names.reel(i), target=names.reel_joint(i), trntype=mujoco.mjtTrn.mjTRN_JOINT
-        )
-        act.set_to_position(kp=cb.stiffness * r**2, dampratio=1.0)
-        act.gear[0] = -1.0 / r
-        act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
-        act.forcerange = [-cb.force_limit * r, cb.force_limit * r]
-        act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
-        act.ctrlrange = [-bb.rest_length / r, (cb.reel_travel - 0.002) / r]
-        spec.add_sensor(
-            name=names.cable_length_sensor(i),
-            type=mujoco.mjtSensor.mjSENS_TENDONPOS,
-            objtype=mujoco.mjtObj.mjOBJ_TENDON,
-            objname=names.cable(i),
-        )
-        spec.add_sensor(
-            name=names.reel_torque_sensor(i),
-            type=mujoco.mjtSensor.mjSENS_ACTUATORFRC,
-            objtype=mujoco.mjtObj.mjOBJ_ACTUATOR,
-            objname=names.reel(i),
-        )
-
-
-def reel_joints(model: mujoco.MjModel) -> list[Any]:
-    """The reel slides of cables 1..4 in a compiled model (MuJoCo's joint views, untyped)."""
-    return [model.joint(names.reel_joint(i)) for i in range(1, names.N_CABLES + 1)]
-
-
-def cable_runs(model: mujoco.MjModel) -> Callable[[mujoco.MjData], NDArray[np.float64]]:
-    """A reader of each cable's run along the backbone (m), cables 1..4: its tendon less the
-    leg up to the reel, which is the reel's travel plus what it has wound in (its encoder).
-    The indices are looked up once, so the reader can run every sample of a loop."""
-    reels = reel_joints(model)
-    tendons = np.array([model.tendon(names.cable(i)).id for i in range(1, names.N_CABLES + 1)])
-    wound = np.array([reel.qposadr[0] for reel in reels])
-    travel = np.array([model.body_pos[reel.bodyid[0], 2] for reel in reels])
-    return lambda data: data.ten_length[tendons] - travel - data.qpos[wound]
-
-
-def cable_tensions(model: mujoco.MjModel) -> Callable[[mujoco.MjData], NDArray[np.float64]]:
-    """A reader of each cable's tension (N), cables 1..4, as a gauge on the line reads it: the
-    force in its taut-length row, 0 when slack. Not the reel servo's force, which the motor's
-    damping (``cables.reel_damping``) shares while the reel turns."""
-    cable = np.full(model.ntendon, -1)
-    cable[[model.tendon(names.cable(i)).id for i in range(1, names.N_CABLES + 1)]] = np.arange(
-        names.N_CABLES
-    )
-
-    def read(data: mujoco.MjData) -> NDArray[np.float64]:
-        rows = np.flatnonzero(data.efc_type == mujoco.mjtConstraint.mjCNSTR_LIMIT_TENDON)
-        out = np.zeros(names.N_CABLES)
-        out[cable[data.efc_id[rows]]] = data.efc_force[rows]
-        return out
-
-    return read

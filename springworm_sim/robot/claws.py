@@ -10,6 +10,7 @@ the contact gap. The magnet housing (on the cantilever) touches non-magnetic sur
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
@@ -17,7 +18,7 @@ from numpy.typing import NDArray
 
 from springworm_sim import names
 from springworm_sim.params import Params
-from springworm_sim.robot.backbone import joint_damping, set_inertial
+from springworm_sim.robot.inertial import joint_damping, set_inertial
 
 SHEET_RGBA = (0.70, 0.72, 0.76, 1.0)
 MAGNET_RGBA = (0.85, 0.45, 0.15, 1.0)
@@ -77,7 +78,39 @@ def build_claw(
     """
     c, bb = params.claws, params.backbone
     centre = np.array([0.0, -sheet_depth(params), outward * (bb.plate_thickness + c.offset)])
-    # Hub disc and the connector bracket up to the plate: visual, rigid with the plate.
+    _add_hub(plate, centre, outward, params)
+    for j in range(names.MAGNETS_PER_CLAW):
+        arm = _arm(j, outward)
+        tab = _add_tab(plate, claw, centre, arm, params)
+        face = np.array([0.0, -(c.sheet_thickness + c.magnet_height) / 2, 0.0])
+        magnet_pos = arm.radial * magnet_arm(params) + face
+        _add_housing(tab, magnet_pos, params)
+        mag = _add_magnet(tab, claw, magnet_pos, arm, params)
+        _add_magnet_actuator(spec, claw, arm.j, mag, params)
+
+
+@dataclass(frozen=True)
+class _Arm:
+    """Cantilever j's place in the sheet: its angle from the claw's outer edge, the unit vector
+    along it, and which plate the claw is on (``outward`` +1 head, -1 tail)."""
+
+    j: int
+    alpha: float
+    radial: NDArray[np.float64]
+    outward: float
+
+
+def _arm(j: int, outward: float) -> _Arm:
+    """Cantilever j of the claw's five, spread evenly round the hub."""
+    alpha = 2 * math.pi * j / names.MAGNETS_PER_CLAW
+    return _Arm(j, alpha, np.array([math.sin(alpha), 0.0, outward * math.cos(alpha)]), outward)
+
+
+def _add_hub(
+    plate: mujoco.MjsBody, centre: NDArray[np.float64], outward: float, params: Params
+) -> None:
+    """Hub disc and the connector bracket up to the plate: visual, rigid with the plate."""
+    c, bb = params.claws, params.backbone
     plate.add_geom(
         type=mujoco.mjtGeom.mjGEOM_CYLINDER,
         pos=centre,
@@ -100,88 +133,118 @@ def build_claw(
         group=names.GROUP_BODY,
         mass=0,
     )
-    k_tab = cantilever_stiffness(params)
-    arm = magnet_arm(params)
-    r_mag, h_mag = c.magnet_diameter / 2, c.magnet_height
+
+
+def _add_tab(
+    plate: mujoco.MjsBody, claw: str, centre: NDArray[np.float64], arm: _Arm, params: Params
+) -> mujoco.MjsBody:
+    """A cantilever: a link hinged at the hub's edge that bends out of the sheet's plane
+    against its pseudo-rigid stiffness, up to stops where the sheet would yield."""
+    c = params.claws
+    length, k_tab = magnet_arm(params), cantilever_stiffness(params)
+    r_mag, h_mag, m_mag = c.magnet_diameter / 2, c.magnet_height, params.masses.magnet
+    tab = plate.add_body(name=names.claw_tab(claw, arm.j), pos=centre + c.hub_radius * arm.radial)
+    m_tab = tab_mass(params)
+    set_inertial(tab, m_tab, [m_tab * length**2 / 12 + 1e-9] * 3, arm.radial * length / 2)
+    inertia_hinge = m_mag * length**2 + m_mag * (3 * r_mag**2 + h_mag**2) / 12
+    tab.add_joint(
+        name=names.claw_tab_joint(claw, arm.j),
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=np.array([arm.radial[2], 0.0, -arm.radial[0]]),
+        stiffness=k_tab,
+        damping=joint_damping(k_tab, inertia_hinge, params.backbone.damping_ratio),
+        limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+        range=[-TAB_RANGE, TAB_RANGE],
+    )
+    tab.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        pos=arm.radial * length / 2,
+        quat=_yaw_quat(arm.alpha, arm.outward),
+        size=[c.cantilever_width / 2, c.sheet_thickness / 2, length / 2 + r_mag / 2],
+        rgba=SHEET_RGBA,
+        contype=0,
+        conaffinity=0,
+        group=names.GROUP_BODY,
+        mass=0,
+    )
+    return tab
+
+
+def _add_housing(tab: mujoco.MjsBody, magnet_pos: NDArray[np.float64], params: Params) -> None:
+    """The magnet's housing on the cantilever, its face ``HOUSING_LIFT`` above the pads: it
+    touches only non-magnetic surfaces."""
+    c = params.claws
+    tab.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        pos=magnet_pos + np.array([0.0, HOUSING_LIFT / 2, 0.0]),
+        quat=_Y_AXIS_QUAT,
+        size=[c.magnet_diameter / 2, (c.magnet_height - HOUSING_LIFT) / 2, 0],
+        contype=names.INERT_BIT,
+        conaffinity=0,
+        group=names.GROUP_COLLISION,
+        mass=0,
+    )
+
+
+def _add_magnet(
+    tab: mujoco.MjsBody, claw: str, magnet_pos: NDArray[np.float64], arm: _Arm, params: Params
+) -> mujoco.MjsBody:
+    """The electromagnet, a body of its own on the cantilever: a visual cylinder and its pads."""
+    r_mag, h_mag = params.claws.magnet_diameter / 2, params.claws.magnet_height
     m_mag = params.masses.magnet
-    for j in range(names.MAGNETS_PER_CLAW):
-        alpha = 2 * math.pi * j / names.MAGNETS_PER_CLAW
-        radial = np.array([math.sin(alpha), 0.0, outward * math.cos(alpha)])
-        tangent = np.array([radial[2], 0.0, -radial[0]])
-        tab = plate.add_body(name=names.claw_tab(claw, j), pos=centre + c.hub_radius * radial)
-        m_tab = tab_mass(params)
-        set_inertial(tab, m_tab, [m_tab * arm**2 / 12 + 1e-9] * 3, radial * arm / 2)
-        inertia_hinge = m_mag * arm**2 + m_mag * (3 * r_mag**2 + h_mag**2) / 12
-        tab.add_joint(
-            name=names.claw_tab_joint(claw, j),
-            type=mujoco.mjtJoint.mjJNT_HINGE,
-            axis=tangent,
-            stiffness=k_tab,
-            damping=joint_damping(k_tab, inertia_hinge, bb.damping_ratio),
-            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-            range=[-TAB_RANGE, TAB_RANGE],
-        )
-        tab.add_geom(
-            type=mujoco.mjtGeom.mjGEOM_BOX,
-            pos=radial * arm / 2,
-            quat=_yaw_quat(alpha, outward),
-            size=[c.cantilever_width / 2, c.sheet_thickness / 2, arm / 2 + r_mag / 2],
-            rgba=SHEET_RGBA,
-            contype=0,
+    mag = tab.add_body(name=names.magnet(claw, arm.j), pos=magnet_pos)
+    i_mag = m_mag * (3 * r_mag**2 + h_mag**2) / 12
+    set_inertial(mag, m_mag, [i_mag, m_mag * r_mag**2 / 2, i_mag])
+    mag.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        quat=_Y_AXIS_QUAT,
+        size=[r_mag, h_mag / 2, 0],
+        rgba=MAGNET_RGBA,
+        contype=0,
+        conaffinity=0,
+        group=names.GROUP_BODY,
+        mass=0,
+    )
+    _add_pads(mag, arm.alpha, params)
+    return mag
+
+
+def _add_pads(mag: mujoco.MjsBody, alpha: float, params: Params) -> None:
+    """The pads on the magnet's face that touch steel, across the contact gap, and that its
+    adhesion pulls through."""
+    c = params.claws
+    r_mag, h_mag, n_pads = c.magnet_diameter / 2, c.magnet_height, c.pads_per_magnet
+    for p in range(n_pads):
+        beta = 2 * math.pi * p / n_pads + alpha
+        reach = 0.55 * r_mag * (n_pads > 1)  # a single pad sits at the face's centre
+        pad = [reach * math.cos(beta), -h_mag / 2 + PAD_RADIUS, reach * math.sin(beta)]
+        mag.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            pos=pad,
+            size=[PAD_RADIUS, 0, 0],
+            contype=names.FERRO_BIT,
             conaffinity=0,
-            group=names.GROUP_BODY,
-            mass=0,
-        )
-        magnet_pos = radial * arm + np.array([0.0, -(c.sheet_thickness + h_mag) / 2, 0.0])
-        housing_pos = magnet_pos + np.array([0.0, HOUSING_LIFT / 2, 0.0])
-        tab.add_geom(
-            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-            pos=housing_pos,
-            quat=_Y_AXIS_QUAT,
-            size=[r_mag, (h_mag - HOUSING_LIFT) / 2, 0],
-            contype=names.INERT_BIT,
-            conaffinity=0,
+            gap=c.contact_gap,
             group=names.GROUP_COLLISION,
             mass=0,
+            rgba=[0.2, 0.2, 0.2, 1],
         )
-        mag = tab.add_body(name=names.magnet(claw, j), pos=magnet_pos)
-        i_mag = m_mag * (3 * r_mag**2 + h_mag**2) / 12
-        set_inertial(mag, m_mag, [i_mag, m_mag * r_mag**2 / 2, i_mag])
-        mag.add_geom(
-            type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-            quat=_Y_AXIS_QUAT,
-            size=[r_mag, h_mag / 2, 0],
-            rgba=MAGNET_RGBA,
-            contype=0,
-            conaffinity=0,
-            group=names.GROUP_BODY,
-            mass=0,
-        )
-        n_pads = c.pads_per_magnet
-        for p in range(n_pads):
-            beta = 2 * math.pi * p / n_pads + alpha
-            reach = 0.55 * r_mag * (n_pads > 1)  # a single pad sits at the face's centre
-            pad = [reach * math.cos(beta), -h_mag / 2 + PAD_RADIUS, reach * math.sin(beta)]
-            mag.add_geom(
-                type=mujoco.mjtGeom.mjGEOM_SPHERE,
-                pos=pad,
-                size=[PAD_RADIUS, 0, 0],
-                contype=names.FERRO_BIT,
-                conaffinity=0,
-                gap=c.contact_gap,
-                group=names.GROUP_COLLISION,
-                mass=0,
-                rgba=[0.2, 0.2, 0.2, 1],
-            )
-        act = spec.add_actuator(
-            name=names.magnet_actuator(claw, j), target=mag.name, trntype=mujoco.mjtTrn.mjTRN_BODY
-        )
-        act.set_to_adhesion(gain=c.magnet_force)
-        act.ctrlrange = [0.0, 1.0]
-        if c.relay_delay > 0:
-            # Relay and coil as a first-order lag: 95 % of a switch within the relay delay.
-            act.dyntype = mujoco.mjtDyn.mjDYN_FILTEREXACT
-            act.dynprm[0] = c.relay_delay / 3.0
+
+
+def _add_magnet_actuator(
+    spec: mujoco.MjSpec, claw: str, j: int, mag: mujoco.MjsBody, params: Params
+) -> None:
+    """Magnet j's adhesion actuator on its body, switched on (1) or off (0)."""
+    c = params.claws
+    act = spec.add_actuator(
+        name=names.magnet_actuator(claw, j), target=mag.name, trntype=mujoco.mjtTrn.mjTRN_BODY
+    )
+    act.set_to_adhesion(gain=c.magnet_force)
+    act.ctrlrange = [0.0, 1.0]
+    if c.relay_delay > 0:
+        # Relay and coil as a first-order lag: 95 % of a switch within the relay delay.
+        act.dyntype = mujoco.mjtDyn.mjDYN_FILTEREXACT
+        act.dynprm[0] = c.relay_delay / 3.0
 
 
 def _quat_about(axis: NDArray[np.float64], angle: float) -> list[float]:

@@ -12,10 +12,12 @@ import math
 
 import mujoco
 import numpy as np
+from numpy.typing import NDArray
 
 from springworm_sim import names
 from springworm_sim.params import ParamError, Params
-from springworm_sim.robot import backbone, claws
+from springworm_sim.robot import backbone, cables, claws
+from springworm_sim.robot.inertial import set_inertial
 
 MOTOR_RGBA = (0.15, 0.15, 0.17, 1.0)
 PAYLOAD_RGBA = (0.35, 0.35, 0.38, 1.0)
@@ -77,6 +79,10 @@ def check_payload(payload: float) -> None:
         raise ParamError(f"payload: must be a mass in [0, {MAX_PAYLOAD:g}] kg, got {payload!r}")
 
 
+# What the head plate carries, for ``backbone.build_backbone``: mass, inertia, centre of mass.
+HeadInertial = tuple[float, list[float], NDArray[np.float64]]
+
+
 def build_worm(
     params: Params, payload: float = 0.0, bench: bool = False, head_load: bool = True
 ) -> mujoco.MjSpec:
@@ -87,45 +93,69 @@ def build_worm(
     spec.modelname = "springworm_bench" if bench else "springworm"
     spec.compiler.degree = False
     apply_options(spec, params)
-    t = bb.plate_thickness
     tail = spec.worldbody.add_body(name=names.TAIL, quat=list(LYING_QUAT))
-    n_el = bb.segments + 1
-    spring_end = bb.mass / n_el / 2  # each plate carries half an element of wire
-    if bench:
-        # The article's FEM: 283 g lumped on the head plate; the tail plate is clamped.
-        head_mass = params.masses.head if head_load else bb.plate_mass
-        head_com = np.array([0.0, 0.0, t / 2])
-        head_inertia = box_inertia(head_mass, (bb.plate_x, bb.plate_y, t))
-        backbone.set_inertial(tail, 0.01, box_inertia(0.01, (bb.plate_x, bb.plate_y, t)))
-    else:
-        tail.add_freejoint(name=names.ROOT_JOINT)
-        head_mass = params.masses.head - claws.moving_mass(params)
-        head_com = np.array([0.0, 0.0, t + 0.01])
-        head_inertia = box_inertia(head_mass, (bb.plate_x, bb.plate_y, 0.03))
-        tail_mass = params.tail_mass - claws.moving_mass(params) + spring_end
-        backbone.set_inertial(
-            tail,
-            tail_mass,
-            box_inertia(tail_mass, (bb.plate_x, bb.plate_y, 0.03)),
-            (0.0, 0.0, -(t + 0.01)),
-        )
+    head_mass, head_inertia, head_com = (
+        _clamp_tail(tail, params, head_load) if bench else _free_tail(tail, params)
+    )
     backbone.add_plate(tail, bb, -1.0)
     head = backbone.build_backbone(tail, params, head_mass, np.array(head_inertia), head_com)
     backbone.add_plate(head, bb, +1.0)
-    backbone.add_cables(spec, params)
+    cables.add_cables(spec, params)
     _add_frame_sensors(spec)
     _add_motors(head, params)
     if not bench:
-        for claw, body, outward in ((names.HEAD, head, 1.0), (names.TAIL, tail, -1.0)):
-            claws.build_claw(spec, body, claw, outward, params)
-        _add_camera_and_lamp(head, params)
-        _add_tail_box(tail, params)
-        if payload > 0:
-            _add_payload(spec.body(names.segment((bb.segments + 1) // 2)), params, payload)
+        _add_free_kit(spec, head, tail, params, payload)
     for geom in spec.geoms:
         if geom.contype or geom.conaffinity:
             set_contact(geom, params)
     return spec
+
+
+def _clamp_tail(tail: mujoco.MjsBody, params: Params, head_load: bool) -> HeadInertial:
+    """The article's FEM: 283 g lumped on the head plate (the bare plate without
+    ``head_load``); the tail plate is clamped (no joint to the world)."""
+    bb = params.backbone
+    t = bb.plate_thickness
+    head_mass = params.masses.head if head_load else bb.plate_mass
+    head_com = np.array([0.0, 0.0, t / 2])
+    head_inertia = box_inertia(head_mass, (bb.plate_x, bb.plate_y, t))
+    set_inertial(tail, 0.01, box_inertia(0.01, (bb.plate_x, bb.plate_y, t)))
+    return head_mass, head_inertia, head_com
+
+
+def _free_tail(tail: mujoco.MjsBody, params: Params) -> HeadInertial:
+    """The free robot, its tail plate the floating root: each plate carries its kit less the
+    claw parts that move against it, and the tail half an element of wire."""
+    bb = params.backbone
+    t = bb.plate_thickness
+    n_el = bb.segments + 1
+    spring_end = bb.mass / n_el / 2  # each plate carries half an element of wire
+    tail.add_freejoint(name=names.ROOT_JOINT)
+    head_mass = params.masses.head - claws.moving_mass(params)
+    head_com = np.array([0.0, 0.0, t + 0.01])
+    head_inertia = box_inertia(head_mass, (bb.plate_x, bb.plate_y, 0.03))
+    tail_mass = params.tail_mass - claws.moving_mass(params) + spring_end
+    set_inertial(
+        tail,
+        tail_mass,
+        box_inertia(tail_mass, (bb.plate_x, bb.plate_y, 0.03)),
+        (0.0, 0.0, -(t + 0.01)),
+    )
+    return head_mass, head_inertia, head_com
+
+
+def _add_free_kit(
+    spec: mujoco.MjSpec, head: mujoco.MjsBody, tail: mujoco.MjsBody, params: Params, payload: float
+) -> None:
+    """What the free robot has and the bench specimen has not: the claws, the camera and lamp,
+    the tail box and a payload."""
+    for claw, body, outward in ((names.HEAD, head, 1.0), (names.TAIL, tail, -1.0)):
+        claws.build_claw(spec, body, claw, outward, params)
+    _add_camera_and_lamp(head, params)
+    _add_tail_box(tail, params)
+    if payload > 0:
+        segment = spec.body(names.segment((params.backbone.segments + 1) // 2))
+        _add_payload(segment, params, payload)
 
 
 def _add_frame_sensors(spec: mujoco.MjSpec) -> None:
@@ -244,7 +274,7 @@ def _add_payload(segment: mujoco.MjsBody, params: Params, mass: float) -> None:
     body = segment.add_body(
         name=names.PAYLOAD, pos=[0.0, bb.section_y / 2 + bb.wire_diameter + side / 2, 0.0]
     )
-    backbone.set_inertial(body, mass, box_inertia(mass, (side, side, side)))
+    set_inertial(body, mass, box_inertia(mass, (side, side, side)))
     body.add_geom(
         type=mujoco.mjtGeom.mjGEOM_BOX,
         size=[side / 2] * 3,

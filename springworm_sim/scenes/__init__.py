@@ -5,8 +5,9 @@ from __future__ import annotations
 import inspect
 
 from springworm_sim.params import ParamError, Params, parse_spec
-from springworm_sim.scenes.base import Scene, SceneBuilder, Surface, flat
+from springworm_sim.scenes.base import Scene, SceneBuilder, flat
 from springworm_sim.scenes.rpv import rpv
+from springworm_sim.scenes.surfaces import Surface
 from springworm_sim.scenes.terrains import ditch, pipe, sphere, step, wall
 
 SCENES: dict[str, SceneBuilder] = {

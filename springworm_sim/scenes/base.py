@@ -2,7 +2,8 @@
 
 A scene builder takes the parameters and returns a ``Scene``: the compiled-ready MjSpec with
 the worm attached under ``names.PREFIX`` at its start pose. Scenes add their surfaces with
-``add_surface``, which marks each as ferromagnetic (magnets pull on it) or not.
+``add_surface``, which marks each as ferromagnetic (magnets pull on it) or not. The surface
+types of ``scenes.surfaces`` are importable from here as well.
 """
 
 from __future__ import annotations
@@ -18,151 +19,13 @@ from springworm_sim.params import Params
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.robot.worm import LYING_QUAT, apply_options, set_contact
+from springworm_sim.scenes.surfaces import Plane as Plane
+from springworm_sim.scenes.surfaces import Sphere as Sphere
+from springworm_sim.scenes.surfaces import Surface as Surface
+from springworm_sim.scenes.surfaces import Terrace as Terrace
+from springworm_sim.scenes.surfaces import VerticalCylinder as VerticalCylinder
 
 STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
-
-
-class Surface:
-    """The surface the worm moves on, for metrics: local frames and distance along it.
-
-    ``forward_at(p)`` is the gait's forward direction at a point (unit, tangent), ``normal(p)``
-    points away from the surface towards the worm; ``left = normal x forward``; each takes one
-    point (3,) or many (..., 3). ``advance`` measures how far the worm went along the surface
-    between two points.
-    """
-
-    def normal(self, p: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
-    def forward_at(self, p: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
-    def height(self, points: np.ndarray) -> np.ndarray:
-        """Distance (m) of points (..., 3) above the surface."""
-        raise NotImplementedError
-
-    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
-        """Distance (m) along the surface from p0 to p1 in ``direction`` (forward, backward,
-        left, right, as seen from the start's frame)."""
-        raise NotImplementedError
-
-    def left(self, p: np.ndarray) -> np.ndarray:
-        return np.cross(self.normal(p), self.forward_at(p))
-
-
-def _unit(v: np.ndarray) -> np.ndarray:
-    """Vectors (..., 3) scaled to unit length."""
-    unit: np.ndarray = v / np.linalg.norm(v, axis=-1, keepdims=True)
-    return unit
-
-
-@dataclass(frozen=True)
-class Plane(Surface):
-    """A plane through ``origin``; forward is the fixed direction ``forward``."""
-
-    origin: np.ndarray
-    plane_normal: np.ndarray
-    forward: np.ndarray
-
-    def normal(self, p: np.ndarray) -> np.ndarray:
-        return self.plane_normal
-
-    def forward_at(self, p: np.ndarray) -> np.ndarray:
-        return self.forward
-
-    def height(self, points: np.ndarray) -> np.ndarray:
-        above: np.ndarray = (np.asarray(points) - self.origin) @ self.plane_normal
-        return above
-
-    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
-        sideways, sign = {
-            "forward": (False, 1.0),
-            "backward": (False, -1.0),
-            "left": (True, 1.0),
-            "right": (True, -1.0),
-        }[direction]
-        return float(sign * ((p1 - p0) @ (self.left(p0) if sideways else self.forward)))
-
-
-@dataclass(frozen=True)
-class Terrace(Plane):
-    """A plane that rises by ``rise`` beyond ``edge`` (m along ``forward``): a step's top is
-    surface too, so a worm standing on it has not fallen."""
-
-    edge: float = 0.0
-    rise: float = 0.0
-
-    def height(self, points: np.ndarray) -> np.ndarray:
-        """Distance to the steel: above the top beyond the edge; before it, the nearer of the
-        floor and the step (a claw seated on the top with its centre just short of the edge
-        is on the surface, not ``rise`` above the floor)."""
-        offset = np.asarray(points) - self.origin
-        up, along = offset @ self.plane_normal, offset @ self.forward
-        to_step = np.hypot(self.edge - along, np.maximum(up - self.rise, 0.0))
-        above: np.ndarray = np.where(along > self.edge, up - self.rise, np.minimum(up, to_step))
-        return above
-
-
-@dataclass(frozen=True)
-class VerticalCylinder(Surface):
-    """The outside of a vertical cylinder (axis along z through ``centre``); forward is up."""
-
-    centre: np.ndarray
-    radius: float
-
-    def normal(self, p: np.ndarray) -> np.ndarray:
-        r = (np.asarray(p, float) - self.centre) * np.array([1.0, 1.0, 0.0])
-        return _unit(r)
-
-    def forward_at(self, p: np.ndarray) -> np.ndarray:
-        return np.array([0.0, 0.0, 1.0])
-
-    def height(self, points: np.ndarray) -> np.ndarray:
-        r = (np.asarray(points) - self.centre)[..., :2]
-        above: np.ndarray = np.linalg.norm(r, axis=-1) - self.radius
-        return above
-
-    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
-        if direction in ("forward", "backward"):
-            return float((p1[2] - p0[2]) * (1 if direction == "forward" else -1))
-        a0 = np.arctan2(*(p0 - self.centre)[1::-1])
-        a1 = np.arctan2(*(p1 - self.centre)[1::-1])
-        # Seen from outside with its head up, the worm's left (normal x up) is -angle.
-        arc = -float(np.angle(np.exp(1j * (a1 - a0)))) * self.radius
-        return arc if direction == "left" else -arc
-
-
-@dataclass(frozen=True)
-class Sphere(Surface):
-    """The outside of a sphere; forward is up its surface, towards the top (the pole)."""
-
-    centre: np.ndarray
-    radius: float
-
-    def normal(self, p: np.ndarray) -> np.ndarray:
-        return _unit(np.asarray(p, float) - self.centre)
-
-    def forward_at(self, p: np.ndarray) -> np.ndarray:
-        n = self.normal(p)
-        t = np.array([0.0, 0.0, 1.0]) - n[..., 2:] * n  # z less its normal part
-        return _unit(t)
-
-    def height(self, points: np.ndarray) -> np.ndarray:
-        above: np.ndarray = np.linalg.norm(np.asarray(points) - self.centre, axis=-1) - self.radius
-        return above
-
-    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
-        n0, n1 = self.normal(p0), self.normal(p1)
-        if direction in ("forward", "backward"):
-            polar0, polar1 = np.arccos(np.clip(n0[2], -1, 1)), np.arccos(np.clip(n1[2], -1, 1))
-            up = (polar0 - polar1) * self.radius
-            return float(up if direction == "forward" else -up)
-        # Sideways: the geodesic step projected on the start's left direction.
-        step = np.arccos(np.clip(n0 @ n1, -1, 1)) * self.radius
-        chord = n1 - n0
-        norm = np.linalg.norm(chord)
-        side = 0.0 if norm == 0 else float(step * (chord / norm) @ self.left(p0))
-        return side if direction == "left" else -side
 
 
 @dataclass(frozen=True)
@@ -190,16 +53,32 @@ def new_world(name: str, params: Params, lit: bool = True) -> mujoco.MjSpec:
     spec.visual.quality.shadowsize = 4096
     spec.stat.center = [0.1, 0.0, 0.05]
     spec.stat.extent = 0.4
+    if lit:  # the sky's texture before the steel's, as the texture ids have always been
+        _add_sky(spec)
+    _add_steel(spec)
     if lit:
-        spec.add_texture(
-            name="sky",
-            type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
-            builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-            rgb1=[0.75, 0.82, 0.9],
-            rgb2=[0.25, 0.3, 0.38],
-            width=256,
-            height=256,
-        )
+        _add_lights(spec)
+    else:
+        headlight = spec.visual.headlight
+        headlight.ambient = headlight.diffuse = headlight.specular = [0.0, 0.0, 0.0]
+    return spec
+
+
+def _add_sky(spec: mujoco.MjSpec) -> None:
+    """A gradient skybox."""
+    spec.add_texture(
+        name="sky",
+        type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+        builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+        rgb1=[0.75, 0.82, 0.9],
+        rgb2=[0.25, 0.3, 0.38],
+        width=256,
+        height=256,
+    )
+
+
+def _add_steel(spec: mujoco.MjSpec) -> None:
+    """The checkered ``steel`` material that steel surfaces wear."""
     spec.add_texture(
         name="steel",
         type=mujoco.mjtTexture.mjTEXTURE_2D,
@@ -210,10 +89,10 @@ def new_world(name: str, params: Params, lit: bool = True) -> mujoco.MjSpec:
         height=256,
     )
     spec.add_material(name="steel", textures=["", "steel"], texrepeat=[20, 20], reflectance=0.0)
-    if not lit:
-        headlight = spec.visual.headlight
-        headlight.ambient = headlight.diffuse = headlight.specular = [0.0, 0.0, 0.0]
-        return spec
+
+
+def _add_lights(spec: mujoco.MjSpec) -> None:
+    """A soft sun from above and a key spot light that casts the shadows."""
     spec.worldbody.add_light(
         name="sun",
         pos=[0, 0, 3.0],
@@ -232,7 +111,6 @@ def new_world(name: str, params: Params, lit: bool = True) -> mujoco.MjSpec:
         cutoff=35,
         diffuse=[0.45, 0.45, 0.45],
     )
-    return spec
 
 
 def add_surface(
@@ -255,6 +133,19 @@ def add_surface(
     return surface
 
 
+def add_floor(body: mujoco.MjsBody, params: Params, half: float = 2.0) -> mujoco.MjsGeom:
+    """A steel floor plane ``floor`` through the origin, ``half`` (m) each way."""
+    return add_surface(
+        body,
+        params,
+        True,
+        name="floor",
+        type=mujoco.mjtGeom.mjGEOM_PLANE,
+        size=[half, half, 0.05],
+        material="steel",
+    )
+
+
 def attach_worm(
     world: mujoco.MjSpec,
     params: Params,
@@ -273,15 +164,7 @@ def attach_worm(
 def flat(params: Params, payload: float = 0.0) -> Scene:
     """The worm on a steel floor, magnets just touching it."""
     spec = new_world("flat", params)
-    add_surface(
-        spec.worldbody,
-        params,
-        True,
-        name="floor",
-        type=mujoco.mjtGeom.mjGEOM_PLANE,
-        size=[2.0, 2.0, 0.05],
-        material="steel",
-    )
+    add_floor(spec.worldbody, params)
     attach_worm(spec, params, payload, np.array([0.0, 0.0, standing_height(params)]))
     floor = Plane(np.zeros(3), np.array([0.0, 0, 1]), np.array([1.0, 0, 0]))
     return Scene("flat", spec, floor, params)

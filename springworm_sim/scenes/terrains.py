@@ -9,16 +9,8 @@ import numpy as np
 
 from springworm_sim.params import Params
 from springworm_sim.robot.claws import standing_height
-from springworm_sim.scenes.base import (
-    Plane,
-    Scene,
-    Sphere,
-    Terrace,
-    VerticalCylinder,
-    add_surface,
-    attach_worm,
-    new_world,
-)
+from springworm_sim.scenes.base import Scene, add_floor, add_surface, attach_worm, new_world
+from springworm_sim.scenes.surfaces import Plane, Sphere, Terrace, VerticalCylinder
 
 
 def wall(
@@ -43,15 +35,7 @@ def wall(
         size=[thickness / 2, 0.6, 0.6],
         material="steel",
     )
-    add_surface(
-        spec.worldbody,
-        params,
-        True,
-        name="floor",
-        type=mujoco.mjtGeom.mjGEOM_PLANE,
-        size=[2.0, 2.0, 0.05],
-        material="steel",
-    )
+    add_floor(spec.worldbody, params)
     # The face looks along +x; seen from it with the head up, the worm's left is -y.
     psi = math.radians(heading_deg)
     below = np.array([0.0, 0.0, start_height - _tail_claw_setback(params)])
@@ -114,15 +98,7 @@ def pipe(
         size=[radius, 0.6, 0],
         material="steel",
     )
-    add_surface(
-        spec.worldbody,
-        params,
-        True,
-        name="floor",
-        type=mujoco.mjtGeom.mjGEOM_PLANE,
-        size=[3.0, 3.0, 0.05],
-        material="steel",
-    )
+    add_floor(spec.worldbody, params, 3.0)
     # The tail claw on the pipe at azimuth 0 (+x); seen from outside with the head up, the
     # worm's left is towards -azimuth. The head claw is one claw span along the helix.
     psi, span = math.radians(heading_deg), _claw_span(params)
@@ -181,15 +157,7 @@ def step(
     """A steel step ``height`` tall, its edge ``distance`` ahead of the head claw's front."""
     spec = new_world("step", params)
     edge = _head_claw_front(params) + distance
-    add_surface(
-        spec.worldbody,
-        params,
-        True,
-        name="floor",
-        type=mujoco.mjtGeom.mjGEOM_PLANE,
-        size=[2.0, 2.0, 0.05],
-        material="steel",
-    )
+    add_floor(spec.worldbody, params)
     add_surface(
         spec.worldbody,
         params,

@@ -84,6 +84,12 @@ def pull_off_force(
     """
     if load not in LOADS:
         raise ValueError(f"load: must be one of {', '.join(LOADS)}, got {load!r}")
+    return _pull_until_off(_pull_off_world(params, radius).compile(), params, load)
+
+
+def _pull_off_world(params: Params, radius: float | None) -> mujoco.MjSpec:
+    """The rig without gravity: the worm straddling the top of a steel sphere of ``radius``
+    (a plate if None) at the origin, heading +x."""
     world = new_world("pull_off", params, lit=False)
     world.option.gravity = [0.0, 0.0, 0.0]
     top, ahead = np.zeros(3), np.array([1.0, 0.0, 0.0])
@@ -109,13 +115,18 @@ def pull_off_force(
         )
     normal = np.array([0.0, 0.0, 1.0])
     attach_worm(world, params, 0.0, *straddle_pose(params, top, ahead, normal))
-    model = world.compile()
+    return world
+
+
+def _pull_until_off(model: mujoco.MjModel, params: Params, load: str) -> float:
+    """Seat the tail claw for ``SETTLE_S``, then pull it with a force rising at ``PULL_RATE``
+    as ``load`` says (up, or back along -x at O0) until it comes off; the last force held."""
     data = mujoco.MjData(model)
     plant = Plant(model, params)
     tail = model.body(names.scoped(names.TAIL)).id
     plate = model.site(names.scoped(names.TAIL_ORIGIN)).id
     magnets = plant.magnet_bodies["tail"]
-    direction = normal if load == "normal" else -ahead
+    direction = np.array([0.0, 0.0, 1.0]) if load == "normal" else -np.array([1.0, 0.0, 0.0])
     dt = model.opt.timestep
     peak, seated_at, rest = 0.0, None, np.zeros(names.N_CABLES)
     for k in range(round((SETTLE_S + PULL_MAX / PULL_RATE) / dt)):

@@ -9,8 +9,7 @@ from typing import Any
 import numpy as np
 
 from springworm_sim.names import CLAWS
-from springworm_sim.scenes import Surface
-from springworm_sim.scenes.base import Plane
+from springworm_sim.scenes.surfaces import Plane, Surface
 from springworm_sim.sim.simulation import Trajectory
 
 FALL_HEIGHT = 0.03  # m: both claws this far off the surface means the worm lost its hold

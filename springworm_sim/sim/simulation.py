@@ -7,6 +7,7 @@ and record a trajectory.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -54,6 +55,31 @@ class Trajectory:
     info: dict[str, Any] = field(default_factory=dict)
 
 
+def _claw_ids(
+    lookup: Callable[[str], Any], name: Callable[[str, int], str], claw: str
+) -> np.ndarray:
+    """Ids of a claw's magnets 0..4 in a compiled scene: ``lookup`` is ``model.actuator`` or
+    ``model.body``, ``name`` the magnet's unscoped name."""
+    return np.array([lookup(names.scoped(name(claw, j))).id for j in range(names.MAGNETS_PER_CLAW)])
+
+
+def _pad_slots(model: mujoco.MjModel, magnet_bodies: dict[str, np.ndarray]) -> np.ndarray:
+    """Each geom's magnet slot, claw index * 5 + magnet index, or -1 if not a magnet's pad."""
+    pad_slot = np.full(model.ngeom, -1)
+    for k, claw in enumerate(names.CLAWS):
+        for j, body in enumerate(magnet_bodies[claw]):
+            pad_slot[model.geom_bodyid == body] = k * names.MAGNETS_PER_CLAW + j
+    return pad_slot
+
+
+def _curvature(model: mujoco.MjModel) -> np.ndarray:
+    """Each geom's curvature (1/m) as a magnet's flat face sees it; 0 where none is stored."""
+    curvature: np.ndarray = (
+        model.geom_user[:, names.CURVATURE_USER] if model.nuser_geom else np.zeros(model.ngeom)
+    )
+    return curvature
+
+
 class Plant:
     """The robot's hardware interface in a compiled scene: reels, magnets and what to record."""
 
@@ -61,37 +87,14 @@ class Plant:
         self.reels = np.array(
             [model.actuator(names.scoped(names.reel(i))).id for i in range(1, names.N_CABLES + 1)]
         )
-        self.magnets = {
-            c: np.array(
-                [
-                    model.actuator(names.scoped(names.magnet_actuator(c, j))).id
-                    for j in range(names.MAGNETS_PER_CLAW)
-                ]
-            )
-            for c in names.CLAWS
-        }
-        self.magnet_bodies = {
-            c: np.array(
-                [
-                    model.body(names.scoped(names.magnet(c, j))).id
-                    for j in range(names.MAGNETS_PER_CLAW)
-                ]
-            )
-            for c in names.CLAWS
-        }
+        self.magnets = {c: _claw_ids(model.actuator, names.magnet_actuator, c) for c in names.CLAWS}
+        self.magnet_bodies = {c: _claw_ids(model.body, names.magnet, c) for c in names.CLAWS}
         self.magnet_ids = np.concatenate([self.magnet_bodies[c] for c in names.CLAWS])
         self.tail = model.body(names.scoped(names.TAIL)).id
-        # Each geom's magnet slot, claw index * 5 + magnet index (-1: not a magnet's pad).
-        self.pad_slot = pad_slot = np.full(model.ngeom, -1)
-        for k, claw in enumerate(names.CLAWS):
-            for j, body in enumerate(self.magnet_bodies[claw]):
-                pad_slot[model.geom_bodyid == body] = k * names.MAGNETS_PER_CLAW + j
-        curvature = (
-            model.geom_user[:, names.CURVATURE_USER] if model.nuser_geom else np.zeros(model.ngeom)
-        )
+        self.pad_slot = pad_slot = _pad_slots(model, self.magnet_bodies)
         # The air gap (m) a flat magnet face adds on each geom, from its curvature (see
         # pull_fraction); none on a pad, so that a contact's sum over its two geoms gives it.
-        self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(curvature))
+        self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(_curvature(model)))
         # The same slots with every other geom in one spare slot past the magnets, so that
         # sense takes the nearest pad of each magnet over all contacts without a filter.
         self._slot = np.where(pad_slot >= 0, pad_slot, pad_slot.max() + 1)

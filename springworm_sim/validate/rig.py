@@ -19,7 +19,7 @@ from tqdm import tqdm
 from springworm_sim import kinematics, names
 from springworm_sim.params import Params, SimulationError
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.backbone import cable_runs, cable_tensions, reel_joints
+from springworm_sim.robot.cables import cable_runs, cable_tensions, reel_joints
 from springworm_sim.sim.stability import check_stable
 
 SPEED = 0.005  # m/s of cable: slow enough that the spring is quasi-static
