@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from springworm_sim.scenes.base import Plane, Terrace
+from springworm_sim.scenes.surfaces import Plane, Terrace
 from springworm_sim.sim import metrics
 from springworm_sim.sim.simulation import Trajectory
 
@@ -129,7 +129,7 @@ def test_crossed_needs_both_claws_past_the_edge():
 
 
 def test_curved_surfaces_measure_along_the_surface():
-    from springworm_sim.scenes.base import Sphere, VerticalCylinder
+    from springworm_sim.scenes.surfaces import Sphere, VerticalCylinder
 
     pipe = VerticalCylinder(np.zeros(3), 0.31)
     p0 = np.array([0.35, 0.0, 0.2])

@@ -18,7 +18,7 @@ from springworm_sim.mission.inspection import (
 from springworm_sim.mission.route import RouteParams, plan_route, read_route
 from springworm_sim.params import ParamError
 from springworm_sim.scenes import build_scene
-from springworm_sim.scenes.rpv import RpvGeometry, VesselLayout, vessel_layout
+from springworm_sim.scenes.vessel import RpvGeometry, VesselLayout, vessel_layout
 
 SMALL = RpvGeometry(nozzle_rings=2, wall_radius=1.05, start_deg=23.0)  # 21 nozzles
 

@@ -10,7 +10,7 @@ from springworm_sim import kinematics, names
 from springworm_sim.export import model_files
 from springworm_sim.params import Params, params_toml, with_overrides
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.backbone import cable_runs, cable_tensions
+from springworm_sim.robot.cables import cable_runs, cable_tensions
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.scenes import SCENES, build_scene
 from springworm_sim.scenes.base import add_surface, attach_worm, new_world

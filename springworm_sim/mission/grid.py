@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 from springworm_sim.mission.geodesic import where
 from springworm_sim.mission.room import RouteParams, clearance
 from springworm_sim.params import ParamError
-from springworm_sim.scenes.rpv import VesselLayout
+from springworm_sim.scenes.vessel import VesselLayout
 
 
 @dataclass(frozen=True)

@@ -12,7 +12,7 @@ import numpy as np
 from springworm_sim.mission.geodesic import SAMPLE_STEP, footprint, rotate, walk, where
 from springworm_sim.mission.leg import Leg
 from springworm_sim.params import ParamError
-from springworm_sim.scenes.rpv import VesselLayout
+from springworm_sim.scenes.vessel import VesselLayout
 
 SWEEP_STEP = math.radians(5.0)  # heading between the footprints checked through a turn
 

@@ -49,7 +49,7 @@ from springworm_sim.mission.leg import Leg, leg_to
 from springworm_sim.mission.room import RouteParams, leg_problem, outline_problem
 from springworm_sim.mission.simplify import simplify
 from springworm_sim.params import ParamError
-from springworm_sim.scenes.rpv import VesselLayout
+from springworm_sim.scenes.vessel import VesselLayout
 
 # Leg and RouteParams live in their own modules now; they stay importable from here.
 __all__ = ["Leg", "Route", "RouteParams", "plan_route", "read_route"]

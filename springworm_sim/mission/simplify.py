@@ -19,7 +19,7 @@ from springworm_sim.mission.room import (
     leg_problem,
 )
 from springworm_sim.params import ParamError
-from springworm_sim.scenes.rpv import VesselLayout
+from springworm_sim.scenes.vessel import VesselLayout
 
 MAX_LEGS = 12  # legs in a route, at most
 MAX_LEGS_TRIED = 5000  # candidate legs the planner checks before it gives up

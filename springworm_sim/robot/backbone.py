@@ -19,8 +19,6 @@ from numpy.typing import NDArray
 
 from springworm_sim import names
 from springworm_sim.params import Backbone, Params
-from springworm_sim.robot.cables import cable_runs as cable_runs
-from springworm_sim.robot.cables import cable_tensions as cable_tensions
 from springworm_sim.robot.cables import corner_offsets
 from springworm_sim.robot.inertial import joint_damping, set_inertial
 

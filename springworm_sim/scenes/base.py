@@ -19,11 +19,7 @@ from springworm_sim.params import Params
 from springworm_sim.robot import build_worm
 from springworm_sim.robot.claws import standing_height
 from springworm_sim.robot.worm import LYING_QUAT, apply_options, set_contact
-from springworm_sim.scenes.surfaces import Plane as Plane
-from springworm_sim.scenes.surfaces import Sphere as Sphere
-from springworm_sim.scenes.surfaces import Surface as Surface
-from springworm_sim.scenes.surfaces import Terrace as Terrace
-from springworm_sim.scenes.surfaces import VerticalCylinder as VerticalCylinder
+from springworm_sim.scenes.surfaces import Plane, Surface
 
 STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
 

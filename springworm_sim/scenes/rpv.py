@@ -28,9 +28,7 @@ import numpy as np
 from springworm_sim.params import Params
 from springworm_sim.scenes.base import STEEL_RGBA, Scene, add_surface, attach_worm, new_world
 from springworm_sim.scenes.terrains import sphere_pose
-from springworm_sim.scenes.vessel import RpvGeometry as RpvGeometry
-from springworm_sim.scenes.vessel import VesselLayout as VesselLayout
-from springworm_sim.scenes.vessel import vessel_layout as vessel_layout
+from springworm_sim.scenes.vessel import RpvGeometry, VesselLayout, vessel_layout
 
 NOZZLE_RGBA = (0.62, 0.63, 0.62, 1.0)  # Alloy 600, brighter than the head's steel
 WELD_RGBA = (0.55, 0.45, 0.32, 1.0)  # weld metal, bronze-tinted so the camera picks it out
