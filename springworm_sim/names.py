@@ -19,6 +19,7 @@ TAIL_ORIGIN = "tail_origin"  # site at O0, centre of the tail plate's inner face
 HEAD_ORIGIN = "head_origin"  # site at O1, centre of the head plate's inner face
 HEAD_CAMERA = "head_camera"
 HEAD_LAMP = "head_lamp"
+OVERVIEW_CAMERA = "overview"  # the rpv scene's fixed camera above the route (a world camera)
 PAYLOAD = "payload"
 ROOT_JOINT = "root"
 HEAD_POS_SENSOR = "head_pos"  # framepos of O1 relative to O0, in the tail frame

@@ -27,13 +27,12 @@ from springworm_sim.validate import suite_checks
 def mission_metrics(scene_spec: str, params: Params, seed: int = 0) -> Metrics:
     """Plan the route on the scene, drive it and grade it (the ``springworm mission`` JSON)."""
     from springworm_sim.mission.route import plan_route
-    from springworm_sim.mission.run import grade, reactor_scene, run_mission
+    from springworm_sim.mission.run import fly, reactor_scene
     from springworm_sim.scenes import build_scene
 
     scene = reactor_scene(build_scene(scene_spec, params))
-    route = plan_route(scene.vessel)
-    traj, views = run_mission(scene, route, progress=False, seed=seed)
-    return {**grade(scene, route, traj, views)[0], "commands": traj.info["commands"]}
+    run = fly(scene, plan_route(scene.vessel), progress=False, seed=seed)
+    return {**run.metrics, "commands": run.traj.info["commands"]}
 
 
 def run_scenario(

@@ -9,6 +9,7 @@ contacts with nozzles), so the physics loop stays what every other rollout runs.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import mujoco
@@ -23,10 +24,11 @@ from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import Scene
 from springworm_sim.scenes.rpv import RpvScene
 from springworm_sim.sim import metrics
-from springworm_sim.sim.render import Decorate
+from springworm_sim.sim.render import Decorate, render_video
 from springworm_sim.sim.simulation import Trajectory
 
-HEAD_CAMERA = names.scoped("head_camera")
+HEAD_CAMERA = names.scoped(names.HEAD_CAMERA)
+OVERVIEW_CAMERA = names.OVERVIEW_CAMERA
 PATH_SAMPLE_S = 1.0  # s between the points the path length is summed over (not the gait's sway)
 MARK_RGBA = (1.0, 0.85, 0.0, 0.9)
 
@@ -70,6 +72,52 @@ def run_mission(
     traj = rollout(scene, pilot, params.max_duration, progress, seed, until_finished=True)
     traj.info.update(finished=pilot.finished, commands=list(pilot.sent))
     return traj, replay_views(scene, traj)
+
+
+@dataclass(frozen=True)
+class MissionRun:
+    """A flown mission: the trajectory, what the head camera saw, the grade and each weld."""
+
+    traj: Trajectory
+    views: Views
+    metrics: dict[str, Any]  # ``grade``'s, lengths in mm
+    welds: list[WeldResult]
+
+
+def fly(
+    scene: RpvScene,
+    route: Route,
+    params: MissionParams | None = None,
+    progress: bool = True,
+    seed: int = 0,
+) -> MissionRun:
+    """Pilot the route (``run_mission``) and grade it: what ``springworm mission`` and the
+    benchmark's mission scenario both run."""
+    traj, views = run_mission(scene, route, params, progress, seed)
+    graded, welds = grade(scene, route, traj, views, params)
+    return MissionRun(traj, views, graded, welds)
+
+
+def render_mission(
+    scene: RpvScene,
+    run: MissionRun,
+    path: str | Path,
+    camera: str = OVERVIEW_CAMERA,
+    fps: int = 10,
+    progress: bool = True,
+) -> int:
+    """The mission replayed from ``camera`` (the overview or ``HEAD_CAMERA``), the weld in view
+    ringed; returns the frame count. The vessel is dark: the overview is a viewer's aid, lit
+    by a render-only headlight; the head camera sees by the worm's own lamp."""
+    model = scene.spec.compile()
+    if camera == OVERVIEW_CAMERA:
+        model.vis.headlight.ambient[:] = 0.35
+        model.vis.headlight.diffuse[:] = 0.6
+    decorate = weld_marker(scene, run.views)
+    traj = run.traj
+    return render_video(
+        model, traj.time, traj.qpos, path, camera, fps=fps, progress=progress, decorate=decorate
+    )
 
 
 def replay_views(scene: RpvScene, traj: Trajectory) -> Views:

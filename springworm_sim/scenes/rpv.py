@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from springworm_sim import names
 from springworm_sim.params import Params
 from springworm_sim.scenes.base import STEEL_RGBA, Scene, add_surface, attach_worm, new_world
 from springworm_sim.scenes.terrains import sphere_pose
@@ -113,7 +114,7 @@ def _add_overview(world: mujoco.MjsBody, layout: VesselLayout) -> None:
     top = layout.feet[:, 2].max() + 1.6
     mid = (layout.start[:2] + layout.feet[np.argmax(layout.feet[:, 2]), :2]) / 2
     world.add_camera(
-        name="overview", pos=[mid[0], mid[1], top], xyaxes=[0, 1, 0, -1, 0, 0], fovy=45.0
+        name=names.OVERVIEW_CAMERA, pos=[mid[0], mid[1], top], xyaxes=[0, 1, 0, -1, 0, 0], fovy=45.0
     )
 
 
