@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from springworm_sim.cli import main, parameter_table
+from springworm_sim.cli import build_parser, main, parameter_table
 from springworm_sim.params import describe, load_params
 
 
@@ -271,3 +271,14 @@ def test_version_names_the_package_and_mujoco():
     result = run("--version")
     assert result.returncode == 0
     assert result.stdout.strip() == f"springworm-sim {__version__} (MuJoCo {mujoco.__version__})"
+
+
+def test_each_subcommand_has_its_parser_in_order():
+    """The subcommands, one module each, are listed as ``springworm --help`` lists them, each
+    parser named ``springworm NAME`` (as its usage line and its errors show)."""
+    import argparse
+
+    (sub,) = (a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    names = ("model", "validate", "rollout", "mission", "render", "bench", "params")
+    assert tuple(sub.choices) == names
+    assert all(p.prog == f"springworm {name}" for name, p in sub.choices.items())

@@ -1,0 +1,112 @@
+"""``springworm bench``: the locomotion benchmark suite, or with ``--perf`` the speed figures."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from springworm_sim.cli.common import (
+    Writer,
+    add_param_options,
+    add_quiet_option,
+    optional_output,
+    output,
+    params_from,
+)
+from springworm_sim.params import ParamError, Params
+
+if TYPE_CHECKING:
+    from springworm_sim.benchmarks import SuiteResult
+    from springworm_sim.cli.common import Subparsers
+
+
+class BenchmarkFailed(Exception):
+    """A scenario failed that the registry does not name as a known failure, or a known failure
+    passed: exit status 1, after the table is printed."""
+
+
+def cmd_bench(args: argparse.Namespace) -> None:
+    """The benchmark suite (its JSON, table and, with ``--report``, Markdown and plot), or with
+    ``--perf`` the speed figures; exit status 1 on a regression."""
+    params = params_from(args)
+    if args.workers is not None and args.workers < 1:
+        raise ParamError(f"--workers {args.workers}: must be >= 1")
+    if args.perf and (args.only is not None or args.report or args.seeds != 1):
+        raise ParamError(
+            "--perf: measures the flat crawl; --only, --report and --seeds do not apply"
+        )
+    json_path = output(args.json, "--json", (".json",))
+    report = optional_output(args.report, "--report", (".md",))
+    if args.perf:
+        _bench_perf(params, args.quick, json_path)
+    else:
+        _bench_suite(args, params, json_path, report)
+
+
+def _bench_perf(params: Params, quick: bool, json_path: Path) -> None:
+    """Measure the speed figures; write them and print their table."""
+    from springworm_sim.benchmarks import perf, perf_table
+    from springworm_sim.outputs import write_json, write_together
+
+    result = {"perf": perf.measure(params, 25.0 if quick else 45.0)}
+    write_together([(json_path, lambda tmp: write_json(tmp, result))])
+    print(perf_table(result["perf"]))
+
+
+def _bench_suite(
+    args: argparse.Namespace, params: Params, json_path: Path, report: Path | None
+) -> None:
+    """Run the chosen scenarios; write the JSON (and the report), print the table and verdict."""
+    from springworm_sim import benchmarks
+    from springworm_sim.outputs import write_json, write_together
+
+    scenarios = benchmarks.select(args.only)
+    suite = benchmarks.run_suite(
+        scenarios, args.quick, params, args.workers, progress=not args.quiet, seeds=args.seeds
+    )
+    outputs: list[tuple[Path, Writer]] = [(json_path, lambda tmp: write_json(tmp, suite.to_json()))]
+    if report:
+        outputs += _report_writers(suite, report)
+    write_together(outputs)
+    print(benchmarks.table(suite.scenarios))
+    print(benchmarks.summary_line(suite))
+    if suite.regressions:
+        raise BenchmarkFailed
+
+
+def _report_writers(suite: SuiteResult, report: Path) -> list[tuple[Path, Writer]]:
+    """The Markdown report and, beside it, its plot (.json, .md, .png: three files)."""
+    from springworm_sim import benchmarks
+    from springworm_sim.benchmarks.figures import benchmark_figures
+
+    plot = report.with_suffix(".png")
+    return [
+        (plot, lambda tmp: benchmark_figures(suite, tmp)),
+        (report, lambda tmp: tmp.write_text(benchmarks.report(suite, plot.name))),
+    ]
+
+
+def add_bench_command(sub: Subparsers) -> None:
+    """The ``bench`` subcommand's options."""
+    p = sub.add_parser("bench", help="the locomotion benchmark suite (or --perf: speed)")
+    p.add_argument("--json", required=True, metavar="FILE.json")
+    p.add_argument("--report", metavar="FILE.md", help="Markdown report, with a plot beside it")
+    p.add_argument("--quick", action="store_true", help="shorter runs where they still mean it")
+    p.add_argument("--only", metavar="NAME,...", help="run only these scenarios")
+    p.add_argument(
+        "--seeds",
+        type=int,
+        default=1,
+        metavar="N",
+        help="run each scenario under seeds 0..N-1; it passes only under all",
+    )
+    p.add_argument(
+        "--perf",
+        action="store_true",
+        help="measure speed instead (flat crawl), with a profile of the step",
+    )
+    p.add_argument("--workers", type=int, help="parallel processes (default: every core)")
+    add_quiet_option(p)
+    add_param_options(p)
+    p.set_defaults(func=cmd_bench)

@@ -1,0 +1,125 @@
+"""``springworm mission``: the CRDM weld inspection on the reactor head; its metrics, video and
+phase table."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from springworm_sim.cli.common import (
+    add_param_options,
+    add_quiet_option,
+    add_trajectory_outputs,
+    check_choice,
+    check_run,
+    params_from,
+    read_lines,
+    trajectory_outputs,
+    write_trajectory_outputs,
+)
+from springworm_sim.params import ParamError, Params
+
+if TYPE_CHECKING:
+    from springworm_sim.cli.common import Subparsers
+    from springworm_sim.mission.route import Route
+    from springworm_sim.mission.run import MissionRun
+    from springworm_sim.runner.batch import Metrics
+    from springworm_sim.scenes.rpv import RpvScene
+
+
+def cmd_mission(args: argparse.Namespace) -> None:
+    """Fly the weld inspection on the reactor head; write its metrics, video and phase table."""
+    from springworm_sim.mission.run import fly, reactor_scene
+    from springworm_sim.scenes import build_scene
+    from springworm_sim.sim import metrics
+
+    params = params_from(args)
+    check_run(args)
+    check_choice("--camera", args.camera, ("overview", "head"))
+    if not 1 <= args.fps <= 60:
+        raise ParamError(f"--fps {args.fps}: must be in [1, 60]")
+    outputs = trajectory_outputs(args)
+    scene = reactor_scene(build_scene(args.scene, params))
+    route = _route(args.route, scene)
+    run = fly(scene, route, progress=not args.quiet, seed=args.seed)
+    result = _mission_result(args, params, route, run)
+    write_trajectory_outputs(
+        outputs,
+        result,
+        lambda path: _mission_video(args, scene, run, path),
+        lambda: metrics.phases(run.traj, scene.surface),
+    )
+    print(
+        f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
+        f"{result['returned']} ({result['return_error_mm']:.0f} mm), fell {result['fell']}, "
+        f"welds {result['welds_inspected']}/{result['welds_total']}, collisions "
+        f"{result['collisions']}, {result['sim_time_s']:.0f} s, real-time factor "
+        f"{result['real_time_factor']:.2f}"
+    )
+
+
+def _route(path: str | None, scene: RpvScene) -> Route:
+    """The mission's route: planned on the scene, or read from the ``--route`` file."""
+    from springworm_sim.mission.route import plan_route, read_route
+
+    if path is None:
+        return plan_route(scene.vessel)
+    if not path:
+        raise ParamError("--route: needs a file name")
+    lines = read_lines(path, "--route")
+    try:
+        return read_route(lines, scene.vessel)
+    except ParamError as exc:
+        raise ParamError(f"--route {path}: {exc}") from None
+
+
+def _mission_result(
+    args: argparse.Namespace, params: Params, route: Route, run: MissionRun
+) -> Metrics:
+    """The mission's metrics JSON: what was asked, the route and the commands sent, the grade."""
+    import mujoco
+
+    from springworm_sim.params import to_dict
+
+    return {
+        "scene": args.scene,
+        "route": args.route or "planned",
+        "waypoints_mm": (route.waypoints * 1e3).round(1).tolist(),
+        "commands": run.traj.info["commands"],
+        **run.metrics,
+        "mujoco_version": mujoco.__version__,
+        "params": to_dict(params),
+    }
+
+
+def _mission_video(args: argparse.Namespace, scene: RpvScene, run: MissionRun, path: Path) -> None:
+    """The mission replayed from the head camera or the overview, the weld in view ringed."""
+    from springworm_sim.mission.run import HEAD_CAMERA, OVERVIEW_CAMERA, render_mission
+
+    camera = HEAD_CAMERA if args.camera == "head" else OVERVIEW_CAMERA
+    render_mission(scene, run, path, camera, fps=args.fps, progress=not args.quiet)
+
+
+def add_mission_command(sub: Subparsers) -> None:
+    """The ``mission`` subcommand's options."""
+    p = sub.add_parser("mission", help="the CRDM weld inspection mission on the RPV head")
+    p.add_argument("--scene", default="rpv", help="rpv[:key=value,...], e.g. rpv:start_deg=20")
+    p.add_argument(
+        "--route",
+        metavar="FILE",
+        help="waypoints by hand (polar_deg azimuth_deg a line) instead of the planned route",
+    )
+    p.add_argument("--metrics", required=True, metavar="FILE.json")
+    add_trajectory_outputs(p)
+    p.add_argument("--camera", default="overview", help="overview or head")
+    p.add_argument(
+        "--fps",
+        type=int,
+        default=10,
+        help="video frames per simulated second (the video plays at the mission's real pace)",
+    )
+    p.add_argument("--seed", type=int, default=0)
+    add_quiet_option(p)
+    add_param_options(p)
+    p.set_defaults(func=cmd_mission)

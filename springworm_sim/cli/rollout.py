@@ -1,0 +1,108 @@
+"""``springworm rollout``: a gait, or a command stream, run headless; its metrics, video and
+phase table."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from springworm_sim.cli.common import (
+    add_param_options,
+    add_payload_option,
+    add_quiet_option,
+    add_trajectory_outputs,
+    check_choice,
+    check_run,
+    params_from,
+    read_lines,
+    trajectory_outputs,
+    write_trajectory_outputs,
+)
+from springworm_sim.params import ParamError, Params
+
+if TYPE_CHECKING:
+    from springworm_sim.cli.common import Subparsers
+    from springworm_sim.interfaces import Controller
+    from springworm_sim.scenes import Scene
+    from springworm_sim.sim.simulation import Trajectory
+
+
+def cmd_rollout(args: argparse.Namespace) -> None:
+    """Run a gait (or a command stream) headless; write its metrics, video and phase table."""
+    from springworm_sim.runner.batch import RolloutJob, run_rollout
+    from springworm_sim.scenes import build_scene
+    from springworm_sim.sim import metrics
+
+    params = params_from(args)
+    check_run(args)
+    check_choice("--camera", args.camera, ("track", "head"))
+    outputs = trajectory_outputs(args)
+    scene = build_scene(args.scene, params, args.payload)
+    controller, gait = _controller(args, params)
+    job = RolloutJob(args.scene, gait, args.duration, args.payload, args.seed, params=params)
+    run = run_rollout(job, scene, controller, progress=not args.quiet)
+    traj, result = run.trajectory, run.metrics
+    write_trajectory_outputs(
+        outputs,
+        result,
+        lambda path: _rollout_video(args, scene, traj, path),
+        lambda: metrics.phases(traj, scene.surface, controller.direction),
+    )
+    print(
+        f"{args.scene} {gait}: {result['distance_mm']:.1f} mm, "
+        f"{result['mean_speed_mm_s']:.2f} mm/s, heading {result['heading_change_deg']:+.1f} deg, "
+        f"fell {result['fell']}, real-time factor {result['real_time_factor']:.2f}"
+    )
+
+
+def _rollout_video(args: argparse.Namespace, scene: Scene, traj: Trajectory, path: Path) -> None:
+    """The rollout replayed by the tracking camera, or from the worm's head camera."""
+    from springworm_sim import names
+    from springworm_sim.sim.render import render_video
+
+    camera = "track" if args.camera == "track" else names.scoped(names.HEAD_CAMERA)
+    render_video(scene.spec.compile(), traj.time, traj.qpos, path, camera, progress=not args.quiet)
+
+
+def _controller(args: argparse.Namespace, params: Params) -> tuple[Controller, str]:
+    """The rollout's controller and its name in the metrics: the gait, or the command stream
+    (``remote:FILE``) read from its file or stdin."""
+    from springworm_sim.control.gaits import build_gait
+    from springworm_sim.control.remote import parse_commands
+
+    if args.commands is None:
+        return build_gait(args.gait, params), args.gait
+    if not args.commands:
+        raise ParamError("--commands: needs a file name, or - for stdin")
+    stream = sys.stdin if args.commands == "-" else read_lines(args.commands)
+    try:
+        return parse_commands(stream, params), f"remote:{args.commands}"
+    except ParamError as exc:
+        raise ParamError(f"--commands {args.commands}: {exc}") from None
+
+
+def add_rollout_command(sub: Subparsers) -> None:
+    """The ``rollout`` subcommand's options."""
+    p = sub.add_parser("rollout", help="run a gait headless, write metrics (and a video)")
+    p.add_argument("--scene", default="flat", help="NAME[:key=value,...], e.g. wall")
+    drive = p.add_mutually_exclusive_group()
+    drive.add_argument(
+        "--gait", default="forward", help="NAME[:key=value,...], e.g. turn:angle_deg=90"
+    )
+    drive.add_argument(
+        "--commands",
+        metavar="FILE",
+        help="remote control: a command stream "
+        "(one command a line, '-' for stdin) instead of --gait",
+    )
+    p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--metrics", required=True, metavar="FILE.json")
+    add_trajectory_outputs(p)
+    p.add_argument("--camera", default="track", help="track (follows the worm) or head")
+    add_quiet_option(p)
+    add_payload_option(p)
+    add_param_options(p)
+    p.set_defaults(func=cmd_rollout)
