@@ -13,6 +13,7 @@ from springworm_sim.benchmarks.results import (
     CheckResult,
     MetricValue,
     Perf,
+    Profile,
     ScenarioResult,
     SuiteResult,
 )
@@ -154,7 +155,17 @@ def _label(scenario: ScenarioResult) -> str:
 
 
 def perf_table(perf: Perf) -> str:
-    """The speed figures as lines of text, with the targets of the [bench] issue."""
+    """The speed figures as lines of text, with the targets of the [bench] issue, then where
+    a step's time goes."""
+    rows = _speed_rows(perf) + _profile_rows(perf["flat_forward"]["profile"])
+    width = max(len(r[0]) for r in rows)
+    return "\n".join(
+        f"{name:<{width}}  {value:>10}  {target}".rstrip() for name, value, target in rows
+    )
+
+
+def _speed_rows(perf: Perf) -> list[tuple[str, str, str]]:
+    """(figure, value, target) for the crawl's and the batch's speed and the yardstick."""
     ff, batch = perf["flat_forward"], perf["batch"]
     humanoid = perf["yardstick"]["humanoid_real_time_factor"]
     rows = [
@@ -195,8 +206,12 @@ def perf_table(perf: Perf) -> str:
         ("compile_ms", f"{perf['compile_ms']:.1f}", ""),
         ("render_fps (640x480)", f"{perf['render_fps']:.1f}", ""),
     ]
-    prof = ff["profile"]
-    rows += [
+    return rows
+
+
+def _profile_rows(prof: Profile) -> list[tuple[str, str, str]]:
+    """(stage, microseconds, unit) for each stage of a step, then its contacts and solver."""
+    rows = [
         (
             f"profile: {'  ' * (name in POSITION_PARTS)}{name.replace('_', ' ')}",
             f"{us:.0f}",
@@ -204,7 +219,8 @@ def perf_table(perf: Perf) -> str:
         )
         for name, us in prof["stages_us"].items()
     ]
-    rows += [
+    return [
+        *rows,
         (
             "profile: contacts / constraint rows",
             f"{prof['contacts']:.1f} / {prof['constraint_rows']:.1f}",
@@ -212,7 +228,3 @@ def perf_table(perf: Perf) -> str:
         ),
         ("profile: solver iterations", f"{prof['solver_iterations']:.2f}", "per step"),
     ]
-    width = max(len(r[0]) for r in rows)
-    return "\n".join(
-        f"{name:<{width}}  {value:>10}  {target}".rstrip() for name, value, target in rows
-    )
