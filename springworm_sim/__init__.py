@@ -7,4 +7,6 @@ import os
 # A value the user set (osmesa, glfw) wins.
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-__version__ = "0.1.0"
+# The one place the version is written (pyproject.toml reads it). 0.2.0 is in the making:
+# CHANGELOG.md's Unreleased section; a release drops the ".dev0" and tags the commit.
+__version__ = "0.2.0.dev0"
