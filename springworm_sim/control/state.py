@@ -14,6 +14,7 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import NDArray
 
+from springworm_sim import names
 from springworm_sim.control.phases import TURN_CONTRACTION, TURN_MIN_SEATED, Phase
 from springworm_sim.params import Params
 
@@ -66,7 +67,8 @@ class SeekState:
 
 
 def _rest_reels() -> NDArray[np.float64]:
-    return np.zeros(4)
+    """The reels at rest: nothing paid out, cables 1..4."""
+    return np.zeros(names.N_CABLES)
 
 
 @dataclass(frozen=True)
