@@ -9,8 +9,8 @@ from types import ModuleType
 import pytest
 
 from springworm_sim.cli import parameter_table
+from tests.repo import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 DOCUMENTS = [README, *sorted((ROOT / "docs").glob("*.md")), ROOT / "models/springworm/README.md"]
 FENCE = re.compile(r"^```.*?^```", re.M | re.S)

@@ -20,7 +20,7 @@ from springworm_sim.robot.inertial import set_inertial
 CABLE_RGBA = (0.95, 0.95, 0.85, 1.0)
 # The taut cable's row: stiffer than the reel servo (200 kN/m against 20 kN/m at a 1 ms step;
 # at longer steps MuJoCo stretches the 2 ms time constant to two steps, about 89 kN/m at 1.5
-# ms; at least 8x, as tests/test_model.py checks), so the servo sets the cable's compliance.
+# ms; at least 8x, as tests/robot/test_cables.py checks), so the servo sets the cable's compliance.
 CABLE_LIMIT_SOLREF = (0.002, 1.0)
 CABLE_LIMIT_SOLIMP = (0.99, 0.999, 1e-4, 0.5, 2.0)
 REEL_END_MASS = 1e-9  # kg: the cable's end on the reel carries no mass of its own (armature)

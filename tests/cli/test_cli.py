@@ -108,6 +108,41 @@ def test_a_command_stream_that_is_not_text_is_refused(tmp_path):
     assert sorted(tmp_path.iterdir()) == [stream]
 
 
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (["--scene", "flat"], "the mission runs on the rpv scene"),
+        (["--camera", "side"], "expected overview or head"),
+        (["--route", "missing.txt"], "--route missing.txt: file not found"),
+        (["--video", "m.avi"], "expected an .mp4 or .gif file"),
+        (["--phases", "p.json"], "--phases p.json: expected a .csv file"),
+    ],
+)
+def test_bad_mission_input_is_one_line_and_exit_2(tmp_path, args, fragment):
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "springworm_sim.cli",
+            "mission",
+            "--metrics",
+            str(tmp_path / "m.json"),
+            *args,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], result.stderr
+    assert not any(tmp_path.iterdir())
+
+
 def test_outputs_appear_together_or_not_at_all(tmp_path):
     from springworm_sim.outputs import check_writable, write_together
 

@@ -1,0 +1,111 @@
+"""The weld inspection: which welds a camera's track saw well enough, and for how long."""
+
+import math
+
+import numpy as np
+import pytest
+
+from springworm_sim.mission.inspection import (
+    InspectionParams,
+    Optics,
+    inspect_welds,
+    looked_at,
+)
+from springworm_sim.scenes.vessel import VesselLayout, vessel_layout
+from tests.mission.layouts import SMALL, with_nozzles
+
+
+def _look(eye: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """A camera frame at ``eye`` looking at ``target`` (columns x right, y up, z backwards)."""
+    z = eye - target
+    z /= np.linalg.norm(z)
+    x = np.cross([0.0, 0.0, 1.0], z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
+def _weld_views(layout: VesselLayout) -> list[tuple[np.ndarray, np.ndarray, float]]:
+    """A camera's track past the welds of ``SMALL`` with an extra nozzle by weld_4_2: (camera
+    position, frame, seconds) a segment, each one case of seen well enough or not."""
+    weld = {name: layout.feet[k] for k, name in enumerate(layout.weld_names)}
+    n = {name: layout.normals[k] for k, name in enumerate(layout.weld_names)}
+
+    def above(name: str, back: float, up: float) -> np.ndarray:
+        """A point ``back`` m from the weld along the head, away from the pole, and ``up``
+        along the normal."""
+        out = np.array([*weld[name][:2], 0.0])
+        out -= (out @ n[name]) * n[name]
+        return weld[name] + back * out / np.linalg.norm(out) + up * n[name]
+
+    segments = []  # (camera position, frame, seconds)
+
+    def hold(eye: np.ndarray, target: np.ndarray, seconds: float) -> None:
+        segments.append((eye, _look(eye, target), seconds))
+
+    hold(above("weld_3_2", 0.12, 0.08), weld["weld_3_2"], 2.0)  # good: inspected
+    hold(above("weld_4_2", 0.12, 0.08), weld["weld_4_2"], 0.5)  # too briefly
+    hold(above("weld_1_2", 0.35, 0.10), weld["weld_1_2"], 3.0)  # too far
+    hold(above("weld_2_1", 0.15, 0.08), weld["weld_2_1"] + [0, 0, 1.0], 3.0)  # looks away
+    hold(above("weld_2_3", 0.15, 0.006), weld["weld_2_3"], 3.0)  # edge-on: too steep
+    hold(above("weld_3_4", 0.12, 0.08), weld["weld_3_4"], 0.6)  # twice 0.6 s: 1.2 s in all
+    hold(weld["weld_3_1"] + [0.0, 0.0, 0.3], weld["weld_3_1"] + [0.3, 0, 1.0], 1.0)  # upwards
+    hold(above("weld_3_4", 0.12, 0.08), weld["weld_3_4"], 0.6)
+    # Behind the extra nozzle (whose own weld, right below, the camera sees well).
+    hold(weld["weld_4_2"] + [0.0, 0.2, 0.08], weld["weld_4_2"], 3.0)
+    return segments
+
+
+def _sampled(segments: list[tuple[np.ndarray, np.ndarray, float]]) -> tuple[list, list, list]:
+    """The track's times, camera positions and frames every 50 ms; at the end, out of sight."""
+    rate = 0.05
+    times, positions, frames = [], [], []
+    t = 0.0
+    for eye, frame, seconds in segments:
+        for _ in range(round(seconds / rate)):
+            times.append(t)
+            positions.append(eye)
+            frames.append(frame)
+            t += rate
+    times.append(t)
+    positions.append(segments[-1][0] + [0, 0, 5.0])  # the end: out of sight
+    frames.append(segments[-1][1])
+    return times, positions, frames
+
+
+def test_inspection_counts_the_welds_seen_well_enough():
+    # An extra nozzle stands between weld_4_2 and the last view of it.
+    layout = with_nozzles(vessel_layout(SMALL), np.array([[2 * SMALL.nozzle_pitch, 0.1]]))
+    names_ = list(layout.weld_names)
+    segments = _weld_views(layout)
+    times, positions, frames = _sampled(segments)
+    results = inspect_welds(np.array(times), np.array(positions), np.array(frames), layout)
+    by_name = {r.name: r for r in results}
+    assert {r.name for r in results if r.inspected} == {"weld_3_2", "weld_3_4", "weld_extra0"}
+    assert by_name["weld_3_2"].seen_s == pytest.approx(2.0)
+    assert by_name["weld_3_4"].seen_s == pytest.approx(1.2)
+    assert by_name["weld_4_2"].seen_s == pytest.approx(0.5)  # not from behind the nozzle
+    assert by_name["weld_1_2"].seen_s == 0 and by_name["weld_1_2"].closest_m > 0.25
+    assert by_name["weld_2_1"].seen_s == 0 and by_name["weld_2_3"].seen_s == 0
+    assert by_name["weld_3_2"].closest_m == pytest.approx(math.hypot(0.12, 0.08))
+    # Without the occlusion check, the hidden weld counts.
+    free = inspect_welds(
+        np.array(times),
+        np.array(positions),
+        np.array(frames),
+        layout,
+        params=InspectionParams(occlusion=False),
+    )
+    assert {r.name for r in free if r.inspected} == {
+        "weld_3_2",
+        "weld_3_4",
+        "weld_4_2",
+        "weld_extra0",
+    }
+    # Looked at off the image centre, still seen; a narrow lamp beam leaves it dark.
+    eye, frame, _ = segments[0]
+    k = names_.index("weld_3_2")
+    assert looked_at(eye, frame, layout) == k
+    turned = _look(eye, layout.feet[k] + np.array([0.0, 0.05, 0.0]))  # 19 deg off
+    assert looked_at(eye, turned, layout) == k
+    assert looked_at(eye, turned, layout, Optics(lamp_cutoff=math.radians(3.0))) is None
+    assert looked_at(segments[6][0], segments[6][1], layout) is None
