@@ -1,4 +1,4 @@
-"""The benchmark suite, the batch API and the speed measurements (short runs only)."""
+"""The benchmark suite and the speed measurements (short runs only)."""
 
 import dataclasses
 import json
@@ -11,7 +11,7 @@ import pytest
 from springworm_sim import benchmarks
 from springworm_sim.benchmarks import REGISTRY, Scenario, at_least, equals, perf, within
 from springworm_sim.params import Params, to_dict
-from springworm_sim.runner.batch import RolloutJob, run_batch, run_job
+from springworm_sim.runner.batch import RolloutJob, run_job
 from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import build_scene
 
@@ -154,18 +154,6 @@ def test_known_limits_are_shown_but_do_not_fail_the_suite():
     pitch = graded["pitch max head position error (mm)"]
     assert not pitch.passed and pitch.known_limit == LOADED_PITCH_LIMIT
     assert not any(c.known_limit for name, c in graded.items() if name != pitch.figure)
-
-
-def test_batch_gives_the_same_metrics_as_one_by_one(params):
-    jobs = [RolloutJob("flat", "forward", 1.5, seed=s, params=params) for s in (0, 3)]
-    batched = run_batch(jobs, workers=2, progress=False)
-    for job, result in zip(jobs, batched, strict=True):
-        alone = run_job(job)
-        timing = {"wall_time_s", "real_time_factor"}
-        assert {k: v for k, v in result.items() if k not in timing} == {
-            k: v for k, v in alone.items() if k not in timing
-        }
-    assert batched[0]["distance_mm"] != batched[1]["distance_mm"]  # the seeds differ
 
 
 def test_bare_replay_of_the_recorded_controls_ends_in_the_same_state(params):

@@ -1,0 +1,15 @@
+"""The batch API: rollouts on every core give what each gives alone."""
+
+from springworm_sim.runner.batch import RolloutJob, run_batch, run_job
+
+
+def test_batch_gives_the_same_metrics_as_one_by_one(params):
+    jobs = [RolloutJob("flat", "forward", 1.5, seed=s, params=params) for s in (0, 3)]
+    batched = run_batch(jobs, workers=2, progress=False)
+    for job, result in zip(jobs, batched, strict=True):
+        alone = run_job(job)
+        timing = {"wall_time_s", "real_time_factor"}
+        assert {k: v for k, v in result.items() if k not in timing} == {
+            k: v for k, v in alone.items() if k not in timing
+        }
+    assert batched[0]["distance_mm"] != batched[1]["distance_mm"]  # the seeds differ
