@@ -34,7 +34,14 @@ from springworm_sim.control.phases import (
     turn_phases,
 )
 from springworm_sim.control.seek import DRAW_IN, draw_in, next_press
-from springworm_sim.control.state import GaitConfig, GaitState, SeekState, Stage, finished
+from springworm_sim.control.state import (
+    GaitConfig,
+    GaitState,
+    SeekState,
+    Stage,
+    evolve,
+    finished,
+)
 from springworm_sim.interfaces import Command, Observation
 from springworm_sim.params import Params
 
@@ -44,7 +51,7 @@ SETTLE_S = 0.05  # s of dwell after the reels arrive, before the next phase swit
 def hand_over(state: GaitState, previous: GaitState) -> GaitState:
     """``state`` starting where ``previous`` left the reels and magnets (a program's next
     step)."""
-    return replace(
+    return evolve(
         state, reels=previous.reels.copy(), head_on=previous.head_on, tail_on=previous.tail_on
     )
 
@@ -97,7 +104,7 @@ def transition(
     if phase is not None and stage_transition is not None:
         state = stage_transition(config, state, phase, t, dt, obs)
     if finished(config, state) and state.phases and state.phases[-1].anchor != "none":
-        state = replace(state, head_on=True, tail_on=True)  # a finished gait holds on
+        state = evolve(state, head_on=True, tail_on=True)  # a finished gait holds on
     return state, Command(state.reels.copy(), state.head_on, state.tail_on)
 
 
@@ -105,7 +112,7 @@ def _sense_heading(state: GaitState, obs: Observation) -> GaitState:
     """The heading from the tail IMU; the first observation sets the start's axes."""
     start_axes = obs.tail_axes.copy() if state.start_axes is None else state.start_axes
     heading = _unwrap(state.heading, yaw_about(obs.tail_axes, start_axes))
-    return replace(state, start_axes=start_axes, heading=heading)
+    return evolve(state, start_axes=start_axes, heading=heading)
 
 
 def _next_phase(config: GaitConfig, state: GaitState, t: float) -> GaitState:
@@ -130,9 +137,9 @@ def _plan_turn(config: GaitConfig, state: GaitState, turn_to: float) -> GaitStat
     )
     overshot = last is not None and left * last < 0 and abs(left) < TURN_STEP / 2
     if abs(left) < ANGLE_RESOLUTION or stalled or overshot:
-        return replace(state, done_turning=True)
+        return evolve(state, done_turning=True)
     phases = turn_phases(left, TURN_STEP, config.turn_contraction, config.turn_min_seated)
-    return replace(state, shortfall=left, phases=tuple(phases[:2]), index=-1)
+    return evolve(state, shortfall=left, phases=tuple(phases[:2]), index=-1)
 
 
 def _start(config: GaitConfig, state: GaitState, t: float) -> GaitState:
@@ -142,7 +149,7 @@ def _start(config: GaitConfig, state: GaitState, t: float) -> GaitState:
         index = config.loop_from
     phase = _steer(config, state.heading, state.phases[index])
     target = state.reels.copy() if phase.keep_arc else reel_targets(config.params, phase)
-    return replace(
+    return evolve(
         state,
         index=index,
         phase=phase,
@@ -174,15 +181,15 @@ def _grip(
     holds_head = phase.anchor in ("head", "both")
     holds_tail = phase.anchor in ("tail", "both")
     if t - state.since >= config.relay:
-        return replace(state, head_on=holds_head, tail_on=holds_tail, stage=Stage.RELEASE, since=t)
-    return replace(state, head_on=state.head_on or holds_head, tail_on=state.tail_on or holds_tail)
+        return evolve(state, head_on=holds_head, tail_on=holds_tail, stage=Stage.RELEASE, since=t)
+    return evolve(state, head_on=state.head_on or holds_head, tail_on=state.tail_on or holds_tail)
 
 
 def _release(
     config: GaitConfig, state: GaitState, phase: Phase, t: float, dt: float, obs: Observation
 ) -> GaitState:
     """The released claw's magnets take the relay delay to let go before the backbone moves."""
-    return replace(state, stage=Stage.MOVE) if t - state.since >= config.relay else state
+    return evolve(state, stage=Stage.MOVE) if t - state.since >= config.relay else state
 
 
 def _move(
@@ -193,8 +200,8 @@ def _move(
     biggest = np.max(np.abs(step))
     limit = config.reel_rate * dt
     if biggest <= limit:
-        return replace(state, reels=state.target.copy(), stage=Stage.SETTLE, since=t)
-    return replace(state, reels=state.reels + step * (limit / biggest))
+        return evolve(state, reels=state.target.copy(), stage=Stage.SETTLE, since=t)
+    return evolve(state, reels=state.reels + step * (limit / biggest))
 
 
 def _settle(
@@ -206,14 +213,14 @@ def _settle(
     pressed = next_press(phase, state, obs)
     if pressed is not None:
         target = reel_targets(config.params, phase, pressed.seek.press)
-        return replace(pressed, target=target, stage=Stage.MOVE)
+        return evolve(pressed, target=target, stage=Stage.MOVE)
     drawn = draw_in(phase, state, obs)
     if drawn is not None:
         closer = replace(phase, contraction=phase.contraction + DRAW_IN)
         target = reel_targets(config.params, closer, drawn.seek.press)
-        return replace(drawn, target=target, stage=Stage.MOVE)
+        return evolve(drawn, target=target, stage=Stage.MOVE)
     cycles = state.cycles + 1 if phase.cycle_end else state.cycles
-    return replace(state, stage=Stage.DONE, cycles=cycles)
+    return evolve(state, stage=Stage.DONE, cycles=cycles)
 
 
 StageTransition = Callable[[GaitConfig, GaitState, Phase, float, float, Observation], GaitState]

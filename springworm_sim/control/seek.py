@@ -7,10 +7,8 @@ that goes on (a press, a draw-in), or None when there is nothing more to do.
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 from springworm_sim.control.phases import ANGLE_RESOLUTION, SEEK_MIN_MAGNETS, Phase
-from springworm_sim.control.state import GaitState, SeekState
+from springworm_sim.control.state import GaitState, SeekState, evolve
 from springworm_sim.interfaces import Observation
 
 DRAW_IN = 0.003  # m the cables draw a claw that the seek could not seat towards the other
@@ -41,19 +39,17 @@ def next_press(phase: Phase, state: GaitState, obs: Observation) -> GaitState | 
     held = obs.magnets_seated.get(phase.anchor, 0)
     held_before = seek.held if seek.best_score >= 0 else held  # the first press records it
     if _press_lost_magnets(phase, seek, score, held, held_before):
-        return replace(
-            state, seek=replace(seek, press=seek.best_press, over=True, held=held_before)
-        )
+        return evolve(state, seek=evolve(seek, press=seek.best_press, over=True, held=held_before))
     if seated >= phase.min_seated or seek.press >= phase.seek:
         return None
     # Close enough: its magnets on pull it flat as well.
     close = in_range >= SEEK_MIN_MAGNETS and not phase.land_flat
     best = score > seek.best_score
-    return replace(
+    return evolve(
         state,
         head_on=state.head_on or (close and "head" in free),
         tail_on=state.tail_on or (close and "tail" in free),
-        seek=replace(
+        seek=evolve(
             seek,
             press=seek.press + ANGLE_RESOLUTION,
             best_score=score if best else seek.best_score,
@@ -89,4 +85,4 @@ def draw_in(phase: Phase, state: GaitState, obs: Observation) -> GaitState | Non
         or obs.magnets_seated[other] >= SEEK_MIN_MAGNETS
     ):
         return None
-    return replace(state, head_on=True, tail_on=True, seek=replace(state.seek, drawn=True))
+    return evolve(state, head_on=True, tail_on=True, seek=evolve(state.seek, drawn=True))

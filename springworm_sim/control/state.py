@@ -10,6 +10,7 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import Any, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -91,6 +92,21 @@ class GaitState:
     shortfall: float | None = None  # rad of turn still to go when the last turn cycle began
     cycles: int = 0  # gait cycles completed
     phases_started: int = 0
+
+
+State = TypeVar("State", "GaitState", SeekState)
+
+
+def evolve(state: State, **changes: Any) -> State:
+    """A copy of a frozen state with ``changes``: ``dataclasses.replace`` without re-running
+    ``__init__`` (a sixth of the cost; the controller makes a few each 5 ms control period).
+    A name that is not a field is refused, as ``replace`` refuses it."""
+    unknown = changes.keys() - state.__dataclass_fields__.keys()
+    if unknown:
+        raise TypeError(f"{type(state).__name__} has no field {', '.join(sorted(unknown))}")
+    new = object.__new__(type(state))
+    new.__dict__.update(state.__dict__, **changes)
+    return new
 
 
 def finished(config: GaitConfig, state: GaitState) -> bool:
