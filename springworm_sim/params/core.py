@@ -47,4 +47,8 @@ class Params:
         return self.masses.total - self.masses.head - self.backbone.mass
 
 
-GROUPS: dict[str, type] = {f.name: f.default_factory for f in dataclasses.fields(Params)}  # type: ignore[misc]
+_DEFAULTS = Params()
+GROUPS: dict[str, type] = {
+    f.name: type(getattr(_DEFAULTS, f.name)) for f in dataclasses.fields(Params)
+}
+"""Each parameter group's name (as in TOML and ``--set``) and its dataclass."""
