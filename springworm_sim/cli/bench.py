@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 from springworm_sim.cli.common import (
     Writer,
+    add_command,
     add_param_options,
     add_quiet_option,
     optional_output,
@@ -89,8 +90,17 @@ def _report_writers(suite: SuiteResult, report: Path) -> list[tuple[Path, Writer
 
 def add_bench_command(sub: Subparsers) -> None:
     """The ``bench`` subcommand's options."""
-    p = sub.add_parser("bench", help="the locomotion benchmark suite (or --perf: speed)")
-    p.add_argument("--json", required=True, metavar="FILE.json")
+    p = add_command(
+        sub,
+        "bench",
+        "the locomotion benchmark suite (or --perf: speed)",
+        "--quick --json bench.json --report bench.md",
+        "--only flat_forward,wall_lateral --seeds 12 --json b.json",
+        "--perf --json perf.json",
+    )
+    p.add_argument(
+        "--json", required=True, metavar="FILE.json", help="every scenario's result, or the speed"
+    )
     p.add_argument("--report", metavar="FILE.md", help="Markdown report, with a plot beside it")
     p.add_argument("--quick", action="store_true", help="shorter runs where they still mean it")
     p.add_argument("--only", metavar="NAME,...", help="run only these scenarios")
@@ -106,7 +116,9 @@ def add_bench_command(sub: Subparsers) -> None:
         action="store_true",
         help="measure speed instead (flat crawl), with a profile of the step",
     )
-    p.add_argument("--workers", type=int, help="parallel processes (default: every core)")
+    p.add_argument(
+        "--workers", type=int, metavar="N", help="parallel processes (default: every core)"
+    )
     add_quiet_option(p)
     add_param_options(p)
     p.set_defaults(func=cmd_bench)

@@ -7,6 +7,7 @@ exit status 2) and leaves no output behind.
 from __future__ import annotations
 
 import argparse
+import textwrap
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn, TypeAlias
@@ -16,21 +17,61 @@ from springworm_sim.params import ParamError, Params, load_params, with_override
 if TYPE_CHECKING:
     from springworm_sim.runner.batch import Metrics
 
+PROG = "springworm"
 EXIT_BAD_INPUT = 2
+LISTING_WIDTH = 88  # characters a listing's line wraps at
 MIN_DURATION, MAX_DURATION = 0.01, 1e5  # s: one recorded sample; a day and more
 
 Writer = Callable[[Path], None]
 
 
+def error_line(message: object) -> str:
+    """Every error the command reports, argparse's own included: one line, one prefix."""
+    return f"{PROG}: error: {message}"
+
+
+class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """Help that shows each option's default where it has one (not for a flag, an option left
+    out by default or a repeatable one), and keeps the examples' lines as written."""
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        if action.default is None or action.default is False or action.default == []:
+            return action.help
+        return super()._get_help_string(action)
+
+
 class Parser(argparse.ArgumentParser):
-    """argparse that reports a usage error as one line (and exit 2), not a usage block."""
+    """argparse that reports a usage error as one line (``error_line``, exit 2), not a usage
+    block, and shows the options' defaults in its help."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("formatter_class", HelpFormatter)
+        super().__init__(*args, **kwargs)
 
     def error(self, message: str) -> NoReturn:
-        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
+        self.exit(EXIT_BAD_INPUT, error_line(message) + "\n")
 
 
 Subparsers: TypeAlias = "argparse._SubParsersAction[Parser]"
 """What each ``add_<command>_command`` adds its subcommand's parser to."""
+
+
+def add_command(sub: Subparsers, name: str, summary: str, *examples: str) -> Parser:
+    """A subcommand's parser: its one-line ``summary`` (listed by ``springworm --help`` and atop
+    its own help) and, below its options, ``examples`` of it in use."""
+    heading = "example:" if len(examples) == 1 else "examples:"
+    lines = "".join(f"\n  {PROG} {name} {example}".rstrip() for example in examples)
+    return sub.add_parser(
+        name, help=summary, description=f"{PROG} {name}: {summary}", epilog=heading + lines
+    )
+
+
+def listed(text: str, indent: int, first: int = 0) -> str:
+    """A listing's entry (``springworm scenes``, ``gaits``) wrapped at ``LISTING_WIDTH``, its
+    first line indented by ``first`` spaces, the rest by ``indent``."""
+    return textwrap.fill(
+        text, LISTING_WIDTH, initial_indent=" " * first, subsequent_indent=" " * indent
+    )
 
 
 # Checking the options, before any work.
@@ -146,7 +187,11 @@ def read_lines(path: str, option: str = "--commands") -> list[str]:
 
 def add_param_options(parser: argparse.ArgumentParser) -> None:
     """--params, --set and --segments: the parameters a command runs with."""
-    parser.add_argument("--params", metavar="FILE", help="TOML parameter file (see 'params')")
+    parser.add_argument(
+        "--params",
+        metavar="FILE",
+        help="TOML parameter file, any subset of the parameters (see 'springworm params')",
+    )
     parser.add_argument(
         "--set",
         metavar="GROUP.FIELD=VALUE",
@@ -171,6 +216,18 @@ def add_payload_option(parser: argparse.ArgumentParser) -> None:
         default=0.0,
         metavar="KG",
         help="a steel block of this mass strapped on top of the middle of the spring",
+    )
+
+
+def add_seed_option(parser: argparse.ArgumentParser) -> None:
+    """--seed: where exactly the worm starts."""
+    parser.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        metavar="N",
+        help="0: the worm as placed; any other seed moves its start by up to 0.5 mm and "
+        "0.5 degrees, as a person placing it would",
     )
 
 

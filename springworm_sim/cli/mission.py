@@ -8,8 +8,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from springworm_sim.cli.common import (
+    add_command,
     add_param_options,
     add_quiet_option,
+    add_seed_option,
     add_trajectory_outputs,
     check_choice,
     check_run,
@@ -103,23 +105,42 @@ def _mission_video(args: argparse.Namespace, scene: RpvScene, run: MissionRun, p
 
 def add_mission_command(sub: Subparsers) -> None:
     """The ``mission`` subcommand's options."""
-    p = sub.add_parser("mission", help="the CRDM weld inspection mission on the RPV head")
-    p.add_argument("--scene", default="rpv", help="rpv[:key=value,...], e.g. rpv:start_deg=20")
+    p = add_command(
+        sub,
+        "mission",
+        "the CRDM weld inspection mission on the RPV head",
+        "--metrics mission.json --video mission.mp4",
+        "--scene rpv:start_deg=20 --camera head --metrics m.json --video head.mp4",
+    )
+    p.add_argument(
+        "--scene",
+        default="rpv",
+        metavar="rpv[:key=value,...]",
+        help="e.g. rpv:start_deg=20 (its options: 'springworm scenes')",
+    )
     p.add_argument(
         "--route",
         metavar="FILE",
         help="waypoints by hand (polar_deg azimuth_deg a line) instead of the planned route",
     )
-    p.add_argument("--metrics", required=True, metavar="FILE.json")
+    p.add_argument(
+        "--metrics", required=True, metavar="FILE.json", help="the mission's metrics and grade"
+    )
     add_trajectory_outputs(p)
-    p.add_argument("--camera", default="overview", help="overview or head")
+    p.add_argument(
+        "--camera",
+        default="overview",
+        metavar="overview|head",
+        help="the video's: overview (from above the head, lit) or head (the worm's, by its lamp)",
+    )
     p.add_argument(
         "--fps",
         type=int,
         default=10,
+        metavar="N",
         help="video frames per simulated second (the video plays at the mission's real pace)",
     )
-    p.add_argument("--seed", type=int, default=0)
+    add_seed_option(p)
     add_quiet_option(p)
     add_param_options(p)
     p.set_defaults(func=cmd_mission)

@@ -5,7 +5,13 @@ from __future__ import annotations
 import argparse
 from typing import TYPE_CHECKING
 
-from springworm_sim.cli.common import add_param_options, add_payload_option, out_dir, params_from
+from springworm_sim.cli.common import (
+    add_command,
+    add_param_options,
+    add_payload_option,
+    out_dir,
+    params_from,
+)
 
 if TYPE_CHECKING:
     from springworm_sim.cli.common import Subparsers
@@ -26,8 +32,18 @@ def cmd_model(args: argparse.Namespace) -> None:
 
 def add_model_command(sub: Subparsers) -> None:
     """The ``model`` subcommand's options."""
-    p = sub.add_parser("model", help="write the MJCF of the robot and every scene")
-    p.add_argument("--out", required=True, metavar="DIR")
+    p = add_command(
+        sub,
+        "model",
+        "write the MJCF of the robot and every scene",
+        "--out my_model --segments 8 --payload 0.5",
+    )
+    p.add_argument(
+        "--out",
+        required=True,
+        metavar="DIR",
+        help="folder for springworm.xml, a scene_NAME.xml for every scene and params.toml",
+    )
     add_payload_option(p)
     add_param_options(p)
     p.set_defaults(func=cmd_model)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import TYPE_CHECKING
 
-from springworm_sim.cli.common import add_param_options, output, params_from
+from springworm_sim.cli.common import add_command, add_param_options, output, params_from
 from springworm_sim.params import ParamError, describe
 
 if TYPE_CHECKING:
@@ -47,9 +47,17 @@ def parameter_table() -> str:
 
 def add_params_command(sub: Subparsers) -> None:
     """The ``params`` subcommand's options."""
-    p = sub.add_parser("params", help="print or save the parameters (TOML), or their table")
+    p = add_command(
+        sub,
+        "params",
+        "print or save the parameters (TOML), or their table",
+        "--set contact.friction=0.8 --out mine.toml",
+        "--markdown",
+    )
     shown = p.add_mutually_exclusive_group()
-    shown.add_argument("--out", metavar="FILE.toml")
+    shown.add_argument(
+        "--out", metavar="FILE.toml", help="save them to this file instead of printing them"
+    )
     shown.add_argument(
         "--markdown", action="store_true", help="the parameter table (docs/parameters.md)"
     )

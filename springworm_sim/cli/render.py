@@ -1,13 +1,24 @@
-"""``springworm render``: a picture of the worm in a scene, once it has settled (PNG)."""
+"""``springworm render``: a picture of the worm in a scene, once it has settled (PNG).
+
+The free camera looks at the worm's middle from a three-quarter view, a scene's own view where
+that one would not show it (``VIEWS``); a dark scene is lit for the picture unless ``--dark``.
+"""
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 from typing import TYPE_CHECKING
 
-from springworm_sim.cli.common import add_param_options, add_payload_option, output, params_from
-from springworm_sim.params import ParamError
+from springworm_sim.cli.common import (
+    add_command,
+    add_param_options,
+    add_payload_option,
+    output,
+    params_from,
+)
+from springworm_sim.params import ParamError, parse_spec
 
 if TYPE_CHECKING:
     import mujoco
@@ -16,6 +27,28 @@ if TYPE_CHECKING:
 
 MAX_SETTLE = 10.0  # s a picture's scene settles, at most
 MIN_PIXELS = 16
+
+
+@dataclasses.dataclass(frozen=True)
+class View:
+    """Where the free camera sees the worm's middle from."""
+
+    distance: float = 0.36  # m
+    azimuth: float = 140.0  # degrees
+    elevation: float = -22.0  # degrees
+
+
+VIEWS: dict[str, View] = {"rpv": View(distance=0.4, azimuth=0.0, elevation=-45.0)}
+"""Scenes seen from their own view. On the reactor head the three-quarter view sits behind a
+nozzle or the round wall: the camera looks down the corridor between two nozzle rows from the
+pole's side, clear wherever the start is along it."""
+
+
+def scene_view(scene: str, **given: float | None) -> View:
+    """The camera of a picture of ``scene`` (``NAME[:key=value,...]``): its scene's view, with
+    what is ``given`` (not ``None``) instead."""
+    view = VIEWS.get(parse_spec(scene, "scene")[0], View())
+    return dataclasses.replace(view, **{k: v for k, v in given.items() if v is not None})
 
 
 def cmd_render(args: argparse.Namespace) -> None:
@@ -29,8 +62,11 @@ def cmd_render(args: argparse.Namespace) -> None:
     out = output(args.out, "--out", (".png",))
     if not 0.0 <= args.settle <= MAX_SETTLE:
         raise ParamError(f"--settle {args.settle:g}: must be in [0, {MAX_SETTLE:g}] s")
-    if not (math.isfinite(args.distance) and args.distance > 0):
-        raise ParamError(f"--distance {args.distance:g}: must be > 0 m")
+    view = scene_view(
+        args.scene, **{f.name: getattr(args, f.name) for f in dataclasses.fields(View)}
+    )
+    if not (math.isfinite(view.distance) and view.distance > 0):
+        raise ParamError(f"--distance {view.distance:g}: must be > 0 m")
     scene = build_scene(args.scene, params, args.payload)
     model = scene.spec.compile()
     _check_image_size(args, model)
@@ -40,10 +76,9 @@ def cmd_render(args: argparse.Namespace) -> None:
         settle=args.settle,
         width=args.width,
         height=args.height,
-        distance=args.distance,
-        azimuth=args.azimuth,
-        elevation=args.elevation,
+        **dataclasses.asdict(view),
         label=f"render {args.scene}",
+        dark=args.dark,
     )
     write_together([(out, lambda tmp: save_png(image, tmp))])
     print(out)
@@ -60,17 +95,40 @@ def _check_image_size(args: argparse.Namespace, model: mujoco.MjModel) -> None:
             raise ParamError(f"{option} {value}: must be in [{MIN_PIXELS}, {most}] pixels")
 
 
+def _view_help(field: str, unit: str) -> str:
+    """An option of the camera's view, with its default and each scene's own."""
+    own = "".join(f"; {name}: {getattr(view, field):g}" for name, view in VIEWS.items())
+    return f"camera {field}, {unit} (default: {getattr(View(), field):g}{own})"
+
+
 def add_render_command(sub: Subparsers) -> None:
     """The ``render`` subcommand's options."""
-    p = sub.add_parser("render", help="a picture of the worm in a scene (PNG)")
-    p.add_argument("--out", required=True, metavar="FILE.png")
-    p.add_argument("--scene", default="flat")
+    p = add_command(
+        sub,
+        "render",
+        "a picture of the worm in a scene, once it has settled (PNG)",
+        "--scene wall --out wall.png",
+        "--scene sphere --azimuth 120 --elevation -20 --distance 0.5 --out sphere.png",
+        "--scene rpv --dark --out rpv_dark.png",
+    )
+    p.add_argument("--out", required=True, metavar="FILE.png", help="the picture (PNG)")
+    p.add_argument(
+        "--scene", default="flat", help="NAME[:key=value,...] (the scenes: 'springworm scenes')"
+    )
     add_payload_option(p)
-    p.add_argument("--width", type=int, default=960)
-    p.add_argument("--height", type=int, default=720)
-    p.add_argument("--distance", type=float, default=0.36, help="camera distance (m)")
-    p.add_argument("--azimuth", type=float, default=140.0, help="degrees")
-    p.add_argument("--elevation", type=float, default=-22.0, help="degrees")
-    p.add_argument("--settle", type=float, default=0.5, help="seconds simulated first")
+    p.add_argument("--width", type=int, default=960, metavar="PIXELS", help="picture width")
+    p.add_argument("--height", type=int, default=720, metavar="PIXELS", help="picture height")
+    for field, unit in (("distance", "m"), ("azimuth", "degrees"), ("elevation", "degrees")):
+        p.add_argument(
+            f"--{field}", type=float, metavar=unit[:3].upper(), help=_view_help(field, unit)
+        )
+    p.add_argument(
+        "--settle", type=float, default=0.5, metavar="SECONDS", help="simulated before the picture"
+    )
+    p.add_argument(
+        "--dark",
+        action="store_true",
+        help="no light added: a dark scene as it is (the rpv head: lit by the worm's lamp alone)",
+    )
     add_param_options(p)
     p.set_defaults(func=cmd_render)

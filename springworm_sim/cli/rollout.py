@@ -9,9 +9,11 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from springworm_sim.cli.common import (
+    add_command,
     add_param_options,
     add_payload_option,
     add_quiet_option,
+    add_seed_option,
     add_trajectory_outputs,
     check_choice,
     check_run,
@@ -85,23 +87,43 @@ def _controller(args: argparse.Namespace, params: Params) -> tuple[Controller, s
 
 def add_rollout_command(sub: Subparsers) -> None:
     """The ``rollout`` subcommand's options."""
-    p = sub.add_parser("rollout", help="run a gait headless, write metrics (and a video)")
-    p.add_argument("--scene", default="flat", help="NAME[:key=value,...], e.g. wall")
+    p = add_command(
+        sub,
+        "rollout",
+        "run a gait headless, write metrics (and a video)",
+        "--scene wall --payload 0.5 --duration 60 --metrics m.json --video m.mp4",
+        "--scene pipe --gait turn:angle_deg=90 --metrics m.json --phases p.csv",
+        "--commands moves.txt --metrics m.json",
+    )
+    p.add_argument(
+        "--scene",
+        default="flat",
+        metavar="NAME[:key=value,...]",
+        help="e.g. wall:start_height=0.3 (the scenes and their options: 'springworm scenes')",
+    )
     drive = p.add_mutually_exclusive_group()
     drive.add_argument(
-        "--gait", default="forward", help="NAME[:key=value,...], e.g. turn:angle_deg=90"
+        "--gait",
+        default="forward",
+        metavar="NAME[:key=value,...]",
+        help="e.g. turn:angle_deg=90 (the gaits and their options: 'springworm gaits')",
     )
     drive.add_argument(
         "--commands",
         metavar="FILE",
-        help="remote control: a command stream "
-        "(one command a line, '-' for stdin) instead of --gait",
+        help="remote control: a command stream (one command a line, '-' for stdin) instead "
+        "of --gait (the commands: 'springworm gaits')",
     )
-    p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--metrics", required=True, metavar="FILE.json")
+    p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS", help="simulated time")
+    add_seed_option(p)
+    p.add_argument("--metrics", required=True, metavar="FILE.json", help="the run's metrics")
     add_trajectory_outputs(p)
-    p.add_argument("--camera", default="track", help="track (follows the worm) or head")
+    p.add_argument(
+        "--camera",
+        default="track",
+        metavar="track|head",
+        help="the video's: track (follows the worm) or head (the worm's inspection camera)",
+    )
     add_quiet_option(p)
     add_payload_option(p)
     add_param_options(p)

@@ -6,7 +6,13 @@ import argparse
 import time
 from typing import TYPE_CHECKING
 
-from springworm_sim.cli.common import add_param_options, add_quiet_option, out_dir, params_from
+from springworm_sim.cli.common import (
+    add_command,
+    add_param_options,
+    add_quiet_option,
+    out_dir,
+    params_from,
+)
 
 if TYPE_CHECKING:
     from springworm_sim.cli.common import Subparsers
@@ -36,8 +42,18 @@ def cmd_validate(args: argparse.Namespace) -> None:
 
 def add_validate_command(sub: Subparsers) -> None:
     """The ``validate`` subcommand's options."""
-    p = sub.add_parser("validate", help="the article's bench test: theory against simulation")
-    p.add_argument("--out", required=True, metavar="DIR")
+    p = add_command(
+        sub,
+        "validate",
+        "the article's bench test: theory against simulation",
+        "--out validation",
+    )
+    p.add_argument(
+        "--out",
+        required=True,
+        metavar="DIR",
+        help="folder for the report, its plots, every sample as CSV and params.toml",
+    )
     add_quiet_option(p)
     add_param_options(p)
     p.set_defaults(func=cmd_validate)

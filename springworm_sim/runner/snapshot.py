@@ -1,4 +1,9 @@
-"""A picture of the worm in a scene, as it stands once set down (``springworm render``)."""
+"""A picture of the worm in a scene, as it stands once set down (``springworm render``).
+
+A dark scene (the reactor head, lit only by the worm's lamp) is lit for the picture by a
+render-only headlight unless asked otherwise: a viewer's aid that no physics and no camera of
+the worm sees.
+"""
 
 from __future__ import annotations
 
@@ -27,6 +32,17 @@ def settled(model: mujoco.MjModel, params: Params, seconds: float, label: str) -
     return data
 
 
+HEADLIGHT = (0.35, 0.6)  # ambient, diffuse: the render-only light of a dark scene's picture
+
+
+def light_up(model: mujoco.MjModel) -> None:
+    """Switch on the render-only headlight where the scene has it off (a dark scene); a lit
+    scene keeps its own light."""
+    light = model.vis.headlight
+    if not (light.ambient.any() or light.diffuse.any()):
+        light.ambient[:], light.diffuse[:] = HEADLIGHT
+
+
 def snapshot(
     model: mujoco.MjModel,
     params: Params,
@@ -38,10 +54,13 @@ def snapshot(
     azimuth: float,
     elevation: float,
     label: str,
+    dark: bool = False,
 ) -> Image:
     """The scene after ``settle`` seconds (``settled``), seen by the tracking camera from
     ``distance`` (m), ``azimuth`` and ``elevation`` (degrees): an RGB image ``width`` x
-    ``height`` pixels."""
+    ``height`` pixels, a dark scene lit (``light_up``) unless ``dark``."""
     data = settled(model, params, settle, label)
+    if not dark:
+        light_up(model)
     camera = tracking_camera(model, data, distance, azimuth, elevation)
     return render_frame(model, data, width, height, camera)

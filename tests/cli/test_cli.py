@@ -298,6 +298,16 @@ def test_each_subcommand_has_its_parser_in_order():
     import argparse
 
     (sub,) = (a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
-    names = ("model", "validate", "rollout", "mission", "render", "bench", "params")
+    names = (
+        "model",
+        "validate",
+        "rollout",
+        "mission",
+        "render",
+        "bench",
+        "params",
+        "scenes",
+        "gaits",
+    )
     assert tuple(sub.choices) == names
     assert all(p.prog == f"springworm {name}" for name, p in sub.choices.items())
