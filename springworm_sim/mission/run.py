@@ -21,6 +21,7 @@ from springworm_sim.mission.pilot import Pilot
 from springworm_sim.mission.route import Route
 from springworm_sim.params import ParamError
 from springworm_sim.runner.rollout import rollout
+from springworm_sim.runner.snapshot import light_up
 from springworm_sim.scenes import Scene
 from springworm_sim.scenes.rpv import RpvScene
 from springworm_sim.sim import metrics
@@ -111,8 +112,7 @@ def render_mission(
     by a render-only headlight; the head camera sees by the worm's own lamp."""
     model = scene.spec.compile()
     if camera == OVERVIEW_CAMERA:
-        model.vis.headlight.ambient[:] = 0.35
-        model.vis.headlight.diffuse[:] = 0.6
+        light_up(model)
     decorate = weld_marker(scene, run.views)
     traj = run.traj
     return render_video(
