@@ -71,8 +71,7 @@ class SpringWormEnv(dm_env.Environment):
             raise ParamError(f"direction: {direction!r} is not one of {', '.join(DIRECTIONS)}")
         if not time_limit > 0:
             raise ParamError(f"time_limit: must be > 0 s, got {time_limit}")
-        if not (isinstance(seed, int | np.integer) and seed >= 0):
-            raise ParamError(f"seed: must be an integer >= 0, got {seed!r}")
+        _check_seed(seed)
         self.params = params or Params()
         self.scene = build_scene(scene, self.params, payload)
         self.model = self.scene.spec.compile()
@@ -96,8 +95,13 @@ class SpringWormEnv(dm_env.Environment):
         # The last step's reward terms and fall, overwritten by every step and reset.
         self.info: dict[str, float | bool] = {}
 
-    def reset(self) -> dm_env.TimeStep:
-        """A new episode: the perturbed start, settled with both claws on."""
+    def reset(self, seed: int | None = None) -> dm_env.TimeStep:
+        """A new episode: the perturbed start, settled with both claws on. With ``seed``, the
+        episode starts as the rollout with that seed and the episodes after it draw theirs from
+        ``(seed, episode)``, as from the constructor's seed."""
+        if seed is not None:
+            _check_seed(seed)
+            self.seed, self._episodes = seed, 0
         self._start = time.perf_counter()
         k = self._episodes
         self.episode_seed = (
@@ -231,6 +235,12 @@ class SpringWormEnv(dm_env.Environment):
             "reel_angles": specs.Array((REELS,), np.float64, "reel_angles"),
             "cable_tension": specs.Array((REELS,), np.float64, "cable_tension"),
         }
+
+
+def _check_seed(seed: int) -> None:
+    """A seed is a whole number >= 0 (it picks the start's perturbation)."""
+    if not (isinstance(seed, int | np.integer) and seed >= 0):
+        raise ParamError(f"seed: must be an integer >= 0, got {seed!r}")
 
 
 def gait_observation(observation: EnvObservation) -> Observation:
