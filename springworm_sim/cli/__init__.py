@@ -18,6 +18,7 @@ from springworm_sim.cli.common import EXIT_BAD_INPUT, PROG, Parser, error_line
 from springworm_sim.cli.gaits import add_gaits_command
 from springworm_sim.cli.mission import add_mission_command
 from springworm_sim.cli.model import add_model_command
+from springworm_sim.cli.optimize import add_optimize_command
 from springworm_sim.cli.params import add_params_command, parameter_table
 from springworm_sim.cli.render import add_render_command
 from springworm_sim.cli.rollout import add_rollout_command
@@ -34,6 +35,7 @@ COMMANDS = (
     add_mission_command,
     add_render_command,
     add_bench_command,
+    add_optimize_command,
     add_params_command,
     add_scenes_command,
     add_gaits_command,

@@ -30,6 +30,8 @@ if TYPE_CHECKING:
     from springworm_sim.scenes import Scene
     from springworm_sim.sim.simulation import Trajectory
 
+DEFAULT_GAIT = "forward"  # without --gait, --commands or a [gait] table in --params
+
 
 def cmd_rollout(args: argparse.Namespace) -> None:
     """Run a gait (or a command stream) headless; write its metrics, video and phase table."""
@@ -73,9 +75,11 @@ def _controller(args: argparse.Namespace, params: Params) -> tuple[Controller, s
     (``remote:FILE``) read from its file or stdin."""
     from springworm_sim.control.gaits import build_gait
     from springworm_sim.control.remote import parse_commands
+    from springworm_sim.params import load_gait
 
     if args.commands is None:
-        return build_gait(args.gait, params), args.gait
+        gait = args.gait or (load_gait(args.params) if args.params else None) or DEFAULT_GAIT
+        return build_gait(gait, params), gait
     if not args.commands:
         raise ParamError("--commands: needs a file name, or - for stdin")
     stream = sys.stdin if args.commands == "-" else read_lines(args.commands)
@@ -104,9 +108,10 @@ def add_rollout_command(sub: Subparsers) -> None:
     drive = p.add_mutually_exclusive_group()
     drive.add_argument(
         "--gait",
-        default="forward",
         metavar="NAME[:key=value,...]",
-        help="e.g. turn:angle_deg=90 (the gaits and their options: 'springworm gaits')",
+        help=f"e.g. turn:angle_deg=90 (the gaits and their options: 'springworm gaits'); "
+        f"default: the --params file's [gait] table (springworm optimize writes one), "
+        f"else {DEFAULT_GAIT}",
     )
     drive.add_argument(
         "--commands",

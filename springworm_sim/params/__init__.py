@@ -24,6 +24,7 @@ from springworm_sim.params.fields import GRAVITY, ParamError, SimulationError, p
 from springworm_sim.params.io import (
     describe,
     from_dict,
+    load_gait,
     load_params,
     params_toml,
     parse_spec,
@@ -47,6 +48,7 @@ __all__ = [
     "SimulationError",
     "describe",
     "from_dict",
+    "load_gait",
     "load_params",
     "param",
     "params_toml",

@@ -1,5 +1,10 @@
 """Parameters in and out: nested dicts, TOML files, ``--set`` overrides, the table of every
-default for the docs, and the ``NAME[:key=value,...]`` specs of scenes and gaits."""
+default for the docs, and the ``NAME[:key=value,...]`` specs of scenes and gaits.
+
+A parameter file may also hold a ``[gait]`` table (the gait's ``name`` and its options, as
+``springworm optimize`` writes it): it is not a parameter group, so ``load_params`` checks it and
+leaves it to ``load_gait``, which reads it back as a gait spec.
+"""
 
 from __future__ import annotations
 
@@ -14,6 +19,9 @@ import tomli_w
 from springworm_sim.params.core import GROUPS, Params
 from springworm_sim.params.fields import ParamError
 
+GAIT_TABLE = "gait"
+"""The table of a parameter file that names a gait and its options (not a parameter group)."""
+
 
 def to_dict(params: Params) -> dict[str, dict[str, Any]]:
     """Plain nested dict of every parameter (JSON and TOML friendly)."""
@@ -26,6 +34,8 @@ def from_dict(data: dict[str, Any], base: Params | None = None, origin: str = ""
     where = f"{origin}: " if origin else ""
     groups = {}
     for group, values in data.items():
+        if group == GAIT_TABLE:
+            continue  # read by ``load_gait``
         if group not in GROUPS:
             raise ParamError(
                 f"{where}unknown parameter group {group!r}; allowed: {', '.join(GROUPS)}"
@@ -45,23 +55,72 @@ def from_dict(data: dict[str, Any], base: Params | None = None, origin: str = ""
     return dataclasses.replace(base, **groups)
 
 
-def load_params(path: str | Path) -> Params:
-    """Read a TOML parameter file; keys it leaves out keep their defaults."""
-    path = Path(path)
+def _read_toml(path: Path) -> dict[str, Any]:
+    """A parameter file's TOML as a dict, or one clear error."""
     try:
-        data = tomllib.loads(path.read_text())
+        return tomllib.loads(path.read_text())
     except FileNotFoundError:
         raise ParamError(f"{path}: parameter file not found") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ParamError(f"{path}: cannot read parameter file ({exc})") from None
     except tomllib.TOMLDecodeError as exc:
         raise ParamError(f"{path}: not valid TOML ({exc})") from None
+
+
+def load_params(path: str | Path) -> Params:
+    """Read a TOML parameter file; keys it leaves out keep their defaults (its ``[gait]``
+    table, where it has one, is checked here and read by ``load_gait``)."""
+    path = Path(path)
+    data = _read_toml(path)
+    if GAIT_TABLE in data:
+        gait_spec(data[GAIT_TABLE], str(path))
     return from_dict(data, origin=str(path))
 
 
-def params_toml(params: Params) -> str:
-    """Every parameter as TOML text, which ``load_params`` reads back identically."""
-    return tomli_w.dumps(to_dict(params))
+def load_gait(path: str | Path) -> str | None:
+    """The gait a parameter file names in its ``[gait]`` table, as ``NAME:key=value,...``
+    (``None`` when it has no such table)."""
+    path = Path(path)
+    table = _read_toml(path).get(GAIT_TABLE)
+    return None if table is None else gait_spec(table, str(path))
+
+
+def gait_spec(table: Any, origin: str = "") -> str:
+    """A ``[gait]`` table (``name`` and options) as the spec ``NAME[:key=value,...]``."""
+    where = f"{origin}: " if origin else ""
+    if not isinstance(table, dict) or not isinstance(table.get("name"), str):
+        raise ParamError(
+            f"{where}[{GAIT_TABLE}]: expected a table with a name, e.g. name = 'forward'"
+        )
+    options = []
+    for key, value in table.items():
+        if key == "name":
+            continue
+        if isinstance(value, bool) or not isinstance(value, (str, int, float)):
+            raise ParamError(f"{where}[{GAIT_TABLE}] {key}: expected a number or a word")
+        options.append(f"{key}={value}")
+    return ":".join([table["name"], ",".join(options)]) if options else table["name"]
+
+
+def gait_table(spec: str) -> dict[str, str | float]:
+    """A gait spec as a ``[gait]`` table: its name, and its options (numbers as numbers)."""
+    name, options = parse_spec(spec, "gait")
+    table: dict[str, str | float] = {"name": name}
+    for key, text in options.items():
+        try:
+            table[key] = float(text)
+        except ValueError:
+            table[key] = text
+    return table
+
+
+def params_toml(params: Params, gait: str | None = None) -> str:
+    """Every parameter as TOML text, which ``load_params`` reads back identically (with a
+    ``[gait]`` table for ``gait``, a spec, which ``load_gait`` reads back)."""
+    data: dict[str, Any] = dict(to_dict(params))
+    if gait is not None:
+        data[GAIT_TABLE] = gait_table(gait)
+    return tomli_w.dumps(data)
 
 
 def save_params(params: Params, path: str | Path) -> None:

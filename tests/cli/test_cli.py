@@ -305,9 +305,23 @@ def test_each_subcommand_has_its_parser_in_order():
         "mission",
         "render",
         "bench",
+        "optimize",
         "params",
         "scenes",
         "gaits",
     )
     assert tuple(sub.choices) == names
     assert all(p.prog == f"springworm {name}" for name, p in sub.choices.items())
+
+
+def test_a_params_files_gait_table_is_rollouts_default_gait(tmp_path):
+    """`springworm optimize` writes its best gait into the parameter file; `rollout --params`
+    with no --gait runs it (and --gait still wins)."""
+    params_file = tmp_path / "best.toml"
+    params_file.write_text('[gait]\nname = "backward"\nstride = 0.02\n')
+    out = tmp_path / "m.json"
+    common = ["rollout", "--duration", "0.5", "--quiet", "--params", str(params_file)]
+    assert main([*common, "--metrics", str(out)]) == 0
+    assert json.loads(out.read_text())["gait"] == "backward:stride=0.02"
+    assert main([*common, "--gait", "forward", "--metrics", str(out)]) == 0
+    assert json.loads(out.read_text())["gait"] == "forward"

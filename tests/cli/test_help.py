@@ -15,6 +15,7 @@ COMMANDS = (
     "mission",
     "render",
     "bench",
+    "optimize",
     "params",
     "scenes",
     "gaits",
@@ -43,7 +44,8 @@ def test_each_command_has_a_description_an_example_and_help_for_every_option(nam
 
 def test_rollout_help_shows_the_defaults_but_not_for_flags_or_required_options():
     text = " ".join(subparsers()["rollout"].format_help().split())
-    assert "(default: forward)" in text and "(default: 45.0)" in text
+    assert "[gait] table (springworm optimize writes one), else forward" in text
+    assert "(default: 45.0)" in text
     assert "(default: flat)" in text and "(default: 0)" in text
     assert "(default: None)" not in text and "(default: False)" not in text
     assert "(default: [])" not in text
