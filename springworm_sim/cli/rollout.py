@@ -67,7 +67,8 @@ def _rollout_video(args: argparse.Namespace, scene: Scene, traj: Trajectory, pat
     from springworm_sim.sim.render import render_video
 
     camera = "track" if args.camera == "track" else names.scoped(names.HEAD_CAMERA)
-    render_video(scene.spec.compile(), traj.time, traj.qpos, path, camera, progress=not args.quiet)
+    model = scene.spec.compile()
+    render_video(model, traj.time, traj.qpos, path, camera, progress=not args.quiet, workers=None)
 
 
 def _controller(args: argparse.Namespace, params: Params) -> tuple[Controller, str]:
