@@ -8,6 +8,7 @@ import pytest
 
 from springworm_sim.cli import build_parser, main, parameter_table
 from springworm_sim.params import describe, load_params
+from tests.cli.commands import COMMANDS
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -298,19 +299,7 @@ def test_each_subcommand_has_its_parser_in_order():
     import argparse
 
     (sub,) = (a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
-    names = (
-        "model",
-        "validate",
-        "rollout",
-        "mission",
-        "render",
-        "bench",
-        "optimize",
-        "params",
-        "scenes",
-        "gaits",
-    )
-    assert tuple(sub.choices) == names
+    assert tuple(sub.choices) == COMMANDS
     assert all(p.prog == f"springworm {name}" for name, p in sub.choices.items())
 
 

@@ -7,19 +7,7 @@ import re
 import pytest
 
 from springworm_sim.cli import build_parser, main
-
-COMMANDS = (
-    "model",
-    "validate",
-    "rollout",
-    "mission",
-    "render",
-    "bench",
-    "optimize",
-    "params",
-    "scenes",
-    "gaits",
-)
+from tests.cli.commands import COMMANDS
 
 
 def subparsers() -> dict[str, argparse.ArgumentParser]:

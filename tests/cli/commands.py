@@ -1,0 +1,14 @@
+"""The subcommands, in the order ``springworm --help`` lists them (the CLI tests' one list)."""
+
+COMMANDS = (
+    "model",
+    "validate",
+    "rollout",
+    "mission",
+    "render",
+    "bench",
+    "optimize",
+    "params",
+    "scenes",
+    "gaits",
+)
