@@ -141,7 +141,7 @@ def run(variant: Variant) -> Result:
     if not gravity:
         scene.spec.option.gravity = [0.0, 0.0, 0.0]
     for k in range(1, scene.params.backbone.segments + 2):  # every element's twist hinge
-        joint = scene.spec.joint(names.scoped(names.backbone_joint(k, "twist")))
+        joint = scene.spec.joint(names.backbone_joint(k, "twist"))
         joint.stiffness = joint.stiffness * twist
     controller = build_gait(gait, scene.params)
     traj = rollout(scene, controller, seconds, progress=False)
@@ -241,7 +241,7 @@ def one_claw_loads(traj: Trajectory, variant: Variant) -> list[Load]:
     model = scene.spec.compile()
     data = mujoco.MjData(model)
     plant = Plant(model, params)
-    tail = model.body(names.scoped(names.TAIL)).id
+    tail = model.body(names.TAIL).id
     weight = model.body_subtreemass[tail] * model.opt.gravity * gravity
     rows = []
     for k, t in enumerate(traj.time):

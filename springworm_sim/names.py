@@ -1,13 +1,10 @@
 """Every name the model defines (bodies, sites, tendons, actuators, sensors) and contact bits.
 
 Builders, controllers and metrics all take names from here, so a rename happens in one place.
-Scenes attach the worm under ``PREFIX``; ``scoped`` gives the name as it is in a scene.
+A scene holds the robot under these same names (no prefix, no '/'), as PyMJCF needs them.
 """
 
 from __future__ import annotations
-
-PREFIX = "worm/"
-"""Prefix of every robot element once a scene has attached the worm."""
 
 N_CABLES = 4
 CLAWS = ("head", "tail")
@@ -22,6 +19,7 @@ HEAD_LAMP = "head_lamp"
 OVERVIEW_CAMERA = "overview"  # the rpv scene's fixed camera above the route (a world camera)
 PAYLOAD = "payload"
 ROOT_JOINT = "root"
+HOME_KEY = "home"  # a scene's keyframe: the worm at its start, every magnet on
 HEAD_POS_SENSOR = "head_pos"  # framepos of O1 relative to O0, in the tail frame
 HEAD_QUAT_SENSOR = "head_quat"  # framequat of the head plate relative to the tail plate
 
@@ -29,6 +27,7 @@ HEAD_QUAT_SENSOR = "head_quat"  # framequat of the head plate relative to the ta
 BODY_BIT = 1  # robot collision geoms; every surface has it in conaffinity
 FERRO_BIT = 2  # magnet pads; only ferromagnetic surfaces have it in conaffinity
 INERT_BIT = 4  # magnet housings; only non-magnetic surfaces have it in conaffinity
+BAND_BIT = 8  # the magnets' nested gaps; flat steel has it, curved steel meets them in pairs
 STEEL_CONAFFINITY = BODY_BIT | FERRO_BIT
 INERT_CONAFFINITY = BODY_BIT | INERT_BIT
 
@@ -103,9 +102,15 @@ def magnet(claw: str, j: int) -> str:
 
 
 def magnet_actuator(claw: str, j: int) -> str:
+    """Magnet j's adhesion actuator over its pads: the pull of the outermost gap band."""
     return f"{claw}_magnet{j}"
 
 
-def scoped(name: str) -> str:
-    """Name of a robot element inside a scene."""
-    return PREFIX + name
+def magnet_band(claw: str, j: int, k: int) -> str:
+    """Band k (0 innermost) of magnet j's nested gaps: a body on the magnet and its actuator."""
+    return f"{claw}_magnet{j}_band{k}"
+
+
+def band_pad(claw: str, j: int, k: int, p: int) -> str:
+    """Sphere p of band k of magnet j, inside the magnet's pad p."""
+    return f"{claw}_magnet{j}_band{k}_pad{p}"

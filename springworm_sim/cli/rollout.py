@@ -66,7 +66,7 @@ def _rollout_video(args: argparse.Namespace, scene: Scene, traj: Trajectory, pat
     from springworm_sim import names
     from springworm_sim.sim.render import render_video
 
-    camera = "track" if args.camera == "track" else names.scoped(names.HEAD_CAMERA)
+    camera = "track" if args.camera == "track" else names.HEAD_CAMERA
     model = scene.spec.compile()
     render_video(model, traj.time, traj.qpos, path, camera, progress=not args.quiet, workers=None)
 

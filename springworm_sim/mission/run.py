@@ -26,9 +26,9 @@ from springworm_sim.scenes import Scene
 from springworm_sim.scenes.rpv import RpvScene
 from springworm_sim.sim import metrics
 from springworm_sim.sim.render import Decorate, render_video
-from springworm_sim.sim.simulation import Trajectory
+from springworm_sim.sim.simulation import Trajectory, worm_geoms
 
-HEAD_CAMERA = names.scoped(names.HEAD_CAMERA)
+HEAD_CAMERA = names.HEAD_CAMERA
 OVERVIEW_CAMERA = names.OVERVIEW_CAMERA
 PATH_SAMPLE_S = 1.0  # s between the points the path length is summed over (not the gait's sway)
 MARK_RGBA = (1.0, 0.85, 0.0, 0.9)
@@ -132,9 +132,7 @@ def replay_views(scene: RpvScene, traj: Trajectory) -> Views:
             name = model.geom(g).name
             if name == f"nozzle_{label}" or name.startswith(f"weld_{label}_"):
                 nozzle_of[g] = k
-    worm = np.array(
-        [model.body(model.geom_bodyid[g]).name.startswith(names.PREFIX) for g in range(model.ngeom)]
-    )
+    worm = worm_geoms(model)
     n = len(traj.time)
     positions, frames = np.zeros((n, 3)), np.zeros((n, 3, 3))
     touching = np.zeros((n, len(layout.labels)), bool)

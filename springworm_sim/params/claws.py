@@ -90,6 +90,17 @@ class Claws:
         0.0,
         0.02,
     )
+    gap_levels: int = param(
+        1,
+        "1",
+        "assumed",
+        "nested air gaps per magnet that carry the force-gap law in the "
+        "model, one adhesion actuator each (8: within a factor 1.34 of the "
+        "law, and plain MuJoCo pulls as the rollouts do); 1 keeps the law "
+        "in Python, where the validated figures hold (docs/claw.md)",
+        1,
+        24,
+    )
     relay_delay: float = param(
         0.012,
         "s",
@@ -122,6 +133,32 @@ class Claws:
         ``curvature``: r^2 curvature / 4."""
         gap: np.ndarray = (self.magnet_diameter / 2) ** 2 * np.asarray(curvature, float) / 4
         return gap
+
+    def gap_bands(self) -> tuple[np.ndarray, np.ndarray]:
+        """The force-gap law as nested gaps: the outer edge of each band (m, increasing, the
+        last ``contact_gap``) and each band's share of ``magnet_force``. A magnet whose nearest
+        pad is within band k's edge pulls the shares of bands k and beyond, so the pull steps
+        down from the seated force as the gap widens.
+
+        The edges are spaced evenly in log(1 + g / g0), a factor q apart, and each band pulls
+        the law's geometric mean over it, so the steps stay within a factor q of the law;
+        the first band pulls the seated force, exactly the law at contact.
+        """
+        n = self.gap_levels
+        top = 1.0 + self.contact_gap / self.air_gap_scale
+        q = top ** (1.0 / (n - 0.5))
+        edge = np.sqrt(q) * q ** np.arange(n)  # 1 + g / g0 at each band's outer edge
+        level = np.concatenate([[1.0], 1.0 / (edge[:-1] * edge[1:])])  # pull within each band
+        share = level - np.concatenate([level[1:], [0.0]])
+        return self.air_gap_scale * (edge - 1.0), share
+
+    def stepped_pull_at(self, air: ArrayLike) -> np.ndarray:
+        """Fraction of ``magnet_force`` that the model's nested gaps pull across ``air`` (m):
+        the stepped law that ``gap_bands`` builds, for comparing with ``pull_at``."""
+        edges, share = self.gap_bands()
+        inside = np.asarray(air, float)[..., None] < edges
+        pull: np.ndarray = (inside * share).sum(axis=-1)
+        return pull
 
     def pull_at(self, air: ArrayLike) -> np.ndarray:
         """Fraction of ``magnet_force`` across a total air gap ``air`` (m, >= 0; inf: none)."""

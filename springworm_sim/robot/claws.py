@@ -27,6 +27,7 @@ HOUSING_LIFT = 0.0005  # m, housing face above the pads: on steel only the pads 
 PRB_GAMMA, PRB_K_THETA = 0.85, 2.65  # pseudo-rigid-body cantilever constants (Howell 2001)
 TAB_RANGE = math.radians(35.0)  # the sheet yields beyond this; a hard stop instead
 BRACKET_DROP = 0.004  # m, connector from the plate's lower edge down to the sheet
+BAND_INSET = 0.001  # m, a gap band's spheres inside the pads: steel never reaches them
 
 
 def sheet_depth(params: Params) -> float:
@@ -86,7 +87,7 @@ def build_claw(
         magnet_pos = arm.radial * magnet_arm(params) + face
         _add_housing(tab, magnet_pos, params)
         mag = _add_magnet(tab, claw, magnet_pos, arm, params)
-        _add_magnet_actuator(spec, claw, arm.j, mag, params)
+        _add_magnet_actuators(spec, claw, arm, mag, params)
 
 
 @dataclass(frozen=True)
@@ -209,37 +210,80 @@ def _add_magnet(
     return mag
 
 
+def _pad_positions(alpha: float, params: Params) -> list[list[float]]:
+    """Where the pads' centres sit on magnet j's face (its body frame), ``alpha`` its arm's
+    angle: spread round the face, or one at its centre."""
+    c = params.claws
+    h_mag, n_pads = c.magnet_height, c.pads_per_magnet
+    reach = 0.55 * c.magnet_diameter / 2 * (n_pads > 1)
+    return [
+        [
+            reach * math.cos(2 * math.pi * p / n_pads + alpha),
+            -h_mag / 2 + PAD_RADIUS,
+            reach * math.sin(2 * math.pi * p / n_pads + alpha),
+        ]
+        for p in range(n_pads)
+    ]
+
+
 def _add_pads(mag: mujoco.MjsBody, alpha: float, params: Params) -> None:
     """The pads on the magnet's face that touch steel, across the contact gap, and that its
     adhesion pulls through."""
-    c = params.claws
-    r_mag, h_mag, n_pads = c.magnet_diameter / 2, c.magnet_height, c.pads_per_magnet
-    for p in range(n_pads):
-        beta = 2 * math.pi * p / n_pads + alpha
-        reach = 0.55 * r_mag * (n_pads > 1)  # a single pad sits at the face's centre
-        pad = [reach * math.cos(beta), -h_mag / 2 + PAD_RADIUS, reach * math.sin(beta)]
+    for pad in _pad_positions(alpha, params):
         mag.add_geom(
             type=mujoco.mjtGeom.mjGEOM_SPHERE,
             pos=pad,
             size=[PAD_RADIUS, 0, 0],
             contype=names.FERRO_BIT,
             conaffinity=0,
-            gap=c.contact_gap,
+            gap=params.claws.contact_gap,
             group=names.GROUP_COLLISION,
             mass=0,
             rgba=[0.2, 0.2, 0.2, 1],
         )
 
 
-def _add_magnet_actuator(
-    spec: mujoco.MjSpec, claw: str, j: int, mag: mujoco.MjsBody, params: Params
+def _add_magnet_actuators(
+    spec: mujoco.MjSpec, claw: str, arm: _Arm, mag: mujoco.MjsBody, params: Params
 ) -> None:
-    """Magnet j's adhesion actuator on its body, switched on (1) or off (0)."""
+    """Magnet j's actuators, switched on (1) or off (0) together: the outermost band's over the
+    pads, and one over each inner band (``_add_bands``), so that the pull follows the
+    force-gap law without any code outside the model."""
+    edges, share = params.claws.gap_bands()
+    _adhesion(spec, names.magnet_actuator(claw, arm.j), mag.name, share[-1], params)
+    for k, edge in enumerate(edges[:-1]):
+        band = _add_band(mag, claw, arm, k, edge, params)
+        _adhesion(spec, names.magnet_band(claw, arm.j, k), band.name, share[k], params)
+
+
+def _add_band(
+    mag: mujoco.MjsBody, claw: str, arm: _Arm, k: int, edge: float, params: Params
+) -> mujoco.MjsBody:
+    """Band k of the arm's magnet: a body on the magnet whose spheres sit ``BAND_INSET`` inside
+    its pads, detecting steel out to ``edge`` from a pad but too far in ever to touch it, so
+    that the band's adhesion pulls, through the pads within its edge, only while the nearest
+    pad is."""
+    band = mag.add_body(name=names.magnet_band(claw, arm.j, k))
+    for p, pad in enumerate(_pad_positions(arm.alpha, params)):
+        band.add_geom(
+            name=names.band_pad(claw, arm.j, k, p),
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            pos=pad,
+            size=[PAD_RADIUS - BAND_INSET, 0, 0],
+            contype=names.BAND_BIT,
+            conaffinity=0,
+            gap=edge + BAND_INSET,
+            group=names.GROUP_COLLISION,
+            mass=0,
+        )
+    return band
+
+
+def _adhesion(spec: mujoco.MjSpec, name: str, body: str, share: float, params: Params) -> None:
+    """An adhesion actuator on ``body`` pulling ``share`` of the magnet's force when on (1)."""
     c = params.claws
-    act = spec.add_actuator(
-        name=names.magnet_actuator(claw, j), target=mag.name, trntype=mujoco.mjtTrn.mjTRN_BODY
-    )
-    act.set_to_adhesion(gain=c.magnet_force)
+    act = spec.add_actuator(name=name, target=body, trntype=mujoco.mjtTrn.mjTRN_BODY)
+    act.set_to_adhesion(gain=c.magnet_force * share)
     act.ctrlrange = [0.0, 1.0]
     if c.relay_delay > 0:
         # Relay and coil as a first-order lag: 95 % of a switch within the relay delay.

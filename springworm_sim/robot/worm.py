@@ -9,6 +9,7 @@ article's FEM (without it, the bare plate).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
@@ -84,16 +85,25 @@ HeadInertial = tuple[float, list[float], NDArray[np.float64]]
 
 
 def build_worm(
-    params: Params, payload: float = 0.0, bench: bool = False, head_load: bool = True
+    params: Params,
+    payload: float = 0.0,
+    bench: bool = False,
+    head_load: bool = True,
+    into: Placement | None = None,
 ) -> mujoco.MjSpec:
-    """MjSpec of the robot alone, its tail plate frame at the world origin, lying forward."""
+    """MjSpec of the robot alone, its tail plate frame at the world origin, lying forward; or,
+    with ``into``, the robot built into a scene's world at the placement's pose (the robot's
+    names as they are, no prefix)."""
     check_payload(payload)
     bb = params.backbone
-    spec = mujoco.MjSpec()
-    spec.modelname = "springworm_bench" if bench else "springworm"
-    spec.compiler.degree = False
-    apply_options(spec, params)
-    tail = spec.worldbody.add_body(name=names.TAIL, quat=list(LYING_QUAT))
+    if into is None:
+        spec = mujoco.MjSpec()
+        spec.modelname = "springworm_bench" if bench else "springworm"
+        spec.compiler.degree = False
+        apply_options(spec, params)
+        into = Placement(spec)
+    spec = into.spec
+    tail = spec.worldbody.add_body(name=names.TAIL, pos=list(into.pos), quat=list(into.quat))
     head_mass, head_inertia, head_com = (
         _clamp_tail(tail, params, head_load) if bench else _free_tail(tail, params)
     )
@@ -105,10 +115,19 @@ def build_worm(
     _add_motors(head, params)
     if not bench:
         _add_free_kit(spec, head, tail, params, payload)
-    for geom in spec.geoms:
+    for geom in tail.find_all(mujoco.mjtObj.mjOBJ_GEOM):
         if geom.contype or geom.conaffinity:
             set_contact(geom, params)
     return spec
+
+
+@dataclass(frozen=True)
+class Placement:
+    """Where ``build_worm`` puts the robot: a world and the tail frame O0's pose in it."""
+
+    spec: mujoco.MjSpec
+    pos: tuple[float, ...] = (0.0, 0.0, 0.0)
+    quat: tuple[float, ...] = LYING_QUAT
 
 
 def _clamp_tail(tail: mujoco.MjsBody, params: Params, head_load: bool) -> HeadInertial:

@@ -39,12 +39,12 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
 
     | Num | Action                                        | Min | Max | Element          | Unit |
     |-----|-----------------------------------------------|-----|-----|------------------|------|
-    | 0-3 | step of reel 1-4's target, a fraction of the  | -1  | 1   | worm/reel1-reel4 | 1    |
+    | 0-3 | step of reel 1-4's target, a fraction of the  | -1  | 1   | reel1-reel4     | 1    |
     |     | most it turns in 5 ms at 85 rpm (0.0445 rad); |     |     | (position servo) |      |
     |     | + pays cable out; the target stays in travel  |     |     |                  |      |
-    | 4   | head claw's magnets: on at >= 0, off below    | -1  | 1   | worm/head_magnet | 1    |
+    | 4   | head claw's magnets: on at >= 0, off below    | -1  | 1   | head_magnet*     | 1    |
     |     |                                               |     |     | 0-4 (adhesion)   |      |
-    | 5   | tail claw's magnets: on at >= 0, off below    | -1  | 1   | worm/tail_magnet | 1    |
+    | 5   | tail claw's magnets: on at >= 0, off below    | -1  | 1   | tail_magnet*     | 1    |
     |     |                                               |     |     | 0-4 (adhesion)   |      |
 
     Steps, not angles: a uniformly random action then wanders the reels instead of winding the
@@ -139,9 +139,7 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
         self.max_turn = cables.max_cable_speed / cables.reel_radius * self.env.period  # rad a step
         spec = self.env.action_spec()
         self._low, self._high = spec.minimum[:REELS], spec.maximum[:REELS]
-        self._tendons = np.array(
-            [model.tendon(names.scoped(names.cable(i))).id for i in range(1, REELS + 1)]
-        )
+        self._tendons = np.array([model.tendon(names.cable(i)).id for i in range(1, REELS + 1)])
         self._targets = np.zeros(REELS)
         self.action_space = spaces.Box(-1.0, 1.0, (REELS + 2,), np.float32)
         self.observation_space = self._observation_space()

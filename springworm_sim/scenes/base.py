@@ -1,13 +1,14 @@
 """Scene building blocks and the registry: a world (arena) into which the worm is attached.
 
 A scene builder takes the parameters and returns a ``Scene``: the compiled-ready MjSpec with
-the worm attached under ``names.PREFIX`` at its start pose. Scenes add their surfaces with
+the worm attached (under its own names) at its start pose. Scenes add their surfaces with
 ``add_surface``, which marks each as ferromagnetic (magnets pull on it) or not. The surface
 types of ``scenes.surfaces`` are importable from here as well.
 """
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -17,8 +18,8 @@ import numpy as np
 from springworm_sim import names
 from springworm_sim.params import Params
 from springworm_sim.robot import build_worm
-from springworm_sim.robot.claws import standing_height
-from springworm_sim.robot.worm import LYING_QUAT, apply_options, set_contact
+from springworm_sim.robot.claws import BAND_INSET, standing_height
+from springworm_sim.robot.worm import LYING_QUAT, Placement, apply_options, set_contact
 from springworm_sim.scenes.surfaces import Plane, Surface
 
 STEEL_RGBA = (0.42, 0.45, 0.50, 1.0)
@@ -119,10 +120,13 @@ def add_surface(
     """A static terrain geom; magnets pull only on ferromagnetic ones.
 
     ``curvature`` (1/m: 0 flat, 1/R a sphere, 1/(2R) a cylinder) is what a magnet's flat face
-    sees; it is stored as the geom's user value (``names.CURVATURE_USER``) for the magnets'
-    force-gap law.
+    sees; it is stored as the geom's user value (``names.CURVATURE_USER``), and the worm's
+    gap bands meet a curved one in pairs whose gaps are narrower by the face's mean air gap
+    there (``attach_worm``).
     """
     affinity = names.STEEL_CONAFFINITY if ferromagnetic else names.INERT_CONAFFINITY
+    if ferromagnetic and not curvature:  # curved steel meets the gap bands in pairs instead
+        affinity |= names.BAND_BIT
     surface = body.add_geom(contype=0, conaffinity=affinity, group=names.GROUP_SCENE, **geom)
     surface.userdata = [curvature]
     set_contact(surface, params)
@@ -149,12 +153,46 @@ def attach_worm(
     pos: np.ndarray,
     quat: np.ndarray | tuple[float, ...] = LYING_QUAT,
 ) -> None:
-    """Attach the free worm under ``names.PREFIX`` with its tail frame O0 at ``pos``/``quat``."""
-    frame = world.worldbody.add_frame(pos=list(pos), quat=list(quat))
-    robot = build_worm(params, payload=payload)
-    # The robot's own root orientation is replaced by the frame's.
-    robot.body(names.TAIL).quat = [1.0, 0.0, 0.0, 0.0]
-    world.attach(robot, frame=frame, prefix=names.PREFIX)
+    """Build the free worm into the world with its tail frame O0 at ``pos``/``quat``, pair its
+    gap bands with the curved steel, and key its start as ``home`` (magnets on)."""
+    build_worm(params, payload=payload, into=Placement(world, tuple(pos), tuple(quat)))
+    _pair_bands(world, params)
+    _add_home(world)
+
+
+def _add_home(world: mujoco.MjSpec) -> None:
+    """The keyframe ``home``: the worm where the scene puts it, reels at rest, every magnet on
+    (its relay closed), so that plain MuJoCo started from it holds the worm on its steel."""
+    model = world.compile()
+    magnet = (model.actuator_trntype == mujoco.mjtTrn.mjTRN_BODY).astype(float)  # adhesion
+    world.add_key(
+        name=names.HOME_KEY,
+        qpos=model.qpos0,
+        ctrl=magnet,
+        act=magnet[model.actuator_actadr >= 0],
+    )
+
+
+def _pair_bands(world: mujoco.MjSpec, params: Params) -> None:
+    """Pair every gap band of the worm's magnets with each curved steel surface, its gap
+    narrowed by the mean air gap a flat face adds on that curvature (``Claws.face_gap``): the
+    force-gap law on a curved surface, kept in the model."""
+    c = params.claws
+    edges = c.gap_bands()[0][:-1]
+    for surface in world.geoms:
+        curvature = float(surface.userdata[0]) if len(surface.userdata) else 0.0
+        if not (curvature and surface.conaffinity & names.FERRO_BIT):
+            continue
+        face = float(c.face_gap(curvature))
+        for claw, j, p in itertools.product(
+            names.CLAWS, range(names.MAGNETS_PER_CLAW), range(c.pads_per_magnet)
+        ):
+            for k, edge in enumerate(edges):
+                world.add_pair(
+                    geomname1=names.band_pad(claw, j, k, p),
+                    geomname2=surface.name,
+                    gap=max(edge - face, 0.0) + BAND_INSET,
+                )
 
 
 def flat(params: Params, payload: float = 0.0) -> Scene:

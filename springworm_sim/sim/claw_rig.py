@@ -34,7 +34,7 @@ def gaps_on_cylinder(
 ) -> NDArray[np.float64]:
     """Closest distance (m) of each magnet's pads to a steel cylinder the worm lies along, claw
     by claw (head, tail), after ``SETTLE_S`` with the magnets on: each pulling its seated force
-    whatever its gap, or, with ``force_law``, what the rollouts' plant sets from the gap."""
+    whatever its gap, or, with ``force_law``, under the force-gap law the rollouts use."""
     world = new_world("cylinder", params)
     add_surface(
         world.worldbody,
@@ -123,8 +123,8 @@ def _pull_until_off(model: mujoco.MjModel, params: Params, load: str) -> float:
     as ``load`` says (up, or back along -x at O0) until it comes off; the last force held."""
     data = mujoco.MjData(model)
     plant = Plant(model, params)
-    tail = model.body(names.scoped(names.TAIL)).id
-    plate = model.site(names.scoped(names.TAIL_ORIGIN)).id
+    tail = model.body(names.TAIL).id
+    plate = model.site(names.TAIL_ORIGIN).id
     magnets = plant.magnet_bodies["tail"]
     direction = np.array([0.0, 0.0, 1.0]) if load == "normal" else -np.array([1.0, 0.0, 0.0])
     dt = model.opt.timestep

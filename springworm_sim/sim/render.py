@@ -19,8 +19,6 @@ import mujoco
 import numpy as np
 import numpy.typing as npt
 
-from springworm_sim import names
-
 Image = npt.NDArray[np.uint8]
 """An RGB image, (height, width, 3)."""
 
@@ -59,9 +57,7 @@ def tracking_camera(
 
 def _middle_body(model: mujoco.MjModel) -> int:
     """Id of the middle backbone segment (the worm's centre, whatever its segment count)."""
-    segs = [i for i in range(model.nbody) if model.body(i).name.startswith(names.PREFIX + "seg")]
-    if not segs:
-        segs = [i for i in range(model.nbody) if model.body(i).name.startswith("seg")]
+    segs = [i for i in range(model.nbody) if model.body(i).name.startswith("seg")]
     return segs[len(segs) // 2]
 
 
@@ -169,7 +165,7 @@ def render_frames(
     at a time in this process.
 
     ``camera`` is ``track`` (a free camera that follows the worm) or a model camera's name,
-    e.g. the inspection camera ``worm/head_camera``. ``decorate(model, data, scene, k)`` may
+    e.g. the inspection camera ``head_camera``. ``decorate(model, data, scene, k)`` may
     add marker geoms to each frame's scene (``k``: the recorded sample shown).
     """
     yield from _serial(replay(model, times, qpos, camera, width, height, fps, decorate))

@@ -59,8 +59,15 @@ def _claw_ids(
     lookup: Callable[[str], Any], name: Callable[[str, int], str], claw: str
 ) -> np.ndarray:
     """Ids of a claw's magnets 0..4 in a compiled scene: ``lookup`` is ``model.actuator`` or
-    ``model.body``, ``name`` the magnet's unscoped name."""
-    return np.array([lookup(names.scoped(name(claw, j))).id for j in range(names.MAGNETS_PER_CLAW)])
+    ``model.body``, ``name`` the magnet's name."""
+    return np.array([lookup(name(claw, j)).id for j in range(names.MAGNETS_PER_CLAW)])
+
+
+def worm_geoms(model: mujoco.MjModel) -> np.ndarray:
+    """Which geoms are the worm's: those on the bodies under its free root, the tail plate."""
+    root = model.body_rootid[model.body(names.TAIL).id]
+    worm: np.ndarray = model.body_rootid[model.geom_bodyid] == root
+    return worm
 
 
 def _pad_slots(model: mujoco.MjModel, magnet_bodies: dict[str, np.ndarray]) -> np.ndarray:
@@ -72,6 +79,18 @@ def _pad_slots(model: mujoco.MjModel, magnet_bodies: dict[str, np.ndarray]) -> n
     return pad_slot
 
 
+def _magnet_actuators(model: mujoco.MjModel, claw: str, bands: int) -> np.ndarray:
+    """Ids of every actuator of a claw's magnets: each magnet's own and its ``bands`` inner gap
+    bands', which the plant switches together."""
+    band_ids = [
+        model.actuator(names.magnet_band(claw, j, k)).id
+        for j in range(names.MAGNETS_PER_CLAW)
+        for k in range(bands)
+    ]
+    own = _claw_ids(model.actuator, names.magnet_actuator, claw)
+    return np.concatenate([own, np.array(band_ids, dtype=own.dtype)])
+
+
 def _curvature(model: mujoco.MjModel) -> np.ndarray:
     """Each geom's curvature (1/m) as a magnet's flat face sees it; 0 where none is stored."""
     curvature: np.ndarray = (
@@ -81,53 +100,51 @@ def _curvature(model: mujoco.MjModel) -> np.ndarray:
 
 
 class Plant:
-    """The robot's hardware interface in a compiled scene: reels, magnets and what to record."""
+    """The robot's hardware interface in a compiled scene: reels, magnets and what to record.
+
+    Where the model carries the magnets' force-gap law (``claws.gap_levels`` > 1: each magnet's
+    nested gap bands, ``robot.claws``) the plant only switches a claw's magnets on or off, as a
+    relay does; with one band (the default) it sets each magnet's pull from its gap every
+    control period, the law in Python."""
 
     def __init__(self, model: mujoco.MjModel, params: Params) -> None:
         self.reels = np.array(
-            [model.actuator(names.scoped(names.reel(i))).id for i in range(1, names.N_CABLES + 1)]
+            [model.actuator(names.reel(i)).id for i in range(1, names.N_CABLES + 1)]
         )
-        self.magnets = {c: _claw_ids(model.actuator, names.magnet_actuator, c) for c in names.CLAWS}
+        bands = params.claws.gap_levels - 1
+        self.magnets = {c: _magnet_actuators(model, c, bands) for c in names.CLAWS}
         self.magnet_bodies = {c: _claw_ids(model.body, names.magnet, c) for c in names.CLAWS}
         self.magnet_ids = np.concatenate([self.magnet_bodies[c] for c in names.CLAWS])
-        self.tail = model.body(names.scoped(names.TAIL)).id
-        self.pad_slot = pad_slot = _pad_slots(model, self.magnet_bodies)
-        # The air gap (m) a flat magnet face adds on each geom, from its curvature (see
-        # pull_fraction); none on a pad, so that a contact's sum over its two geoms gives it.
-        self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(_curvature(model)))
+        self.tail = model.body(names.TAIL).id
+        pad_slot = _pad_slots(model, self.magnet_bodies)
         # The same slots with every other geom in one spare slot past the magnets, so that
         # sense takes the nearest pad of each magnet over all contacts without a filter.
         self._slot = np.where(pad_slot >= 0, pad_slot, pad_slot.max() + 1)
-        self._curved = bool(self.face_gap.any())
-        self.claws = params.claws
-        self.pull = np.zeros((len(names.CLAWS), names.MAGNETS_PER_CLAW))
-        self.gap = np.full_like(self.pull, np.inf)  # m, each magnet's nearest pad to steel
+        self.gap = np.full((len(names.CLAWS), names.MAGNETS_PER_CLAW), np.inf)  # m, nearest pad
+        self.pull = np.ones_like(self.gap)  # each magnet's pull when on, a fraction of its force
+        self.claws = params.claws if bands == 0 else None  # the law in Python, or in the model
+        # The air gap (m) a flat magnet face adds on each geom, from its curvature (see
+        # Claws.pull_fraction); none on a pad, so that a contact's sum over its two geoms gives it.
+        self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(_curvature(model)))
         self.on = {claw: True for claw in names.CLAWS}
-        self.sites = np.array(
-            [model.site(names.scoped(s)).id for s in (names.TAIL_ORIGIN, names.HEAD_ORIGIN)]
-        )
+        self.sites = np.array([model.site(s).id for s in (names.TAIL_ORIGIN, names.HEAD_ORIGIN)])
 
     def sense(self, data: mujoco.MjData) -> Observation:
-        """Update each magnet's pull from its air gap (the force-gap law), and return what the
-        robot senses: the tail IMU's orientation and how many magnets of each claw sense steel
-        within range (a pad within ``SENSE_RANGE``, as a Hall sensor in it would tell) and how many
-        are seated (within ``SEATED_GAP``)."""
-        n = self.pull.size
+        """What the robot senses: the tail IMU's orientation and how many magnets of each claw
+        sense steel within range (a pad within ``SENSE_RANGE``, as a Hall sensor in it would
+        tell) and how many are seated (within ``SEATED_GAP``)."""
+        n = self.gap.size
         contact = data.contact
-        geoms, dist = contact.geom, contact.dist  # (ncon, 2), (ncon,)
-        slot = self._slot[geoms].min(axis=1)  # a contact touches at most one pad
+        slot = self._slot[contact.geom].min(axis=1)  # a contact touches at most one pad
         gap = np.full(n + 1, np.inf)  # each magnet's nearest pad to steel (m), then the rest
-        np.minimum.at(gap, slot, dist)
-        gap = gap[:n]
-        if self._curved:  # the air gap each magnet's pull sees (m), its face's gap added
+        np.minimum.at(gap, slot, contact.dist)
+        self.gap = gap[:n].reshape(self.gap.shape)
+        if self.claws is not None:  # the force-gap law in Python, at the air gap of each magnet
             air = np.full(n + 1, np.inf)
-            np.minimum.at(air, slot, np.maximum(dist, 0.0) + self.face_gap[geoms].sum(axis=1))
-            air = air[:n]
-        else:  # on flat steel the nearest pad's gap, never below touching
-            air = np.maximum(gap, 0.0)
-        self.gap = gap.reshape(self.pull.shape)
-        self.pull = self.claws.pull_at(air).reshape(self.pull.shape)
-        gaps = gap.tolist()
+            faces = self.face_gap[contact.geom].sum(axis=1)
+            np.minimum.at(air, slot, np.maximum(contact.dist, 0.0) + faces)
+            self.pull = self.claws.pull_at(air[:n]).reshape(self.gap.shape)
+        gaps = gap[:n].tolist()
         touching, seated = ([g <= limit for g in gaps] for limit in SENSED)
         m = names.MAGNETS_PER_CLAW
         head, tail = names.CLAWS
@@ -154,8 +171,11 @@ class Plant:
     ) -> None:
         self.on = {"head": head_on, "tail": tail_on}
         data.ctrl[self.reels] = reel_angles
-        data.ctrl[self.magnets["head"]] = float(head_on) * self.pull[0]
-        data.ctrl[self.magnets["tail"]] = float(tail_on) * self.pull[1]
+        for k, (claw, on) in enumerate(zip(names.CLAWS, (head_on, tail_on), strict=True)):
+            # every band of every magnet of the claw, or each magnet at its pull (one band)
+            data.ctrl[self.magnets[claw]] = float(on) * (
+                1.0 if self.claws is None else self.pull[k]
+            )
 
 
 class Simulation:
@@ -173,7 +193,7 @@ class Simulation:
         rng = np.random.default_rng(seed)
         # The seed perturbs the start by what a person placing the robot would: +-0.5 mm,
         # +-0.5 deg.
-        adr = self.model.joint(names.scoped(names.ROOT_JOINT)).qposadr[0]
+        adr = self.model.joint(names.ROOT_JOINT).qposadr[0]
         data.qpos[adr : adr + 2] += rng.uniform(-5e-4, 5e-4, 2) * (seed != 0)
         yaw = rng.uniform(-1, 1) * np.radians(0.5) * (seed != 0)
         turn = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])

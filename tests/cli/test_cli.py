@@ -271,8 +271,8 @@ def test_payload_adds_its_mass(tmp_path):
     out = tmp_path / "m"
     assert main(["model", "--out", str(out), "--payload", "0.5"]) == 0
     model = mujoco.MjModel.from_xml_path(str(out / "scene_flat.xml"))
-    assert model.body("worm/payload").mass[0] == 0.5
-    assert model.body_subtreemass[model.body("worm/tail").id] == pytest.approx(1.17)
+    assert model.body("payload").mass[0] == 0.5
+    assert model.body_subtreemass[model.body("tail").id] == pytest.approx(1.17)
 
 
 def test_params_round_trip_and_table(tmp_path):

@@ -4,16 +4,15 @@ import dataclasses
 
 import imageio.v3 as iio
 import mujoco
-import numpy as np
 import pytest
 
-from springworm_sim import names
 from springworm_sim.cli import main
 from springworm_sim.cli.render import scene_view
 from springworm_sim.params import Params
 from springworm_sim.runner.snapshot import light_up, settled
 from springworm_sim.scenes import SCENES, build_scene
 from springworm_sim.sim.render import tracking_camera, use_offscreen_gl
+from springworm_sim.sim.simulation import worm_geoms
 
 SETTLE = 0.2  # s: enough to set the worm down; the default view frames it all the same
 
@@ -35,7 +34,7 @@ def test_every_scene_is_lit_and_the_worm_fills_part_of_the_picture(name):
         renderer.update_scene(data, camera=camera)
         ids, types = renderer.render().transpose(2, 0, 1)
     assert image.mean() >= 20 and image.std() >= 8, (image.mean(), image.std())
-    worm = np.array([model.body(b).name.startswith(names.PREFIX) for b in model.geom_bodyid])
+    worm = worm_geoms(model)
     on_worm = (types == mujoco.mjtObj.mjOBJ_GEOM) & (ids >= 0) & worm[ids.clip(0)]
     assert on_worm.mean() >= 0.01, on_worm.mean()
 

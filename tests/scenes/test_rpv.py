@@ -52,7 +52,7 @@ def test_rpv_scene_compiles_steps_and_is_dark(params):
     model = scene.spec.compile()
     data = mujoco.MjData(model)
     magnets = [
-        model.actuator(names.scoped(names.magnet_actuator(c, j))).id
+        model.actuator(names.magnet_actuator(c, j)).id
         for c in names.CLAWS
         for j in range(names.MAGNETS_PER_CLAW)
     ]
@@ -61,16 +61,13 @@ def test_rpv_scene_compiles_steps_and_is_dark(params):
         mujoco.mj_step(model, data)
     assert all(w.number == 0 for w in data.warning)
     # Darkness: the head lamp is the only light, the headlight is off, no sky.
-    assert [model.light(i).name for i in range(model.nlight)] == [names.scoped(names.HEAD_LAMP)]
+    assert [model.light(i).name for i in range(model.nlight)] == [names.HEAD_LAMP]
     assert not model.vis.headlight.diffuse.any() and not model.vis.headlight.ambient.any()
     assert model.ntex == 1  # the steel texture only
     _check_nozzles_are_where_the_layout_says(model, layout)
     assert model.geom("head").conaffinity[0] == names.STEEL_CONAFFINITY
     # The worm lies at the start, heading up: its claws straddle the start point.
-    mid = (
-        data.site(names.scoped(names.TAIL_ORIGIN)).xpos
-        + data.site(names.scoped(names.HEAD_ORIGIN)).xpos
-    ) / 2
+    mid = (data.site(names.TAIL_ORIGIN).xpos + data.site(names.HEAD_ORIGIN).xpos) / 2
     foot = mid / np.linalg.norm(mid) * layout.head_radius
     assert np.linalg.norm(foot - layout.start) < 0.01
     _check_access_hole_is_open(model, data)

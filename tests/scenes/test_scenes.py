@@ -14,7 +14,7 @@ def test_every_scene_compiles_and_steps_without_warnings(params, scene):
     data = mujoco.MjData(model)
     data.ctrl[:] = 0.0
     magnets = [
-        model.actuator(names.scoped(names.magnet_actuator(c, j))).id
+        model.actuator(names.magnet_actuator(c, j)).id
         for c in names.CLAWS
         for j in range(names.MAGNETS_PER_CLAW)
     ]
