@@ -6,6 +6,8 @@ so these functions work on a machine without a display.
 
 from __future__ import annotations
 
+import copy
+import math
 import multiprocessing
 import os
 import pickle
@@ -84,6 +86,10 @@ def save_png(image: Image, path: str | Path) -> None:
 
 Decorate = Callable[[mujoco.MjModel, mujoco.MjData, mujoco.MjvScene, int], None]
 
+# Round shapes' tessellation in a video frame, per 640 px of its width (MuJoCo's default is 28
+# slices, 16 stacks): at 640x480 the same picture (0.25 % of the pixels differ by more than 8 of
+# 255 levels, all at shapes' edges), painted 1.4x faster in software GL (docs/speed.md).
+SLICES_PER_640 = 16
 CHUNK_FRAMES = 25
 """Frames a render worker paints per task: few enough to keep every core busy to the end,
 many enough that sending them back costs little beside painting them."""
@@ -128,7 +134,11 @@ class _Painter:
         use_offscreen_gl()
         self.job = job
         self.data = mujoco.MjData(job.model)
-        self.renderer = mujoco.Renderer(job.model, height=job.height, width=job.width)
+        model = copy.copy(job.model)  # the caller's model keeps its own tessellation
+        quality = model.vis.quality
+        quality.numslices = min(quality.numslices, SLICES_PER_640 * math.ceil(job.width / 640))
+        quality.numstacks = min(quality.numstacks, quality.numslices // 2)
+        self.renderer = mujoco.Renderer(model, height=job.height, width=job.width)
 
     def paint(self, frame: int) -> Image:
         """The RGB image of frame ``frame``: positions only (a picture needs no velocities,
