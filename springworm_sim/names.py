@@ -106,11 +106,7 @@ def magnet_actuator(claw: str, j: int) -> str:
     return f"{claw}_magnet{j}"
 
 
-def magnet_band(claw: str, j: int, k: int) -> str:
-    """Band k (0 innermost) of magnet j's nested gaps: a body on the magnet and its actuator."""
-    return f"{claw}_magnet{j}_band{k}"
-
-
-def band_pad(claw: str, j: int, k: int, p: int) -> str:
-    """Sphere p of band k of magnet j, inside the magnet's pad p."""
+def magnet_band(claw: str, j: int, k: int, p: int) -> str:
+    """Band k (0 innermost) of magnet j's nested gaps at its pad p: a body on the magnet, its
+    sphere and its actuator."""
     return f"{claw}_magnet{j}_band{k}_pad{p}"

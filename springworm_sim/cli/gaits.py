@@ -19,22 +19,20 @@ def cmd_gaits(args: argparse.Namespace) -> None:
 
 
 def gait_listing() -> str:
-    """Each gait's name and its options, ``key=default`` where the gaits module names the
-    default, then the remote-control commands as ``control.remote`` documents them."""
+    """Each gait's name and its options as ``key=default [lo, hi]`` (or the choices), then the
+    remote-control commands as ``control.remote`` documents them."""
     from springworm_sim.control import remote
-    from springworm_sim.control.gaits import GAITS, TURN_CONTRACTION, TURN_MIN_SEATED
-    from springworm_sim.control.phases import STRIDE
+    from springworm_sim.control.gaits import GAITS
 
-    defaults = {"stride": STRIDE, "contraction": TURN_CONTRACTION, "min_seated": TURN_MIN_SEATED}
     header = (
         "--gait NAME[:key=value,...]: lengths in m, angles (NAME_deg) in degrees; what each "
         "does: docs/locomotion.md"
     )
     lines = [listed(header, 2), ""]
     width = max(map(len, GAITS))
-    for name, (_, keys) in GAITS.items():
-        shown = [f"{k}={defaults[k]:g}" if k in defaults else k for k in keys]
-        lines.append(f"{name:<{width}}  {' '.join(shown) or '(no options)'}")
+    for name, gait in GAITS.items():
+        shown = [f"{key}={option.describe()}" for key, option in gait.options.items()]
+        lines.append(f"{name:<{width}}  {'  '.join(shown) or '(no options)'}")
     table = [line for line in (remote.__doc__ or "").splitlines() if line.startswith("    ")]
     lines += ["", "remote control, rollout --commands FILE ('-': stdin), one command a line:"]
     return "\n".join(lines + table)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 from functools import partial
 
 from springworm_sim import names
@@ -49,8 +50,10 @@ __all__ = [
     "TURN_STEP",
     "YAW_LEFT",
     "YAW_RIGHT",
+    "Gait",
     "GaitController",
     "GaitFactory",
+    "Option",
     "Phase",
     "Program",
     "build_gait",
@@ -60,38 +63,73 @@ __all__ = [
     "yaw_about",
 ]
 
-GaitFactory = Callable[[Params, str, dict[str, str]], "GaitController | Program"]
+Value = float | str
+GaitFactory = Callable[[Params, dict[str, Value]], "GaitController | Program"]
 
 
-def _bounded_option(
-    spec: str, options: dict[str, str], key: str, default: float, lo: float, hi: float
-) -> float:
-    """The gait option ``key`` as a number in [lo, hi] (``default`` when not given)."""
-    if key not in options:
-        return default
-    try:
-        value = float(options[key])
-    except ValueError:
-        raise ParamError(f"--gait {spec}: {key} must be a number, got {options[key]!r}") from None
-    if not (lo <= value <= hi):
-        raise ParamError(f"--gait {spec}: {key} must be in [{lo:g}, {hi:g}], got {value:g}")
-    return value
+@dataclass(frozen=True)
+class Option:
+    """A gait option: its default and what it may be, a number in [lo, hi] (a whole one if
+    ``whole``) or one of ``choices``. ``goal`` marks an option that says what to do (how far to
+    turn, which way) rather than how: an optimiser leaves those as the task sets them."""
+
+    default: Value
+    lo: float = 0.0
+    hi: float = 0.0
+    choices: tuple[str, ...] = ()
+    whole: bool = False
+    goal: bool = False
+
+    def read(self, spec: str, key: str, options: dict[str, str]) -> Value:
+        """The option's value in ``options`` (its default when not given), checked."""
+        if key not in options:
+            return self.default
+        text = options[key]
+        if self.choices:
+            if text not in self.choices:
+                allowed = " or ".join(self.choices)
+                raise ParamError(f"--gait {spec}: {key} must be {allowed}, got {text!r}")
+            return text
+        try:
+            value = float(text)
+        except ValueError:
+            raise ParamError(f"--gait {spec}: {key} must be a number, got {text!r}") from None
+        if not (self.lo <= value <= self.hi):
+            raise ParamError(
+                f"--gait {spec}: {key} must be in [{self.lo:g}, {self.hi:g}], got {value:g}"
+            )
+        if self.whole and value != int(value):
+            raise ParamError(f"--gait {spec}: {key} must be a whole number, got {value:g}")
+        return value
+
+    def describe(self) -> str:
+        """``default`` and what the option may be, for a listing."""
+        if self.choices:
+            return f"{self.default} ({' or '.join(self.choices)})"
+        return f"{self.default:g} [{self.lo:g}, {self.hi:g}]"
 
 
-def _stride(spec: str, options: dict[str, str]) -> float:
-    """The ``stride`` option (m): the article's 34 mm unless given."""
-    return _bounded_option(spec, options, "stride", STRIDE, 0.002, 0.05)
+STRIDE_OPTION = Option(STRIDE, 0.002, 0.05)  # m
+TURN_OPTIONS = {
+    "contraction": Option(TURN_CONTRACTION, 0.0, 0.04),  # m
+    "min_seated": Option(TURN_MIN_SEATED, 1, names.MAGNETS_PER_CLAW, whole=True),
+}
+
+
+def _number(values: dict[str, Value], key: str) -> float:
+    """A numeric option's value (``Option.read`` has checked it)."""
+    return float(values[key])
 
 
 def _crawl_gait(
-    params: Params, spec: str, opts: dict[str, str], direction: str = "forward"
+    params: Params, values: dict[str, Value], direction: str = "forward"
 ) -> GaitController:
     """The inchworm crawl, forward or backward, holding its start heading; it first presses
     both claws flat (``SEAT``), once."""
     backward = direction == "backward"
     return GaitController(
         params,
-        [SEAT, *crawl(_stride(spec, opts), backward=backward)],
+        [SEAT, *crawl(_number(values, "stride"), backward=backward)],
         name=direction,
         direction=direction,
         hold_heading=True,
@@ -100,40 +138,35 @@ def _crawl_gait(
 
 
 def _closed_loop_turn(
-    params: Params, spec: str, opts: dict[str, str], angle: float, name: str
+    params: Params, values: dict[str, Value], angle: float, name: str
 ) -> GaitController:
-    """A closed-loop turn by ``angle`` rad, with the turn's options from ``opts``."""
-    contraction = _bounded_option(spec, opts, "contraction", TURN_CONTRACTION, 0.0, 0.04)
-    seated = _bounded_option(spec, opts, "min_seated", TURN_MIN_SEATED, 1, names.MAGNETS_PER_CLAW)
-    if seated != int(seated):
-        raise ParamError(f"--gait {spec}: min_seated must be a whole number, got {seated:g}")
+    """A closed-loop turn by ``angle`` rad, with the turn's options from ``values``."""
     return GaitController(
         params,
         [],
         repeat=False,
         name=name,
         turn_to=angle,
-        turn_contraction=contraction,
-        turn_min_seated=int(seated),
+        turn_contraction=_number(values, "contraction"),
+        turn_min_seated=int(_number(values, "min_seated")),
     )
 
 
-def _turn(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
-    angle = math.radians(_bounded_option(spec, opts, "angle_deg", 90.0, -720.0, 720.0))
-    return _closed_loop_turn(params, spec, opts, angle, "turn")
+def _turn(params: Params, values: dict[str, Value]) -> GaitController:
+    angle = math.radians(_number(values, "angle_deg"))
+    return _closed_loop_turn(params, values, angle, "turn")
 
 
-def _spin(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
-    return _closed_loop_turn(params, spec, opts, 2 * math.pi, "spin")
+def _spin(params: Params, values: dict[str, Value]) -> GaitController:
+    return _closed_loop_turn(params, values, 2 * math.pi, "spin")
 
 
-def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController | Program:
-    side = opts.get("direction", "left")
-    if side not in ("left", "right"):
-        raise ParamError(f"--gait {spec}: direction must be left or right, got {side!r}")
-    stride = _stride(spec, opts)
+def _lateral(params: Params, values: dict[str, Value]) -> GaitController | Program:
+    side = str(values["direction"])
     quarter = math.pi / 2 if side == "left" else -math.pi / 2
-    turn = _closed_loop_turn(params, spec, {}, quarter, "turn")
+    turn_defaults = {k: option.default for k, option in TURN_OPTIONS.items()}
+    turn = _closed_loop_turn(params, turn_defaults, quarter, "turn")
+    stride = _number(values, "stride")
     return Program(
         [turn, GaitController(params, crawl(stride), name="forward", hold_heading=True)],
         name="lateral",
@@ -141,44 +174,58 @@ def _lateral(params: Params, spec: str, opts: dict[str, str]) -> GaitController 
     )
 
 
-def _lifted_crawl(
-    params: Params, spec: str, opts: dict[str, str], default_lift_deg: float = 45.0
-) -> GaitController:
+def _lifted_crawl(params: Params, values: dict[str, Value], name: str) -> GaitController:
     """The crawl with its moving claw lifted over an obstacle (``crawl``'s ``lift``)."""
-    lift = math.radians(_bounded_option(spec, opts, "lift_deg", default_lift_deg, 0.0, 60.0))
-    stride = _stride(spec, opts)
-    return GaitController(params, crawl(stride, lift=lift), name=spec.split(":")[0])
+    lift = math.radians(_number(values, "lift_deg"))
+    return GaitController(params, crawl(_number(values, "stride"), lift=lift), name=name)
 
 
-# Crossing a ditch no wider than a claw (55 mm), the crawl bridges it with a small lift: the
-# free claw goes up 15 degrees, travels, and comes down until seated. Unlifted, the claw that
-# reaches out over the gap sags, its front butts the far wall and the worm anchors on one or two
-# magnets; the lifts that cross under every seed are in docs/ditch.md.
-_bridging_crawl = partial(_lifted_crawl, default_lift_deg=15.0)
-
-
-def _pitch(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
-    angle = math.radians(_bounded_option(spec, opts, "angle_deg", 10.0, -40.0, 40.0))
+def _pitch(params: Params, values: dict[str, Value]) -> GaitController:
+    angle = math.radians(_number(values, "angle_deg"))
     return GaitController(params, pitch_phases(angle), name="pitch")
 
 
-def _hold(params: Params, spec: str, opts: dict[str, str]) -> GaitController:
-    del opts
+def _hold(params: Params, values: dict[str, Value]) -> GaitController:
+    del values
     return GaitController(params, [Phase("both", 0.0)], repeat=False, name="hold")
 
 
-GAITS: dict[str, tuple[GaitFactory, tuple[str, ...]]] = {
-    "forward": (_crawl_gait, ("stride",)),
-    "backward": (partial(_crawl_gait, direction="backward"), ("stride",)),
-    "turn": (_turn, ("angle_deg", "contraction", "min_seated")),
-    "spin": (_spin, ("contraction", "min_seated")),
-    "lateral": (_lateral, ("direction", "stride")),
-    "pitch": (_pitch, ("angle_deg",)),
-    "climb-step": (_lifted_crawl, ("lift_deg", "stride")),
-    "cross-ditch": (_bridging_crawl, ("lift_deg", "stride")),
-    "hold": (_hold, ()),
+@dataclass(frozen=True)
+class Gait:
+    """A gait: what builds its controller and the options it takes."""
+
+    factory: GaitFactory
+    options: dict[str, Option]
+
+
+GAITS: dict[str, Gait] = {
+    "forward": Gait(_crawl_gait, {"stride": STRIDE_OPTION}),
+    "backward": Gait(partial(_crawl_gait, direction="backward"), {"stride": STRIDE_OPTION}),
+    "turn": Gait(_turn, {"angle_deg": Option(90.0, -720.0, 720.0, goal=True), **TURN_OPTIONS}),
+    "spin": Gait(_spin, TURN_OPTIONS),
+    "lateral": Gait(
+        _lateral,
+        {
+            "direction": Option("left", choices=("left", "right"), goal=True),
+            "stride": STRIDE_OPTION,
+        },
+    ),
+    "pitch": Gait(_pitch, {"angle_deg": Option(10.0, -40.0, 40.0, goal=True)}),
+    "climb-step": Gait(
+        partial(_lifted_crawl, name="climb-step"),
+        {"lift_deg": Option(45.0, 0.0, 60.0), "stride": STRIDE_OPTION},
+    ),
+    # Crossing a ditch no wider than a claw (55 mm), the crawl bridges it with a small lift: the
+    # free claw goes up 15 degrees, travels, and comes down until seated. Unlifted, the claw
+    # that reaches out over the gap sags, its front butts the far wall and the worm anchors on
+    # one or two magnets; the lifts that cross under every seed are in docs/ditch.md.
+    "cross-ditch": Gait(
+        partial(_lifted_crawl, name="cross-ditch"),
+        {"lift_deg": Option(15.0, 0.0, 60.0), "stride": STRIDE_OPTION},
+    ),
+    "hold": Gait(_hold, {}),
 }
-"""Every gait by name, with the options it takes."""
+"""Every gait by name, with the options it takes (lengths in m, angles in degrees)."""
 
 
 def build_gait(spec: str, params: Params) -> GaitController | Program:
@@ -186,9 +233,10 @@ def build_gait(spec: str, params: Params) -> GaitController | Program:
     name, options = parse_spec(spec, "gait")
     if name not in GAITS:
         raise ParamError(f"--gait {spec}: unknown gait {name!r}; allowed: {', '.join(GAITS)}")
-    factory, keys = GAITS[name]
-    unknown = sorted(set(options) - set(keys))
+    gait = GAITS[name]
+    unknown = sorted(set(options) - set(gait.options))
     if unknown:
-        allowed = ", ".join(keys) or "none"
+        allowed = ", ".join(gait.options) or "none"
         raise ParamError(f"--gait {spec}: unknown option {unknown[0]!r}; allowed: {allowed}")
-    return factory(params, spec, options)
+    values = {key: option.read(spec, key, options) for key, option in gait.options.items()}
+    return gait.factory(params, values)

@@ -1,9 +1,10 @@
 """What the optimiser searches: the gait's numeric options and, on request, named parameters,
 each within its bounds, mapped to the unit cube that CMA-ES samples.
 
-The gait options' bounds and defaults repeat those that ``control.gaits`` checks them against
-(``_bounded_option``), as that module does not expose them as data; ``GAIT_OPTIONS`` is that copy.
-Parameters take their range from their field's metadata (``lo``/``hi``).
+The gait options are those ``control.gaits`` declares (``Gait.options``): the numbers that say how
+the gait moves, within their bounds; options that set a goal (how far to turn, which way) or take
+whole numbers stay as the scenario gives them. Parameters take their range from their field's
+metadata (``lo``/``hi``).
 """
 
 from __future__ import annotations
@@ -12,21 +13,8 @@ import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from springworm_sim.control.gaits import GAITS, TURN_CONTRACTION
-from springworm_sim.control.phases import STRIDE
+from springworm_sim.control.gaits import GAITS
 from springworm_sim.params import GROUPS, ParamError, Params, from_dict, parse_spec
-
-GAIT_OPTIONS: dict[str, tuple[float, float, float]] = {
-    "stride": (0.002, 0.05, STRIDE),
-    "lift_deg": (0.0, 60.0, 45.0),
-    "contraction": (0.0, 0.04, TURN_CONTRACTION),
-}
-"""The numeric gait options searched: (lo, hi, default), as ``control.gaits`` bounds them.
-Options that set a goal rather than a way (``angle_deg``, ``direction``) or take whole numbers
-(``min_seated``) are left as the scenario gives them."""
-
-LIFT_DEFAULTS = {"cross-ditch": 15.0}
-"""Gaits whose ``lift_deg`` default differs from ``GAIT_OPTIONS``' (``control.gaits``)."""
 
 
 @dataclass(frozen=True)
@@ -83,11 +71,11 @@ class Space:
 def search_space(gait: str, design: Sequence[str], base: Params) -> Space:
     """The space for a scenario's ``gait`` spec, plus the ``design`` parameters about ``base``."""
     name, options = parse_spec(gait, "gait")
-    keys = GAITS[name][1] if name in GAITS else ()
+    declared = GAITS[name].options if name in GAITS else {}
     dims = [
-        Dim(k, lo, hi, float(options.get(k, LIFT_DEFAULTS.get(name, default))), True)
-        for k, (lo, hi, default) in GAIT_OPTIONS.items()
-        if k in keys
+        Dim(k, o.lo, o.hi, float(options.get(k, o.default)), True)
+        for k, o in declared.items()
+        if not (o.choices or o.whole or o.goal)
     ]
     dims += [_design_dim(d, base) for d in design]
     if not dims:

@@ -27,7 +27,7 @@ HOUSING_LIFT = 0.0005  # m, housing face above the pads: on steel only the pads 
 PRB_GAMMA, PRB_K_THETA = 0.85, 2.65  # pseudo-rigid-body cantilever constants (Howell 2001)
 TAB_RANGE = math.radians(35.0)  # the sheet yields beyond this; a hard stop instead
 BRACKET_DROP = 0.004  # m, connector from the plate's lower edge down to the sheet
-BAND_INSET = 0.001  # m, a gap band's spheres inside the pads: steel never reaches them
+BAND_INSET = 0.0014  # m, a gap band's spheres inside the pads: steel never reaches them
 
 
 def sheet_depth(params: Params) -> float:
@@ -247,35 +247,33 @@ def _add_magnet_actuators(
     spec: mujoco.MjSpec, claw: str, arm: _Arm, mag: mujoco.MjsBody, params: Params
 ) -> None:
     """Magnet j's actuators, switched on (1) or off (0) together: the outermost band's over the
-    pads, and one over each inner band (``_add_bands``), so that the pull follows the
-    force-gap law without any code outside the model."""
+    pads, and, for each inner band, one at each pad (``_add_band``), so that each pad pulls its
+    share of the force-gap law at its own gap, without any code outside the model."""
     edges, share = params.claws.gap_bands()
     _adhesion(spec, names.magnet_actuator(claw, arm.j), mag.name, share[-1], params)
+    pads = _pad_positions(arm.alpha, params)
     for k, edge in enumerate(edges[:-1]):
-        band = _add_band(mag, claw, arm, k, edge, params)
-        _adhesion(spec, names.magnet_band(claw, arm.j, k), band.name, share[k], params)
+        for p, pad in enumerate(pads):
+            band = _add_band(mag, names.magnet_band(claw, arm.j, k, p), pad, edge)
+            _adhesion(spec, band.name, band.name, share[k] / len(pads), params)
 
 
-def _add_band(
-    mag: mujoco.MjsBody, claw: str, arm: _Arm, k: int, edge: float, params: Params
-) -> mujoco.MjsBody:
-    """Band k of the arm's magnet: a body on the magnet whose spheres sit ``BAND_INSET`` inside
-    its pads, detecting steel out to ``edge`` from a pad but too far in ever to touch it, so
-    that the band's adhesion pulls, through the pads within its edge, only while the nearest
-    pad is."""
-    band = mag.add_body(name=names.magnet_band(claw, arm.j, k))
-    for p, pad in enumerate(_pad_positions(arm.alpha, params)):
-        band.add_geom(
-            name=names.band_pad(claw, arm.j, k, p),
-            type=mujoco.mjtGeom.mjGEOM_SPHERE,
-            pos=pad,
-            size=[PAD_RADIUS - BAND_INSET, 0, 0],
-            contype=names.BAND_BIT,
-            conaffinity=0,
-            gap=edge + BAND_INSET,
-            group=names.GROUP_COLLISION,
-            mass=0,
-        )
+def _add_band(mag: mujoco.MjsBody, name: str, pad: list[float], edge: float) -> mujoco.MjsBody:
+    """A band at one pad of the magnet: a body with a sphere ``BAND_INSET`` inside the pad that
+    detects steel out to ``edge`` from the pad but is too far in ever to touch it, so that its
+    adhesion pulls only while that pad is within ``edge``."""
+    band = mag.add_body(name=name)
+    band.add_geom(
+        name=name,
+        type=mujoco.mjtGeom.mjGEOM_SPHERE,
+        pos=pad,
+        size=[PAD_RADIUS - BAND_INSET, 0, 0],
+        contype=names.BAND_BIT,
+        conaffinity=0,
+        gap=edge + BAND_INSET,
+        group=names.GROUP_COLLISION,
+        mass=0,
+    )
     return band
 
 

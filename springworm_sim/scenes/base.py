@@ -189,7 +189,7 @@ def _pair_bands(world: mujoco.MjSpec, params: Params) -> None:
         ):
             for k, edge in enumerate(edges):
                 world.add_pair(
-                    geomname1=names.band_pad(claw, j, k, p),
+                    geomname1=names.magnet_band(claw, j, k, p),
                     geomname2=surface.name,
                     gap=max(edge - face, 0.0) + BAND_INSET,
                 )

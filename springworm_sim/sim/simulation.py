@@ -79,13 +79,15 @@ def _pad_slots(model: mujoco.MjModel, magnet_bodies: dict[str, np.ndarray]) -> n
     return pad_slot
 
 
-def _magnet_actuators(model: mujoco.MjModel, claw: str, bands: int) -> np.ndarray:
-    """Ids of every actuator of a claw's magnets: each magnet's own and its ``bands`` inner gap
-    bands', which the plant switches together."""
+def _magnet_actuators(model: mujoco.MjModel, claw: str, params: Params) -> np.ndarray:
+    """Ids of every actuator of a claw's magnets: each magnet's own and its inner gap bands'
+    at each pad, which the plant switches together."""
+    c = params.claws
     band_ids = [
-        model.actuator(names.magnet_band(claw, j, k)).id
+        model.actuator(names.magnet_band(claw, j, k, p)).id
         for j in range(names.MAGNETS_PER_CLAW)
-        for k in range(bands)
+        for k in range(c.gap_levels - 1)
+        for p in range(c.pads_per_magnet)
     ]
     own = _claw_ids(model.actuator, names.magnet_actuator, claw)
     return np.concatenate([own, np.array(band_ids, dtype=own.dtype)])
@@ -111,8 +113,7 @@ class Plant:
         self.reels = np.array(
             [model.actuator(names.reel(i)).id for i in range(1, names.N_CABLES + 1)]
         )
-        bands = params.claws.gap_levels - 1
-        self.magnets = {c: _magnet_actuators(model, c, bands) for c in names.CLAWS}
+        self.magnets = {c: _magnet_actuators(model, c, params) for c in names.CLAWS}
         self.magnet_bodies = {c: _claw_ids(model.body, names.magnet, c) for c in names.CLAWS}
         self.magnet_ids = np.concatenate([self.magnet_bodies[c] for c in names.CLAWS])
         self.tail = model.body(names.TAIL).id
@@ -122,7 +123,8 @@ class Plant:
         self._slot = np.where(pad_slot >= 0, pad_slot, pad_slot.max() + 1)
         self.gap = np.full((len(names.CLAWS), names.MAGNETS_PER_CLAW), np.inf)  # m, nearest pad
         self.pull = np.ones_like(self.gap)  # each magnet's pull when on, a fraction of its force
-        self.claws = params.claws if bands == 0 else None  # the law in Python, or in the model
+        # the law in Python (one band), or in the model
+        self.claws = params.claws if params.claws.gap_levels == 1 else None
         # The air gap (m) a flat magnet face adds on each geom, from its curvature (see
         # Claws.pull_fraction); none on a pad, so that a contact's sum over its two geoms gives it.
         self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(_curvature(model)))

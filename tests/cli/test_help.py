@@ -62,9 +62,17 @@ def test_gaits_lists_every_gait_its_options_and_the_remote_commands(capsys):
     assert main(["gaits"]) == 0
     gaits, remote = capsys.readouterr().out.split("remote control", 1)
     lines = {line.split()[0]: line for line in gaits.splitlines() if line.strip()}
-    for name, (_, keys) in GAITS.items():
-        assert all(key in lines[name] for key in keys), name
-    assert "stride=0.034" in lines["forward"] and "min_seated=4" in lines["turn"]
+    for name, gait in GAITS.items():
+        assert all(
+            f"{key}={option.describe()}" in lines[name] for key, option in gait.options.items()
+        ), name
+    assert (
+        "stride=0.034 [0.002, 0.05]" in lines["forward"] and "min_seated=4 [1, 5]" in lines["turn"]
+    )
+    assert (
+        "angle_deg=90 [-720, 720]" in lines["turn"]
+        and "lift_deg=15 [0, 60]" in lines["cross-ditch"]
+    )
     assert all(re.search(rf"(^|\s{{2,}}){word}\b", remote, re.M) for word in REMOTE)
 
 

@@ -110,7 +110,9 @@ def test_the_model_pulls_the_stepped_law_by_itself(gap):
     mujoco.mj_forward(model, data)
     for j in range(names.MAGNETS_PER_CLAW):
         actuators = [names.magnet_actuator("tail", j)] + [
-            names.magnet_band("tail", j, k) for k in range(BANDED.claws.gap_levels - 1)
+            names.magnet_band("tail", j, k, p)
+            for k in range(BANDED.claws.gap_levels - 1)
+            for p in range(BANDED.claws.pads_per_magnet)
         ]
         pulling = sum(
             model.actuator(a).gainprm[0]
