@@ -23,6 +23,7 @@ from springworm_sim.benchmarks.registry import (
     at_most,
     equals,
     select,
+    under_gait,
     within,
 )
 from springworm_sim.benchmarks.reporting import (
@@ -68,6 +69,7 @@ __all__ = [
     "select",
     "summary_line",
     "table",
+    "under_gait",
     "verdict",
     "within",
 ]

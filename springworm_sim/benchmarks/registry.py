@@ -10,10 +10,10 @@ open bug, with the issue that tracks it.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from springworm_sim.benchmarks.results import CheckResult, MetricValue
-from springworm_sim.params import ParamError, Params
+from springworm_sim.params import ParamError, Params, parse_spec
 from springworm_sim.runner.batch import RolloutJob
 
 
@@ -277,3 +277,18 @@ def select(only: str | None) -> list[Scenario]:
     if unknown:
         raise ParamError(f"--only: unknown scenario {unknown[0]!r}; allowed: {', '.join(REGISTRY)}")
     return [REGISTRY[n] for n in names]
+
+
+def under_gait(scenarios: list[Scenario], gait: str) -> list[Scenario]:
+    """The scenarios with ``gait`` (``NAME:key=value,...``, for example what ``springworm
+    optimize`` found) in place of their own where they run a gait of that name: its options over
+    theirs, so a scenario keeps the options it sets that the found gait does not."""
+    name, found = parse_spec(gait, "gait")
+    swapped = []
+    for s in scenarios:
+        own_name, own = parse_spec(s.gait, "gait")
+        if s.kind == "rollout" and own_name == name:
+            options = ",".join(f"{k}={v}" for k, v in {**own, **found}.items())
+            s = replace(s, gait=f"{name}:{options}" if options else name)
+        swapped.append(s)
+    return swapped

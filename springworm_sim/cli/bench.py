@@ -15,7 +15,7 @@ from springworm_sim.cli.common import (
     output,
     params_from,
 )
-from springworm_sim.params import ParamError, Params
+from springworm_sim.params import ParamError, Params, load_gait
 
 if TYPE_CHECKING:
     from springworm_sim.benchmarks import SuiteResult
@@ -63,6 +63,11 @@ def _bench_suite(
     from springworm_sim.outputs import write_json, write_together
 
     scenarios = benchmarks.select(args.only)
+    found = load_gait(args.params) if args.params else None
+    if found:  # a params file's [gait], as springworm optimize writes: the bench under it
+        own, scenarios = scenarios, benchmarks.under_gait(scenarios, found)
+        swapped = [s.name for s, o in zip(scenarios, own, strict=True) if s.gait != o.gait]
+        print(f"under the --params file's gait {found}: {', '.join(swapped) or 'no scenario'}")
     suite = benchmarks.run_suite(
         scenarios, args.quick, params, args.workers, progress=not args.quiet, seeds=args.seeds
     )
