@@ -152,11 +152,18 @@ def looked_at(
 
 
 def _occluded(layout: VesselLayout, cameras: np.ndarray, welds: np.ndarray) -> np.ndarray:
-    """Whether another nozzle stands between each camera (m, 3) and weld (m,): the sight line
-    against every nozzle as a vertical cylinder up to its top."""
-    ends = layout.feet[welds]
-    d = (ends - cameras)[:, None, :2]  # (m, 1, 2)
-    f = cameras[:, None, :2] - layout.axes[None]  # (m, k, 2)
+    """Whether another nozzle stands between each camera (m, 3) and weld (m,)."""
+    hit = sight_hits(layout, cameras, layout.feet[welds])
+    hit[np.arange(len(welds)), welds] = False  # a weld's own nozzle hides only its far side
+    hidden: np.ndarray = np.any(hit, axis=1)
+    return hidden
+
+
+def sight_hits(layout: VesselLayout, cameras: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """Which nozzles (q, k) stand between each camera (q, 3) and target point (q, 3): the sight
+    line against every nozzle as a vertical cylinder from the head up to its top."""
+    d = (targets - cameras)[:, None, :2]  # (q, 1, 2)
+    f = cameras[:, None, :2] - layout.axes[None]  # (q, k, 2)
     a = np.sum(d**2, axis=2)
     b = 2 * np.sum(f * d, axis=2)
     c = np.sum(f**2, axis=2) - layout.nozzle_radius**2
@@ -165,9 +172,7 @@ def _occluded(layout: VesselLayout, cameras: np.ndarray, welds: np.ndarray) -> n
     with np.errstate(divide="ignore", invalid="ignore"):
         t0 = np.clip((-b - root) / (2 * a), 0, 1)
         t1 = np.clip((-b + root) / (2 * a), 0, 1)
-    z = cameras[:, None, 2:3] + np.stack([t0, t1], axis=2) * (ends - cameras)[:, None, 2:3]
+    z = cameras[:, None, 2:3] + np.stack([t0, t1], axis=2) * (targets - cameras)[:, None, 2:3]
     tops = layout.feet[:, 2] + layout.nozzle_height
-    hit = (disc > 0) & (t1 > t0) & (np.min(z, axis=2) <= tops[None])
-    hit[np.arange(len(welds)), welds] = False  # a weld's own nozzle hides only its far side
-    hidden: np.ndarray = np.any(hit, axis=1)
-    return hidden
+    hit: np.ndarray = (disc > 0) & (t1 > t0) & (np.min(z, axis=2) <= tops[None])
+    return hit

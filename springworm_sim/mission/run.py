@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
+from springworm_sim.mission.coverage import ring_coverage
 from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at
 from springworm_sim.mission.pilot import Pilot
 from springworm_sim.mission.route import Route
@@ -31,6 +32,7 @@ from springworm_sim.sim.simulation import Trajectory, worm_geoms
 HEAD_CAMERA = names.HEAD_CAMERA
 OVERVIEW_CAMERA = names.OVERVIEW_CAMERA
 PATH_SAMPLE_S = 1.0  # s between the points the path length is summed over (not the gait's sway)
+COVERAGE_SAMPLE_S = 0.1  # s between the camera poses the coverage looks from: 10 mm of crawl
 MARK_RGBA = (1.0, 0.85, 0.0, 0.9)
 
 
@@ -170,6 +172,9 @@ def grade(
     to_top = np.linalg.norm(track - route.top, axis=1)
     back = float(np.linalg.norm(track[-1] - scene.vessel.start))
     welds = inspect_welds(traj.time, views.positions, views.frames, scene.vessel)
+    every = max(1, round(COVERAGE_SAMPLE_S / (traj.time[1] - traj.time[0])))
+    coverage = ring_coverage(views.positions[::every], views.frames[::every], scene.vessel)
+    covered = coverage.mean(axis=1)  # each weld's fraction of its ring
     fell = metrics.fell(traj, scene.surface)
     reached = bool(to_top.min() <= params.top_tolerance)
     returned = back <= params.return_tolerance
@@ -181,6 +186,9 @@ def grade(
         "fell": fell,
         "welds_total": len(welds),
         "welds_inspected": sum(w.inspected for w in welds),
+        "welds_covered": int(np.sum(covered == 1.0)),
+        "weld_coverage_min": float(covered.min()),
+        "weld_coverage_mean": float(covered.mean()),
         "collisions": _collisions(views.touching),
         **_timing(traj),
         "path_length_mm": _path_length_mm(traj, track),
@@ -189,7 +197,7 @@ def grade(
         "return_error_mm": back * 1e3,
         "commands_finished": finished,
         "max_slip_mm": metrics.max_slip(traj, scene.surface) * 1e3,
-        "welds": [_weld_row(w) for w in welds if w.seen_s > 0],
+        "welds": [_weld_row(w, c) for w, c in zip(welds, covered, strict=True)],
     }
     return result, welds
 
@@ -218,13 +226,15 @@ def _path_length_mm(traj: Trajectory, track: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(coarse, axis=0), axis=1).sum() * 1e3)
 
 
-def _weld_row(weld: WeldResult) -> dict[str, Any]:
-    """A weld's inspection as the metrics list it (lengths in mm)."""
+def _weld_row(weld: WeldResult, coverage: float) -> dict[str, Any]:
+    """A weld's inspection as the metrics list it (lengths in mm): seen at all, and the
+    fraction of its ring imaged (``mission.coverage``)."""
     return {
         "name": weld.name,
         "inspected": weld.inspected,
         "seen_s": weld.seen_s,
         "closest_mm": weld.closest_m * 1e3,
+        "coverage": float(coverage),
     }
 
 

@@ -17,3 +17,12 @@ def with_nozzles(layout: VesselLayout, extra: np.ndarray) -> VesselLayout:
     return dataclasses.replace(
         layout, labels=labels, axes=axes, feet=feet, normals=feet / layout.head_radius
     )
+
+
+def look_at(eye: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """A camera frame at ``eye`` looking at ``target`` (columns x right, y up, z backwards)."""
+    z = eye - target
+    z /= np.linalg.norm(z)
+    x = np.cross([0.0, 0.0, 1.0], z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])

@@ -12,16 +12,7 @@ from springworm_sim.mission.inspection import (
     looked_at,
 )
 from springworm_sim.scenes.vessel import VesselLayout, vessel_layout
-from tests.mission.layouts import SMALL, with_nozzles
-
-
-def _look(eye: np.ndarray, target: np.ndarray) -> np.ndarray:
-    """A camera frame at ``eye`` looking at ``target`` (columns x right, y up, z backwards)."""
-    z = eye - target
-    z /= np.linalg.norm(z)
-    x = np.cross([0.0, 0.0, 1.0], z)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(z, x), z])
+from tests.mission.layouts import SMALL, look_at, with_nozzles
 
 
 def _weld_views(layout: VesselLayout) -> list[tuple[np.ndarray, np.ndarray, float]]:
@@ -40,7 +31,7 @@ def _weld_views(layout: VesselLayout) -> list[tuple[np.ndarray, np.ndarray, floa
     segments = []  # (camera position, frame, seconds)
 
     def hold(eye: np.ndarray, target: np.ndarray, seconds: float) -> None:
-        segments.append((eye, _look(eye, target), seconds))
+        segments.append((eye, look_at(eye, target), seconds))
 
     hold(above("weld_3_2", 0.12, 0.08), weld["weld_3_2"], 2.0)  # good: inspected
     hold(above("weld_4_2", 0.12, 0.08), weld["weld_4_2"], 0.5)  # too briefly
@@ -105,7 +96,7 @@ def test_inspection_counts_the_welds_seen_well_enough():
     eye, frame, _ = segments[0]
     k = names_.index("weld_3_2")
     assert looked_at(eye, frame, layout) == k
-    turned = _look(eye, layout.feet[k] + np.array([0.0, 0.05, 0.0]))  # 19 deg off
+    turned = look_at(eye, layout.feet[k] + np.array([0.0, 0.05, 0.0]))  # 19 deg off
     assert looked_at(eye, turned, layout) == k
     assert looked_at(eye, turned, layout, Optics(lamp_cutoff=math.radians(3.0))) is None
     assert looked_at(segments[6][0], segments[6][1], layout) is None
