@@ -42,7 +42,12 @@ def cmd_mission(args: argparse.Namespace) -> None:
     if not 1 <= args.fps <= 60:
         raise ParamError(f"--fps {args.fps}: must be in [1, 60]")
     outputs = trajectory_outputs(args)
-    scene = reactor_scene(build_scene(args.scene, params))
+    if args.cracks < 0:
+        raise ParamError(f"--cracks {args.cracks}: must be >= 0")
+    spec = args.scene
+    if args.cracks:  # placed by the mission's seed
+        spec += f"{',' if ':' in spec else ':'}cracks={args.cracks},crack_seed={args.seed}"
+    scene = reactor_scene(build_scene(spec, params))
     route = _route(args.route, scene)
     run = fly(scene, route, progress=not args.quiet, seed=args.seed)
     result = _mission_result(args, params, route, run)
@@ -55,7 +60,9 @@ def cmd_mission(args: argparse.Namespace) -> None:
     print(
         f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
         f"{result['returned']} ({result['return_error_mm']:.0f} mm), fell {result['fell']}, "
-        f"welds {result['welds_inspected']}/{result['welds_total']}, collisions "
+        f"welds {result['welds_inspected']}/{result['welds_total']} (covered "
+        f"{result['welds_covered']}), cracks {result['cracks_found']}/{result['cracks_placed']}, "
+        f"collisions "
         f"{result['collisions']}, {result['sim_time_s']:.0f} s, real-time factor "
         f"{result['real_time_factor']:.2f}"
     )
@@ -139,6 +146,14 @@ def add_mission_command(sub: Subparsers) -> None:
         default=10,
         metavar="N",
         help="video frames per simulated second (the video plays at the mission's real pace)",
+    )
+    p.add_argument(
+        "--cracks",
+        type=int,
+        default=0,
+        metavar="N",
+        help="synthetic cracks on random welds, placed by --seed; the metrics say which the "
+        "head camera imaged well enough to find",
     )
     add_seed_option(p)
     add_quiet_option(p)

@@ -18,18 +18,24 @@ from the axis); it is sampled at ``Camera.ring_points`` points. A point is image
   nozzle, which is what makes an inspection all round.
 
 A ring's coverage is the fraction of its points imaged in at least one sampled frame.
+
+A crack (``scenes.vessel.Crack``, drawn on its weld by ``springworm mission --cracks N``) is found
+when its place on the ring is imaged as above from near enough that its width spans
+``crack_pixels`` pixels of the image (``resolving_distance``: 171 mm for a 1 mm crack in the
+720-pixel image): found from the camera's geometry, not from the scene's marks.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, fields
 
 import numpy as np
 
 from springworm_sim.mission.inspection import Optics, sight_hits
 from springworm_sim.params import ParamError
-from springworm_sim.scenes.vessel import VesselLayout
+from springworm_sim.scenes.vessel import Crack, VesselLayout, ring_points
 
 CHUNK = 256  # frames evaluated at once: (frames, welds, points) arrays stay a few MB
 
@@ -42,6 +48,8 @@ class Camera:
     focus_max: float = 0.20  # m: its far limit, where a 0.2 mm crack still spans a few pixels
     max_incidence_deg: float = 60.0  # the face foreshortened to half, the lamp glancing off
     ring_points: int = 36  # points round each ring: 10 degrees, 10 mm of a 57 mm ring apart
+    image_height: int = 720  # px: the head camera's pictures (960 x 720)
+    crack_pixels: float = 3.0  # px a crack's width must span to be seen as a crack, not noise
 
     def __post_init__(self) -> None:
         limits = {
@@ -49,6 +57,8 @@ class Camera:
             "focus_max": (0.001, 5.0),
             "max_incidence_deg": (0.0, 90.0),
             "ring_points": (4, 720),
+            "image_height": (16, 10000),
+            "crack_pixels": (0.5, 100.0),
         }
         for f in fields(self):
             value, (lo, hi) = getattr(self, f.name), limits[f.name]
@@ -70,16 +80,9 @@ class Rings:
 
 
 def weld_rings(layout: VesselLayout, count: int) -> Rings:
-    """``count`` points round each weld ring, on the head, with the fillet's normals: half-way
-    between the horizontal outward direction from the nozzle's axis and the head's normal."""
+    """``count`` points round each weld ring, evenly from +x, with the fillet's normals."""
     angles = 2 * math.pi * np.arange(count) / count
-    radial = np.stack([np.cos(angles), np.sin(angles), np.zeros(count)], axis=1)  # (m, 3)
-    xy = layout.axes[:, None, :] + layout.weld_radius * radial[None, :, :2]  # (k, m, 2)
-    z = layout.head_z(xy[..., 0], xy[..., 1])
-    points = np.concatenate([xy, z[..., None]], axis=2)
-    head_normal = points / np.linalg.norm(points, axis=2, keepdims=True)
-    normals = radial[None] + head_normal
-    normals /= np.linalg.norm(normals, axis=2, keepdims=True)
+    points, normals = ring_points(layout, np.arange(len(layout.labels))[:, None], angles[None])
     return Rings(points, normals)
 
 
@@ -92,29 +95,78 @@ def ring_coverage(
 ) -> np.ndarray:
     """Which points of each weld ring (k, m) the camera imaged in any of its poses: positions
     (n, 3) and frames (n, 3, 3), columns the camera's x, y, z axes in the world (``cam_xmat``)."""
-    optics, camera = optics or Optics(), camera or Camera()
+    camera = camera or Camera()
     rings = weld_rings(layout, camera.ring_points)
+    shape = rings.points.shape[:2]
+    flat = rings.points.reshape(-1, 3), rings.normals.reshape(-1, 3)
+    return imaged(positions, frames, *flat, layout, optics, camera).reshape(shape)
+
+
+def cracks_found(
+    positions: np.ndarray,
+    frames: np.ndarray,
+    layout: VesselLayout,
+    cracks: Sequence[Crack],
+    optics: Optics | None = None,
+    camera: Camera | None = None,
+) -> np.ndarray:
+    """Which cracks (c,) the camera imaged close enough for the crack's width to span
+    ``Camera.crack_pixels`` pixels of its image (``resolving_distance``), and as a ring point
+    is imaged: from geometry and the camera model, not from the scene's marks."""
+    optics, camera = optics or Optics(), camera or Camera()
+    if not cracks:
+        return np.zeros(0, bool)
+    points, normals = ring_points(layout, [c.weld for c in cracks], [c.angle for c in cracks])
+    reach = [resolving_distance(c.width, optics, camera) for c in cracks]
+    return imaged(positions, frames, points, normals, layout, optics, camera, np.array(reach))
+
+
+def resolving_distance(width: float, optics: Optics, camera: Camera) -> float:
+    """How far (m) the camera can be for a mark ``width`` wide to span ``crack_pixels`` pixels:
+    a pixel covers 2 d tan(fovy / 2) / image_height at distance d."""
+    pixel_per_m = camera.image_height / (2 * math.tan(optics.fovy / 2))
+    return width * pixel_per_m / camera.crack_pixels
+
+
+def imaged(
+    positions: np.ndarray,
+    frames: np.ndarray,
+    points: np.ndarray,
+    normals: np.ndarray,
+    layout: VesselLayout,
+    optics: Optics | None = None,
+    camera: Camera | None = None,
+    reach: np.ndarray | None = None,
+) -> np.ndarray:
+    """Which surface points (p, 3) with outward normals (p, 3) any camera pose images, as the
+    module says; ``reach`` (p,) caps each point's distance further (m)."""
+    optics, camera = optics or Optics(), camera or Camera()
     positions = np.asarray(positions, float).reshape(-1, 3)
     frames = np.asarray(frames, float).reshape(-1, 3, 3)
-    covered = np.zeros(rings.points.shape[:2], bool)
+    far = np.full(len(points), min(camera.focus_max, optics.lamp_range))
+    if reach is not None:
+        far = np.minimum(far, reach)
+    seen = np.zeros(len(points), bool)
     for start in range(0, len(positions), CHUNK):
-        end = start + CHUNK
-        covered |= _imaged(positions[start:end], frames[start:end], rings, layout, optics, camera)
-    return covered
+        cams, axes = positions[start : start + CHUNK], frames[start : start + CHUNK]
+        seen |= _imaged(cams, axes, points, normals, far, layout, optics, camera)
+    return seen
 
 
 def _imaged(
     positions: np.ndarray,
     frames: np.ndarray,
-    rings: Rings,
+    points: np.ndarray,
+    normals: np.ndarray,
+    far: np.ndarray,
     layout: VesselLayout,
     optics: Optics,
     camera: Camera,
 ) -> np.ndarray:
-    """Which ring points (k, m) any of these frames images."""
-    to_point = rings.points[None] - positions[:, None, None]  # (n, k, m, 3)
-    local = np.einsum("nij,nkmi->nkmj", frames, to_point)
-    distance = np.linalg.norm(to_point, axis=3)
+    """Which points (p,) any of these frames images."""
+    to_point = points[None] - positions[:, None]  # (n, p, 3)
+    local = np.einsum("nij,npi->npj", frames, to_point)
+    distance = np.linalg.norm(to_point, axis=2)
     depth = -local[..., 2]
     half = math.tan(optics.fovy / 2)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -123,17 +175,17 @@ def _imaged(
             & (np.abs(local[..., 1]) <= half * depth)
             & (np.abs(local[..., 0]) <= half * optics.aspect * depth)
         )
-        facing = -np.einsum("nkmi,kmi->nkm", to_point, rings.normals) / distance
+        facing = -np.einsum("npi,pi->np", to_point, normals) / distance
         lit = np.arccos(np.clip(depth / distance, -1, 1)) <= optics.lamp_cutoff
     ok = (
         in_image
         & lit
         & (distance >= camera.focus_min)
-        & (distance <= min(camera.focus_max, optics.lamp_range))
+        & (distance <= far[None])
         & (facing >= math.cos(math.radians(camera.max_incidence_deg)))
     )
-    n, k, m = np.nonzero(ok)
+    n, p = np.nonzero(ok)
     # a ring point lies just outside its own nozzle, which hides it only from the far side
-    ok[n, k, m] = ~sight_hits(layout, positions[n], rings.points[k, m]).any(axis=1)
-    imaged: np.ndarray = ok.any(axis=0)
-    return imaged
+    ok[n, p] = ~sight_hits(layout, positions[n], points[p]).any(axis=1)
+    seen: np.ndarray = ok.any(axis=0)
+    return seen

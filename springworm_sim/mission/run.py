@@ -8,6 +8,7 @@ contacts with nozzles), so the physics loop stays what every other rollout runs.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -16,7 +17,7 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
-from springworm_sim.mission.coverage import ring_coverage
+from springworm_sim.mission.coverage import cracks_found, ring_coverage
 from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at
 from springworm_sim.mission.pilot import Pilot
 from springworm_sim.mission.route import Route
@@ -175,6 +176,9 @@ def grade(
     every = max(1, round(COVERAGE_SAMPLE_S / (traj.time[1] - traj.time[0])))
     coverage = ring_coverage(views.positions[::every], views.frames[::every], scene.vessel)
     covered = coverage.mean(axis=1)  # each weld's fraction of its ring
+    found = cracks_found(
+        views.positions[::every], views.frames[::every], scene.vessel, scene.cracks
+    )
     fell = metrics.fell(traj, scene.surface)
     reached = bool(to_top.min() <= params.top_tolerance)
     returned = back <= params.return_tolerance
@@ -197,7 +201,18 @@ def grade(
         "return_error_mm": back * 1e3,
         "commands_finished": finished,
         "max_slip_mm": metrics.max_slip(traj, scene.surface) * 1e3,
+        "cracks_placed": len(scene.cracks),
+        "cracks_found": int(found.sum()),
         "welds": [_weld_row(w, c) for w, c in zip(welds, covered, strict=True)],
+        "cracks": [
+            {
+                "weld": scene.vessel.weld_names[c.weld],
+                "angle_deg": math.degrees(c.angle),
+                "length_mm": c.length * 1e3,
+                "found": bool(f),
+            }
+            for c, f in zip(scene.cracks, found, strict=True)
+        ],
     }
     return result, welds
 

@@ -22,9 +22,14 @@ SCENES: dict[str, SceneBuilder] = {
 """Every scene by name; its keyword arguments (metres, or degrees if named so) are its
 parameters, which must be positive unless ``SIGNED_OPTIONS`` gives their range."""
 
-SIGNED_OPTIONS: dict[str, tuple[float, float]] = {"heading_deg": (-90.0, 90.0)}
-"""Options that may be zero or negative, with their allowed ranges (a start heading: up the
-wall or pipe at 0, to the left if positive, no further round than horizontal)."""
+SIGNED_OPTIONS: dict[str, tuple[float, float]] = {
+    "heading_deg": (-90.0, 90.0),
+    "cracks": (0.0, 1000.0),
+    "crack_seed": (0.0, 2.0**31 - 1),
+}
+"""Options that may be zero or negative, with their allowed ranges: a start heading (up the
+wall or pipe at 0, to the left if positive, no further round than horizontal), and the rpv
+head's synthetic cracks, how many and the seed that places them."""
 
 UPPER_BOUNDS: dict[str, float] = {"start_deg": 90.0}
 """Positive options with a ceiling of their own (a start on the sphere no further from its top

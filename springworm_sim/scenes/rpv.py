@@ -26,13 +26,21 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
-from springworm_sim.params import Params
+from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes.base import STEEL_RGBA, Scene, add_surface, attach_worm, new_world
 from springworm_sim.scenes.terrains import sphere_pose
-from springworm_sim.scenes.vessel import RpvGeometry, VesselLayout, vessel_layout
+from springworm_sim.scenes.vessel import (
+    Crack,
+    RpvGeometry,
+    VesselLayout,
+    place_cracks,
+    ring_points,
+    vessel_layout,
+)
 
 NOZZLE_RGBA = (0.62, 0.63, 0.62, 1.0)  # Alloy 600, brighter than the head's steel
 WELD_RGBA = (0.55, 0.45, 0.32, 1.0)  # weld metal, bronze-tinted so the camera picks it out
+CRACK_RGBA = (0.04, 0.03, 0.03, 1.0)  # a crack's dark line
 WALL_SEGMENTS = 48  # box segments around the wall's circle
 WALL_THICKNESS = 0.02  # m
 WALL_HEIGHT = 0.8  # m above the head where the wall meets it: over the nozzles' tops
@@ -46,6 +54,7 @@ class RpvScene(Scene):
     """The reactor head: a scene with the vessel's nozzles, welds, start and hole."""
 
     vessel: VesselLayout = field(kw_only=True)
+    cracks: tuple[Crack, ...] = field(default=(), kw_only=True)
 
 
 def rpv(
@@ -60,8 +69,16 @@ def rpv(
     wall_radius: float = RpvGeometry.wall_radius,
     hole_diameter: float = RpvGeometry.hole_diameter,
     start_deg: float = RpvGeometry.start_deg,
+    cracks: float = 0,
+    crack_seed: float = 0,
 ) -> Scene:
-    """The closure head with its CRDM nozzles, welds and wall, dark; the worm at the start."""
+    """The closure head with its CRDM nozzles, welds and wall, dark; the worm at the start;
+    ``cracks`` synthetic cracks on random welds, placed by ``crack_seed``."""
+    if cracks != int(cracks) or crack_seed != int(crack_seed) or crack_seed < 0:
+        raise ParamError(
+            f"--scene rpv: cracks and crack_seed must be whole numbers >= 0, "
+            f"got {cracks:g} and {crack_seed:g}"
+        )
     geometry = RpvGeometry(
         head_radius,
         nozzle_diameter,
@@ -73,12 +90,16 @@ def rpv(
         hole_diameter,
         start_deg,
     )
-    return _rpv_scene(params, payload, geometry)
+    return _rpv_scene(params, payload, geometry, int(cracks), int(crack_seed))
 
 
-def _rpv_scene(params: Params, payload: float, geometry: RpvGeometry) -> RpvScene:
-    """The dark world of the closure head ``geometry``, the worm attached at its start."""
+def _rpv_scene(
+    params: Params, payload: float, geometry: RpvGeometry, count: int, seed: int
+) -> RpvScene:
+    """The dark world of the closure head ``geometry``, the worm attached at its start, with
+    ``count`` cracks placed by ``seed``."""
     layout = vessel_layout(geometry)
+    cracks = place_cracks(layout, count, seed)
     head_radius = geometry.head_radius
     spec = new_world("rpv", params, lit=False)
     spec.stat.center = list((layout.start + np.array([0.0, 0.0, head_radius])) / 2)
@@ -97,6 +118,7 @@ def _rpv_scene(params: Params, payload: float, geometry: RpvGeometry) -> RpvScen
     for k, label in enumerate(layout.labels):
         _add_nozzle(world, params, layout, k, label)
     _add_wall(world, params, layout, geometry.hole_diameter)
+    _add_cracks(world, layout, cracks)
     _add_overview(world, layout)
     start = layout.start
     polar = math.acos(start[2] / head_radius)
@@ -106,7 +128,28 @@ def _rpv_scene(params: Params, payload: float, geometry: RpvGeometry) -> RpvScen
         payload,
         *sphere_pose(params, head_radius, polar, math.atan2(start[1], start[0])),
     )
-    return RpvScene("rpv", spec, layout.surface, params, vessel=layout)
+    return RpvScene("rpv", spec, layout.surface, params, vessel=layout, cracks=cracks)
+
+
+def _add_cracks(world: mujoco.MjsBody, layout: VesselLayout, cracks: tuple[Crack, ...]) -> None:
+    """Each crack as a thin dark mark on its weld's face, along the ring: drawn only (the
+    inspection finds it from the camera's geometry, not from this)."""
+    if not cracks:
+        return
+    points, normals = ring_points(layout, [c.weld for c in cracks], [c.angle for c in cracks])
+    for n, (crack, point, normal) in enumerate(zip(cracks, points, normals, strict=True)):
+        along = np.array([-math.sin(crack.angle), math.cos(crack.angle), 0.0])
+        face = point + normal * layout.weld_size / 2
+        world.add_geom(
+            name=f"crack_{n}",
+            type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+            fromto=[*(face - along * crack.length / 2), *(face + along * crack.length / 2)],
+            size=[crack.width / 2, 0, 0],
+            rgba=CRACK_RGBA,
+            contype=0,
+            conaffinity=0,
+            group=names.GROUP_SCENE,
+        )
 
 
 def _add_overview(world: mujoco.MjsBody, layout: VesselLayout) -> None:

@@ -128,6 +128,50 @@ class VesselLayout:
         return z
 
 
+def ring_points(
+    layout: VesselLayout, welds: ArrayLike, angles: ArrayLike
+) -> tuple[np.ndarray, np.ndarray]:
+    """Points on weld rings (``welds`` indices and ``angles`` about each nozzle's axis, from +x,
+    broadcast together) on the head, and the fillet's outward normals there: half-way between
+    the horizontal outward direction from the axis and the head's normal. (..., 3) each."""
+    welds, angles = np.broadcast_arrays(np.asarray(welds, int), np.asarray(angles, float))
+    radial = np.stack([np.cos(angles), np.sin(angles), np.zeros(angles.shape)], axis=-1)
+    xy = layout.axes[welds] + layout.weld_radius * radial[..., :2]
+    points = np.concatenate([xy, layout.head_z(xy[..., 0], xy[..., 1])[..., None]], axis=-1)
+    normals = radial + points / np.linalg.norm(points, axis=-1, keepdims=True)
+    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
+    return points, normals
+
+
+@dataclass(frozen=True)
+class Crack:
+    """A synthetic crack on a weld: which weld, where round its ring (rad from +x), how long
+    along the ring and how wide (m)."""
+
+    weld: int
+    angle: float
+    length: float
+    width: float
+
+
+CRACK_LENGTH = 0.010  # m: a 10 mm crack along the weld's ring
+CRACK_WIDTH = 0.001  # m: the mark's width, as a crack's dark line shows on a weld's face
+
+
+def place_cracks(layout: VesselLayout, count: int, seed: int) -> tuple[Crack, ...]:
+    """``count`` cracks at random places (uniform round the ring) on random welds, from
+    ``seed``: the same seed places the same cracks."""
+    if count < 0:
+        raise ParamError(f"cracks: must be a whole number >= 0, got {count}")
+    rng = np.random.default_rng(seed)
+    welds = rng.integers(0, len(layout.labels), count)
+    angles = rng.uniform(0.0, 2 * math.pi, count)
+    return tuple(
+        Crack(int(k), float(a), CRACK_LENGTH, CRACK_WIDTH)
+        for k, a in zip(welds, angles, strict=True)
+    )
+
+
 def vessel_layout(geometry: RpvGeometry) -> VesselLayout:
     """Nozzle lattice, welds, start and hole of a closure head."""
     g = geometry

@@ -5,9 +5,22 @@ import math
 import numpy as np
 import pytest
 
-from springworm_sim.mission.coverage import Camera, ring_coverage, weld_rings
+from springworm_sim.mission.coverage import (
+    Camera,
+    cracks_found,
+    resolving_distance,
+    ring_coverage,
+    weld_rings,
+)
+from springworm_sim.mission.inspection import Optics
 from springworm_sim.params import ParamError
-from springworm_sim.scenes.vessel import vessel_layout
+from springworm_sim.scenes.vessel import (
+    CRACK_LENGTH,
+    CRACK_WIDTH,
+    Crack,
+    place_cracks,
+    vessel_layout,
+)
 from tests.mission.layouts import SMALL, look_at
 
 LAYOUT = vessel_layout(SMALL)
@@ -78,3 +91,23 @@ def test_a_bad_camera_is_refused_with_one_line():
         Camera(focus_min=0.3)
     with pytest.raises(ParamError, match=r"camera\.ring_points: must be in \[4, 720\]"):
         Camera(ring_points=2)
+
+
+def test_cracks_are_placed_by_their_seed_on_welds():
+    cracks = place_cracks(LAYOUT, 6, seed=3)
+    assert cracks == place_cracks(LAYOUT, 6, seed=3) != place_cracks(LAYOUT, 6, seed=4)
+    assert len(cracks) == 6 and all(0 <= c.weld < len(LAYOUT.labels) for c in cracks)
+    with pytest.raises(ParamError, match="cracks: must be a whole number >= 0"):
+        place_cracks(LAYOUT, -1, seed=0)
+
+
+def test_a_crack_is_found_only_where_its_width_spans_a_few_pixels():
+    """A 1 mm crack spans 3 pixels of the 720 px image out to 171 mm: round the nozzle at 80 mm
+    it is found, at 185 mm (in focus, but too far) it is not; 2 mm wide, it is found there."""
+    crack = Crack(TOP, 0.3, CRACK_LENGTH, CRACK_WIDTH)
+    assert resolving_distance(CRACK_WIDTH, Optics(), Camera()) == pytest.approx(0.171, abs=1e-3)
+    near, far = _circle(TOP, 0.08, 0.05, 12), _circle(TOP, 0.185, 0.05, 12)
+    assert cracks_found(*near, LAYOUT, [crack]).all()
+    assert not cracks_found(*far, LAYOUT, [crack]).any()
+    wide = Crack(TOP, 0.3, CRACK_LENGTH, 2 * CRACK_WIDTH)
+    assert cracks_found(*far, LAYOUT, [wide]).all()
