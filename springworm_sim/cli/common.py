@@ -110,9 +110,10 @@ def write_trajectory_outputs(
     result: Metrics,
     video: Writer,
     phases: Callable[[], list[dict[str, Any]]],
+    more: Sequence[tuple[Path, Writer]] = (),
 ) -> None:
-    """The metrics JSON, with the video and the phase table where asked for: all of them or,
-    if any fails, none."""
+    """The metrics JSON, with the video and the phase table where asked for, and ``more``
+    (a report and its pictures): all of them or, if any fails, none."""
     from springworm_sim.outputs import write_csv, write_json, write_together
     from springworm_sim.sim.metrics import PHASE_COLUMNS
 
@@ -121,7 +122,8 @@ def write_trajectory_outputs(
         "--video": video,
         "--phases": lambda tmp: write_csv(tmp, phases(), PHASE_COLUMNS),
     }
-    write_together([(path, writers[option]) for option, path in paths.items() if path])
+    asked = [(path, writers[option]) for option, path in paths.items() if path]
+    write_together([*asked, *more])
 
 
 def check_run(args: argparse.Namespace) -> None:

@@ -15,6 +15,7 @@ from springworm_sim.cli.common import (
     add_trajectory_outputs,
     check_choice,
     check_run,
+    optional_output,
     params_from,
     read_lines,
     trajectory_outputs,
@@ -23,7 +24,7 @@ from springworm_sim.cli.common import (
 from springworm_sim.params import ParamError, Params
 
 if TYPE_CHECKING:
-    from springworm_sim.cli.common import Subparsers
+    from springworm_sim.cli.common import Subparsers, Writer
     from springworm_sim.mission.route import Route
     from springworm_sim.mission.run import MissionRun
     from springworm_sim.runner.batch import Metrics
@@ -42,6 +43,7 @@ def cmd_mission(args: argparse.Namespace) -> None:
     if not 1 <= args.fps <= 60:
         raise ParamError(f"--fps {args.fps}: must be in [1, 60]")
     outputs = trajectory_outputs(args)
+    report = optional_output(args.report, "--report", (".md",))
     if args.cracks < 0:
         raise ParamError(f"--cracks {args.cracks}: must be >= 0")
     spec = args.scene
@@ -56,6 +58,7 @@ def cmd_mission(args: argparse.Namespace) -> None:
         result,
         lambda path: _mission_video(args, scene, run, path),
         lambda: metrics.phases(run.traj, scene.surface),
+        _report_writers(scene, run, report) if report else (),
     )
     print(
         f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
@@ -102,6 +105,18 @@ def _mission_result(
     }
 
 
+def _report_writers(scene: RpvScene, run: MissionRun, report: Path) -> list[tuple[Path, Writer]]:
+    """The Markdown report and, beside it, the head's map and the contact sheet."""
+    from springworm_sim.mission import report as pages
+
+    head_map, sheet = pages.report_files(report)
+    return [
+        (head_map, lambda tmp: pages.head_map(scene, run, tmp)),
+        (sheet, lambda tmp: pages.contact_sheet(scene, run, tmp)),
+        (report, lambda tmp: tmp.write_text(pages.report_markdown(scene, run, report))),
+    ]
+
+
 def _mission_video(args: argparse.Namespace, scene: RpvScene, run: MissionRun, path: Path) -> None:
     """The mission replayed from the head camera or the overview, the weld in view ringed."""
     from springworm_sim.mission.run import HEAD_CAMERA, OVERVIEW_CAMERA, render_mission
@@ -146,6 +161,12 @@ def add_mission_command(sub: Subparsers) -> None:
         default=10,
         metavar="N",
         help="video frames per simulated second (the video plays at the mission's real pace)",
+    )
+    p.add_argument(
+        "--report",
+        metavar="FILE.md",
+        help="an inspection report, with a map of the head by weld coverage (FILE.png) and the "
+        "head camera's best view of each weld (FILE_welds.png) beside it",
     )
     p.add_argument(
         "--cracks",
