@@ -29,12 +29,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
-from springworm_sim.mission.inspection import Optics, sight_hits
+from springworm_sim.mission.inspection import Optics, camera_view, sight_hits
 from springworm_sim.params import ParamError
+from springworm_sim.params.fields import check_ranges
 from springworm_sim.scenes.vessel import Crack, VesselLayout, ring_points
 
 CHUNK = 256  # frames evaluated at once: (frames, welds, points) arrays stay a few MB
@@ -60,10 +61,7 @@ class Camera:
             "image_height": (16, 10000),
             "crack_pixels": (0.5, 100.0),
         }
-        for f in fields(self):
-            value, (lo, hi) = getattr(self, f.name), limits[f.name]
-            if not lo <= value <= hi:
-                raise ParamError(f"camera.{f.name}: must be in [{lo:g}, {hi:g}], got {value!r}")
+        check_ranges(self, "camera", limits)
         if self.focus_min >= self.focus_max:
             raise ParamError(
                 f"camera.focus_min: must be below focus_max ({self.focus_max:g}), "
@@ -164,25 +162,13 @@ def _imaged(
     camera: Camera,
 ) -> np.ndarray:
     """Which points (p,) any of these frames images."""
-    to_point = points[None] - positions[:, None]  # (n, p, 3)
-    local = np.einsum("nij,npi->npj", frames, to_point)
-    distance = np.linalg.norm(to_point, axis=2)
-    depth = -local[..., 2]
-    half = math.tan(optics.fovy / 2)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        in_image = (
-            (depth > 0)
-            & (np.abs(local[..., 1]) <= half * depth)
-            & (np.abs(local[..., 0]) <= half * optics.aspect * depth)
-        )
-        facing = -np.einsum("npi,pi->np", to_point, normals) / distance
-        lit = np.arccos(np.clip(depth / distance, -1, 1)) <= optics.lamp_cutoff
+    view = camera_view(positions, frames, points, normals, optics)
     ok = (
-        in_image
-        & lit
-        & (distance >= camera.focus_min)
-        & (distance <= far[None])
-        & (facing >= math.cos(math.radians(camera.max_incidence_deg)))
+        view.in_image
+        & (view.off_axis <= optics.lamp_cutoff)
+        & (view.distance >= camera.focus_min)
+        & (view.distance <= far[None])
+        & (view.facing >= math.cos(math.radians(camera.max_incidence_deg)))
     )
     n, p = np.nonzero(ok)
     # a ring point lies just outside its own nozzle, which hides it only from the far side

@@ -19,11 +19,11 @@ and an inspector pausing and stepping past it sees it just as well.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
-from springworm_sim.params import ParamError
+from springworm_sim.params.fields import check_ranges
 from springworm_sim.robot.worm import CAMERA_FOVY_DEG, LAMP_CUTOFF_DEG
 from springworm_sim.scenes.vessel import VesselLayout
 
@@ -55,13 +55,7 @@ class InspectionParams:
             "max_incidence_deg": (0.0, 90.0),
             "min_time": (0.0, 600.0),
         }
-        for f in fields(self):
-            if f.name in limits:
-                value, (lo, hi) = getattr(self, f.name), limits[f.name]
-                if not lo <= value <= hi:
-                    raise ParamError(
-                        f"inspection.{f.name}: must be in [{lo:g}, {hi:g}], got {value!r}"
-                    )
+        check_ranges(self, "inspection", limits)
 
 
 @dataclass(frozen=True)
@@ -87,9 +81,43 @@ def seen(
     optics, params = optics or Optics(), params or InspectionParams()
     positions = np.asarray(positions, float).reshape(-1, 3)
     frames = np.asarray(frames, float).reshape(-1, 3, 3)
-    to_weld = layout.feet[None] - positions[:, None]  # (n, k, 3)
-    local = np.einsum("nij,nki->nkj", frames, to_weld)  # in the camera frame
-    distance = np.linalg.norm(to_weld, axis=2)
+    view = camera_view(positions, frames, layout.feet, layout.normals, optics)
+    distance, off_axis = view.distance, view.off_axis
+    ok = (
+        view.in_image
+        & (distance <= params.max_range)
+        & (distance <= optics.lamp_range)
+        & (off_axis <= optics.lamp_cutoff)
+        & (view.facing >= math.cos(math.radians(params.max_incidence_deg)))
+    )
+    if params.occlusion:
+        n, k = np.nonzero(ok)
+        ok[n, k] = ~_occluded(layout, positions[n], k)
+    return ok, off_axis
+
+
+@dataclass(frozen=True)
+class View:
+    """How camera poses (n) see surface points (p): all (n, p)."""
+
+    distance: np.ndarray  # m
+    in_image: np.ndarray  # inside the image's field of view
+    off_axis: np.ndarray  # rad from the optical axis (the lamp's too)
+    facing: np.ndarray  # cosine between the line of sight and the point's outward normal
+
+
+def camera_view(
+    positions: np.ndarray,
+    frames: np.ndarray,
+    points: np.ndarray,
+    normals: np.ndarray,
+    optics: Optics,
+) -> View:
+    """The camera geometry of poses (n, 3) and frames (n, 3, 3) towards points (p, 3) with
+    outward normals (p, 3), which the inspection and the coverage both judge by."""
+    to_point = points[None] - positions[:, None]  # (n, p, 3)
+    local = np.einsum("nij,npi->npj", frames, to_point)  # in the camera frame
+    distance = np.linalg.norm(to_point, axis=2)
     depth = -local[..., 2]
     half = math.tan(optics.fovy / 2)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -99,18 +127,8 @@ def seen(
             & (np.abs(local[..., 0]) <= half * optics.aspect * depth)
         )
         off_axis = np.arccos(np.clip(depth / distance, -1, 1))
-        facing = np.einsum("nki,ki->nk", -to_weld, layout.normals) / distance
-    ok = (
-        in_image
-        & (distance <= params.max_range)
-        & (distance <= optics.lamp_range)
-        & (off_axis <= optics.lamp_cutoff)
-        & (facing >= math.cos(math.radians(params.max_incidence_deg)))
-    )
-    if params.occlusion:
-        n, k = np.nonzero(ok)
-        ok[n, k] = ~_occluded(layout, positions[n], k)
-    return ok, off_axis
+        facing = -np.einsum("npi,pi->np", to_point, normals) / distance
+    return View(distance, in_image, off_axis, facing)
 
 
 def inspect_welds(

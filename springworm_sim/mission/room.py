@@ -5,13 +5,13 @@ distance from its column to the nozzles, welds and wall, and why a leg or an out
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from springworm_sim.mission.geodesic import SAMPLE_STEP, footprint, rotate, walk, where
 from springworm_sim.mission.leg import Leg
-from springworm_sim.params import ParamError
+from springworm_sim.params.fields import check_ranges
 from springworm_sim.scenes.vessel import VesselLayout
 
 SWEEP_STEP = math.radians(5.0)  # heading between the footprints checked through a turn
@@ -45,10 +45,7 @@ class RouteParams:
             "corridor_tolerance": (0.0, 0.2),
             "top_radius": (0.0, 2.0),
         }
-        for f in fields(self):
-            value, (lo, hi) = getattr(self, f.name), limits[f.name]
-            if not lo <= value <= hi:
-                raise ParamError(f"route.{f.name}: must be in [{lo:g}, {hi:g}], got {value!r}")
+        check_ranges(self, "route", limits)
 
     @property
     def lane(self) -> float:

@@ -36,6 +36,15 @@ def param(
     return field(default=default, metadata=meta)
 
 
+def check_ranges(obj: Any, group: str, limits: dict[str, tuple[float, float]]) -> None:
+    """Check fields of a settings dataclass against ``limits`` (name -> (lo, hi)), one clear
+    error for the first out of range: for the groups whose ranges are not in field metadata."""
+    for name, (lo, hi) in limits.items():
+        value = getattr(obj, name)
+        if not lo <= value <= hi:
+            raise ParamError(f"{group}.{name}: must be in [{lo:g}, {hi:g}], got {value!r}")
+
+
 def check_fields(obj: Any, group: str) -> None:
     """Check every field of a parameter group against its type and range metadata."""
     for f in dataclasses.fields(obj):

@@ -21,12 +21,13 @@ arrays, which ``scenes.rpv`` builds and the route planner and the inspection rea
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from springworm_sim.params import ParamError
+from springworm_sim.params.fields import check_ranges
 from springworm_sim.scenes.surfaces import Sphere
 
 
@@ -56,10 +57,7 @@ class RpvGeometry:
             "hole_diameter": (0.05, 0.3),
             "start_deg": (1.0, 60.0),
         }
-        for f in fields(self):
-            value, (lo, hi) = getattr(self, f.name), limits[f.name]
-            if not lo <= value <= hi:
-                raise ParamError(f"rpv.{f.name}: must be in [{lo:g}, {hi:g}], got {value!r}")
+        check_ranges(self, "rpv", limits)
         if self.nozzle_rings != int(self.nozzle_rings):
             raise ParamError(f"rpv.nozzle_rings: must be a whole number, got {self.nozzle_rings}")
         if self.nozzle_diameter + self.weld_size >= self.nozzle_pitch:
