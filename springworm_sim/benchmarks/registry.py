@@ -87,8 +87,10 @@ class Scenario:
     quick_duration: float | None = None  # shorter for --quick, still long enough to mean it
     payload: float = 0.0
     overrides: tuple[str, ...] = ()
-    kind: str = "rollout"  # or "validation" (the [model] bench test) or "mission" (on rpv)
+    kind: str = "rollout"  # or "validation" (the [model] bench test), "mission" (one sortie
+    # on rpv) or "inspection" (the whole inspection of the head, every sortie)
     known_failure: str = ""  # an open bug that makes this scenario fail, and where it is tracked
+    on_request: bool = False  # runs only when named (``--only``): too long for the suite
 
     def job(self, quick: bool, params: Params, seed: int = 0) -> RolloutJob:
         """The rollout this scenario runs (its quick duration under ``quick``, where it has one)."""
@@ -259,6 +261,36 @@ SCENARIOS: tuple[Scenario, ...] = (
         kind="mission",
         duration=600.0,
     ),
+    Scenario(
+        "rpv_entry",
+        "exited",
+        (
+            equals("completed", True, "issue 20: a sortie in through the hole, up and out"),
+            equals("entered", True, "article Fig. 10: in through the 100 mm hole"),
+            equals("exited", True, "issue 20: out through the hole the way it came"),
+            HOLDS,
+            at_most("collisions", 0, "the worm passes between the nozzles without touching them"),
+        ),
+        scene="rpv:entry=1",
+        kind="mission",
+        duration=600.0,
+    ),
+    Scenario(
+        "rpv_full",
+        "weld_coverage_min",
+        (
+            equals("completed", True, "issue 20: the whole inspection, every sortie in and out"),
+            equals("entered", True, "article Fig. 10: in through the 100 mm hole"),
+            equals("exited", True, "issue 20: out through the hole at the end of every sortie"),
+            HOLDS,
+            at_least("weld_coverage_min", 1.0, "issue 20: every weld imaged all round"),
+            at_most("collisions", 0, "the worm passes between the nozzles without touching them"),
+        ),
+        scene="rpv",
+        kind="inspection",
+        duration=36000.0,
+        on_request=True,
+    ),
 )
 """Every benchmark by name: the [locomotion] table, its negative controls and the validation."""
 
@@ -269,7 +301,7 @@ REGISTRY = {s.name: s for s in SCENARIOS}
 def select(only: str | None) -> list[Scenario]:
     """The scenarios named in a comma-separated list (all when ``only`` is None)."""
     if only is None:
-        return list(SCENARIOS)
+        return [s for s in SCENARIOS if not s.on_request]
     names = [n.strip() for n in only.split(",") if n.strip()]
     if not names:
         raise ParamError(f"--only {only!r}: names no scenario; allowed: {', '.join(REGISTRY)}")

@@ -8,6 +8,7 @@ scenario whose simulation diverges fails, with the reason, and the suite goes on
 from __future__ import annotations
 
 import dataclasses
+import os
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -25,14 +26,25 @@ from springworm_sim.validate import suite_checks
 
 
 def mission_metrics(scene_spec: str, params: Params, seed: int = 0) -> Metrics:
-    """Plan the route on the scene, drive it and grade it (the ``springworm mission`` JSON)."""
+    """Plan the route on the scene, drive it and grade it (the ``springworm mission --scope
+    sortie`` JSON)."""
     from springworm_sim.mission.route import plan_route
     from springworm_sim.mission.run import fly, reactor_scene
     from springworm_sim.scenes import build_scene
 
     scene = reactor_scene(build_scene(scene_spec, params))
     run = fly(scene, plan_route(scene.vessel), progress=False, seed=seed)
-    return {**run.metrics, "commands": run.traj.info["commands"]}
+    return {**run.metrics, "sorties": 1, "commands": run.traj.info["commands"]}
+
+
+def inspection_metrics(scene_spec: str, params: Params, seed: int = 0) -> Metrics:
+    """The whole inspection of the head, every sortie on every core (the ``springworm mission``
+    JSON's grade)."""
+    from springworm_sim.mission.campaign import inspect_head
+
+    done = inspect_head(scene_spec, params, progress=False, seed=seed, workers=os.cpu_count() or 1)
+    joined = done.campaign.joined
+    return {**joined.metrics, "commands": joined.traj.info["commands"]}
 
 
 def run_scenario(
@@ -57,11 +69,8 @@ def _graded_run(
     of the last two)."""
     if s.kind == "validation":
         return tuple(CheckResult.of(c) for c in suite_checks(params)), None, {}
-    metrics = (
-        run_job(s.job(quick, params, seed))
-        if s.kind == "rollout"
-        else mission_metrics(s.scene, params, seed)
-    )
+    runner = {"mission": mission_metrics, "inspection": inspection_metrics}.get(s.kind)
+    metrics = runner(s.scene, params, seed) if runner else run_job(s.job(quick, params, seed))
     return tuple(t.check(metrics) for t in s.checks), metrics["real_time_factor"], metrics
 
 

@@ -4,6 +4,7 @@ phase table."""
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -24,6 +25,8 @@ from springworm_sim.cli.common import (
 from springworm_sim.params import ParamError, Params
 
 if TYPE_CHECKING:
+    import numpy as np
+
     from springworm_sim.cli.common import Subparsers, Writer
     from springworm_sim.mission.route import Route
     from springworm_sim.mission.run import MissionRun
@@ -33,26 +36,25 @@ if TYPE_CHECKING:
 
 def cmd_mission(args: argparse.Namespace) -> None:
     """Fly the weld inspection on the reactor head; write its metrics, video and phase table."""
-    from springworm_sim.mission.run import fly, reactor_scene
-    from springworm_sim.scenes import build_scene
     from springworm_sim.sim import metrics
 
     params = params_from(args)
     check_run(args)
     check_choice("--camera", args.camera, ("overview", "head"))
+    check_choice("--scope", args.scope, ("full", "sortie"))
     if not 1 <= args.fps <= 60:
         raise ParamError(f"--fps {args.fps}: must be in [1, 60]")
+    if args.workers is not None and args.workers < 1:
+        raise ParamError(f"--workers {args.workers}: must be >= 1")
     outputs = trajectory_outputs(args)
     report = optional_output(args.report, "--report", (".md",))
     if args.cracks < 0:
         raise ParamError(f"--cracks {args.cracks}: must be >= 0")
     spec = args.scene
     if args.cracks:  # placed by the mission's seed
-        spec += f"{',' if ':' in spec else ':'}cracks={args.cracks},crack_seed={args.seed}"
-    scene = reactor_scene(build_scene(spec, params))
-    route = _route(args.route, scene)
-    run = fly(scene, route, progress=not args.quiet, seed=args.seed)
-    result = _mission_result(args, params, route, run)
+        spec = _with_option(spec, f"cracks={args.cracks},crack_seed={args.seed}")
+    scene, plan, run = (_full if args.scope == "full" else _sortie)(args, spec, params)
+    result = _mission_result(args, params, plan, run)
     write_trajectory_outputs(
         outputs,
         result,
@@ -61,14 +63,66 @@ def cmd_mission(args: argparse.Namespace) -> None:
         _report_writers(scene, run, report) if report else (),
     )
     print(
-        f"mission: completed {result['completed']}, top {result['reached_top']}, returned "
-        f"{result['returned']} ({result['return_error_mm']:.0f} mm), fell {result['fell']}, "
-        f"welds {result['welds_inspected']}/{result['welds_total']} (covered "
+        f"mission: completed {result['completed']}, {result['sorties']} sorties, top "
+        f"{result['reached_top']}, returned {result['returned']}, entered {result['entered']}, "
+        f"exited {result['exited']}, fell {result['fell']}, welds "
+        f"{result['welds_inspected']}/{result['welds_total']} (covered "
         f"{result['welds_covered']}), cracks {result['cracks_found']}/{result['cracks_placed']}, "
-        f"collisions "
-        f"{result['collisions']}, {result['sim_time_s']:.0f} s, real-time factor "
-        f"{result['real_time_factor']:.2f}"
+        f"collisions {result['collisions']}, rim contacts {result['rim_contacts']}, "
+        f"{result['sim_time_s']:.0f} s, real-time factor {result['real_time_factor']:.2f}"
     )
+
+
+def _with_option(spec: str, options: str) -> str:
+    """The scene spec with ``key=value,...`` options added."""
+    return f"{spec}{',' if ':' in spec else ':'}{options}"
+
+
+def _sortie(
+    args: argparse.Namespace, spec: str, params: Params
+) -> tuple[RpvScene, Metrics, MissionRun]:
+    """One sortie from the scene's start (``--scope sortie``): the planned route or
+    ``--route``; the plan's part of the metrics, and the flown run."""
+    from springworm_sim.mission.run import fly, reactor_scene
+    from springworm_sim.scenes import build_scene
+
+    scene = reactor_scene(build_scene(spec, params))
+    route = _route(args.route, scene)
+    run = fly(scene, route, progress=not args.quiet, seed=args.seed)
+    run.metrics["sorties"] = 1
+    plan = {"route": args.route or "planned", "waypoints_mm": _mm(route.waypoints)}
+    return scene, plan, run
+
+
+def _full(
+    args: argparse.Namespace, spec: str, params: Params
+) -> tuple[RpvScene, Metrics, MissionRun]:
+    """The whole inspection (``--scope full``): in through the hole, every sortie the survey
+    plans, and out; the plan's part of the metrics, and the sorties joined as one run."""
+    import numpy as np
+
+    from springworm_sim.mission.campaign import inspect_head
+
+    if args.route:
+        raise ParamError("--route: gives one sortie's route; use it with --scope sortie")
+    workers = args.workers or os.cpu_count() or 1
+    done = inspect_head(spec, params, progress=not args.quiet, seed=args.seed, workers=workers)
+    tours = [(n, tour) for n, p in enumerate(done.plans, 1) for tour in p.tours]
+    predicted = np.any([p.survey.predicted for p in done.plans], axis=0)
+    plan = {
+        "route": "survey",
+        "sortie_ports": [n for n, _ in tours],
+        "sortie_waypoints_mm": [_mm(np.array([g.point for g in t.goals])) for _, t in tours],
+        "sortie_estimated_s": [t.estimated_s for _, t in tours],
+        "predicted_coverage": float(predicted.mean()),
+    }
+    return done.plans[0].scene, plan, done.campaign.joined
+
+
+def _mm(points: np.ndarray) -> list[list[float]]:
+    """Points (m) as mm, rounded to 0.1 mm, for the metrics JSON."""
+    mm: list[list[float]] = (points * 1e3).round(1).tolist()
+    return mm
 
 
 def _route(path: str | None, scene: RpvScene) -> Route:
@@ -87,17 +141,17 @@ def _route(path: str | None, scene: RpvScene) -> Route:
 
 
 def _mission_result(
-    args: argparse.Namespace, params: Params, route: Route, run: MissionRun
+    args: argparse.Namespace, params: Params, plan: Metrics, run: MissionRun
 ) -> Metrics:
-    """The mission's metrics JSON: what was asked, the route and the commands sent, the grade."""
+    """The mission's metrics JSON: what was asked, the plan and the commands sent, the grade."""
     import mujoco
 
     from springworm_sim.params import to_dict
 
     return {
         "scene": args.scene,
-        "route": args.route or "planned",
-        "waypoints_mm": (route.waypoints * 1e3).round(1).tolist(),
+        "scope": args.scope,
+        **plan,
         "commands": run.traj.info["commands"],
         **run.metrics,
         "mujoco_version": mujoco.__version__,
@@ -175,6 +229,20 @@ def add_mission_command(sub: Subparsers) -> None:
         metavar="N",
         help="synthetic cracks on random welds, placed by --seed; the metrics say which the "
         "head camera imaged well enough to find",
+    )
+    p.add_argument(
+        "--scope",
+        default="full",
+        metavar="full|sortie",
+        help="full: the whole inspection, in through the hole and out, every sortie the survey "
+        "plans to see every weld all round; sortie: one sortie from the scene's start, up to "
+        "the top and back (the quick bench's) (default: full)",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="sorties flown at once, each in a process of its own (default: every core)",
     )
     add_seed_option(p)
     add_quiet_option(p)

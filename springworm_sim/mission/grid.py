@@ -32,7 +32,7 @@ def grid_path(layout: VesselLayout, params: RouteParams) -> NDArray[np.float64]:
     middle of the gaps."""
     grid = _grid(layout, params)
     free = grid.clearance >= params.lane
-    start = layout.start
+    start = layout.inside
     start_node = _grid_node(np.argmin(np.sum((grid.nodes - start) ** 2, axis=-1)), grid.x.shape)
     goal = _top(params, grid, start)
     if goal == start_node:

@@ -9,12 +9,20 @@ within ``STEER_FROM`` strides), then
 ``forward`` (``backward`` on the way down, retracing the route tail first). A waypoint is
 reached within half a stride. Open-loop commands drift: the crawl's heading wanders a few
 degrees over a metre, which the 47 mm a lattice corridor has to spare does not absorb.
+
+A mission that enters by the port first follows the ``approach`` waypoints, from the start on
+the launch plate to the route's start on the head, and leaves by them at the end, tail first;
+through the port it does not steer (``Waypoint.steer``): a turn there would swing the worm
+against the hole's rim, and the worm, started on the hole's axis, keeps within a millimetre
+or two of it over the 0.3 m.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -24,9 +32,27 @@ from springworm_sim.control.remote import parse_commands
 from springworm_sim.interfaces import Command, Observation
 from springworm_sim.mission.route import Route
 from springworm_sim.params import Params
+from springworm_sim.scenes.surfaces import Surface
 
 BURST = 4  # strides between looks: about 16 s, an operator's pace
 STEER_FROM = 2.5  # strides: nearer a waypoint than this the pilot no longer turns towards it
+
+
+class Goal(NamedTuple):
+    """A waypoint to reach (forwards or tail first, steering or not), or, with ``look``, a
+    heading to turn to there."""
+
+    point: np.ndarray
+    backward: bool
+    steer: bool
+    look: np.ndarray | None = None
+
+
+def _quantised(axis: np.ndarray, want: np.ndarray, normal: np.ndarray) -> float:
+    """The turn (rad, + left about ``normal``) from ``axis`` to ``want``, in whole multiples
+    of the gait's angle resolution."""
+    error = math.atan2(np.cross(axis, want) @ normal, axis @ want)
+    return float(round(error / ANGLE_RESOLUTION) * ANGLE_RESOLUTION)
 
 
 @dataclass
@@ -35,16 +61,40 @@ class Pilot:
 
     params: Params
     route: Route  # on a head whose sphere is centred at the origin
+    # (point, steer): waypoints from the start to the route's, the first the start itself
+    approach: tuple[tuple[np.ndarray, bool], ...] = ()
+    surface: Surface | None = None  # its normal is the one to steer about; the head's if None
+    # whether the worm, at this centre with this axis, can turn by this much (rad) on the spot
+    # clear of everything: a look that cannot is skipped, as an operator watching would
+    turn_clear: Callable[[np.ndarray, np.ndarray, float], bool] | None = None
     burst: int = BURST
     name: str = "mission"
     direction: str = "forward"
     sent: list[str] = field(default_factory=list)  # every command, in order
+    skipped: int = 0  # looks not made: the worm was too near something to turn that far
 
     def __post_init__(self) -> None:
-        points = list(self.route.waypoints)
-        # Up to the top forwards, then back through the same waypoints tail first.
-        self._goals = [(p, False) for p in points[1:]] + [(p, True) for p in points[-2::-1]]
+        # In by the approach, then the route's own goals (a tour's, ``mission.tour``) or up
+        # its legs and back down them tail first, then out by the approach, tail first. The
+        # leg to a waypoint is steered as the leg from it is on the way back.
+        points = [*self.approach, *((p, True) for p in self.route.waypoints)]
+        first = len(self.approach)
+        tour: tuple[Goal, ...] = getattr(self.route, "goals", ())
+        if tour:
+            inward = [
+                Goal(p, False, steer)
+                for (p, _), (_, steer) in zip(points[1 : first + 1], points, strict=False)
+            ]
+            outward = [Goal(p, True, steer) for p, steer in points[first - 1 :: -1]]
+            self._goals = [*inward, *tour, *(outward if first else [])]
+        else:
+            up = [
+                Goal(p, False, steer)
+                for (p, _), (_, steer) in zip(points[1:], points, strict=False)
+            ]
+            self._goals = up + [Goal(p, True, steer) for p, steer in points[-2::-1]]
         self._goal = 0
+        self._heading_for = -1  # the goal the last burst of strides went towards
         # Every burst's steps join one program, which chains them and keeps their logs.
         self._program: Program | None = None
 
@@ -67,27 +117,40 @@ class Pilot:
     def next_commands(self, tail: np.ndarray, head: np.ndarray) -> list[str]:
         """The next burst, from where the worm is (its tail and head plates, world m)."""
         centre = (tail + head) / 2
-        normal = centre / np.linalg.norm(centre)
+        normal = self.surface.normal(centre) if self.surface else centre / np.linalg.norm(centre)
+        axis = head - tail
+        axis -= (axis @ normal) * normal
         while self._goal < len(self._goals):
-            target, backward = self._goals[self._goal]
-            to_goal = target - centre
+            goal = self._goals[self._goal]
+            if goal.look is not None:  # turn on the spot to look that way, once
+                self._goal += 1
+                turn = _quantised(axis, goal.look, normal)
+                if turn and self.turn_clear and not self.turn_clear(centre, axis, turn):
+                    self.skipped += 1
+                    continue
+                if turn:
+                    return [f"turn {math.degrees(turn):g}"]
+                continue
+            to_goal = goal.point - centre
             to_goal -= (to_goal @ normal) * normal
             distance = float(np.linalg.norm(to_goal))
-            strides = min(self.burst, round(distance / STRIDE))
-            if strides > 0:
+            # A goal the last burst went past (now behind the worm as it goes) is reached;
+            # unsteered, the worm goes on along its axis, so its strides count along that.
+            along = float(to_goal @ axis) / float(np.linalg.norm(axis))
+            ahead = -along if goal.backward else along
+            strides = min(self.burst, round((distance if goal.steer else ahead) / STRIDE))
+            passed = self._goal == self._heading_for and ahead < -STRIDE / 2
+            if strides > 0 and not passed:
                 break
             self._goal += 1
         else:
             return []
-        axis = head - tail
-        axis -= (axis @ normal) * normal
-        want = -to_goal if backward else to_goal
-        error = math.atan2(np.cross(axis, want) @ normal, axis @ want)
+        self._heading_for = self._goal
         # Within a couple of strides the bearing swings wildly with every millimetre: go on.
-        aim = distance > STEER_FROM * STRIDE
-        turn = round(error / ANGLE_RESOLUTION) * ANGLE_RESOLUTION if aim else 0.0
+        aim = goal.steer and distance > STEER_FROM * STRIDE
+        turn = _quantised(axis, -to_goal if goal.backward else to_goal, normal) if aim else 0.0
         lines = [f"turn {math.degrees(turn):g}"] if turn else []
-        return [*lines, f"{'backward' if backward else 'forward'} {strides}"]
+        return [*lines, f"{'backward' if goal.backward else 'forward'} {strides}"]
 
     def __call__(self, t: float, dt: float, obs: Observation) -> Command:
         """The running program's command; before it starts and whenever a burst is done, the

@@ -62,22 +62,26 @@ def clearance(
     layout: VesselLayout, points: np.ndarray, height: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """Free distance (m) from the worm's column at each point on the head (the segment up the
-    normal by ``height``) to the nearest nozzle or weld, or the wall, and which it is (nozzle
-    index, -1 the wall)."""
+    normal by ``height``) to the nearest nozzle or weld, the wall or the entry fixture's deck,
+    and which it is (nozzle index, -1 the wall, -2 the deck)."""
     p = np.asarray(points, float).reshape(-1, 3)[:, :2]
     lean = height * p / layout.head_radius  # the column's top, relative to its foot
     a = p[:, None, :] - layout.axes[None]
     bb = np.sum(lean**2, axis=1)[:, None]
     s = np.clip(-np.sum(a * lean[:, None, :], axis=2) / np.where(bb > 0, bb, 1.0), 0.0, 1.0)
     nozzle = np.linalg.norm(a + s[..., None] * lean[:, None, :], axis=2)
+    deck = np.minimum(layout.port.deck_gap(p), layout.port.deck_gap(p + lean))
     gaps = np.column_stack(
         [
             nozzle - (layout.nozzle_radius + layout.weld_size),
             layout.wall_radius - np.linalg.norm(p + lean, axis=1),
+            deck,
         ]
     )
     which = np.argmin(gaps, axis=1)
-    return gaps[np.arange(len(p)), which], np.where(which == len(layout.axes), -1, which)
+    return gaps[np.arange(len(p)), which], np.where(
+        which >= len(layout.axes), len(layout.axes) - which - 1, which
+    )
 
 
 def leg_problem(
@@ -135,4 +139,6 @@ def centreline_clearance(layout: VesselLayout, params: RouteParams, leg: Leg) ->
 
 
 def _obstacle(layout: VesselLayout, which: int) -> str:
-    return "the wall" if which < 0 else layout.nozzle_names[which]
+    if which < 0:
+        return "the wall" if which == -1 else "the entry fixture's deck"
+    return layout.nozzle_names[which]

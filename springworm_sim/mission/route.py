@@ -101,7 +101,7 @@ class Route:
 def plan_route(layout: VesselLayout, params: RouteParams | None = None) -> Route:
     """The route from the layout's start to the free place nearest the top, between nozzles."""
     params = params or RouteParams()
-    start = layout.start
+    start = layout.inside
     half = params.worm_length / 2
     problem = outline_problem(
         layout,
@@ -119,7 +119,7 @@ def read_route(
 ) -> Route:
     """A hand-made route: waypoints after the start, ``polar_deg azimuth_deg`` a line."""
     params = params or RouteParams()
-    at, heading = layout.start, layout.surface.forward_at(layout.start)
+    at, heading = layout.inside, layout.surface.forward_at(layout.inside)
     legs: list[Leg] = []
     for lineno, raw in enumerate(lines, start=1):
         target = _waypoint(raw, lineno, layout)

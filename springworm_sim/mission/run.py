@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -18,20 +19,24 @@ import numpy as np
 
 from springworm_sim import names
 from springworm_sim.mission.coverage import cracks_found, ring_coverage
+from springworm_sim.mission.geodesic import footprint, rotate
 from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at
 from springworm_sim.mission.pilot import Pilot
+from springworm_sim.mission.room import SWEEP_STEP, RouteParams, outline_problem
 from springworm_sim.mission.route import Route
 from springworm_sim.params import ParamError
 from springworm_sim.runner.rollout import rollout
 from springworm_sim.runner.snapshot import light_up
 from springworm_sim.scenes import Scene
 from springworm_sim.scenes.rpv import RpvScene
+from springworm_sim.scenes.vessel import VesselLayout
 from springworm_sim.sim import metrics
 from springworm_sim.sim.render import Decorate, render_video
 from springworm_sim.sim.simulation import Trajectory, worm_geoms
 
 HEAD_CAMERA = names.HEAD_CAMERA
 OVERVIEW_CAMERA = names.OVERVIEW_CAMERA
+DECK_ARRIVAL = 0.11  # m past the shelf's end: the whole worm on the deck inside the wall
 PATH_SAMPLE_S = 1.0  # s between the points the path length is summed over (not the gait's sway)
 COVERAGE_SAMPLE_S = 0.1  # s between the camera poses the coverage looks from: 10 mm of crawl
 MARK_RGBA = (1.0, 0.85, 0.0, 0.9)
@@ -53,6 +58,9 @@ class Views:
     positions: np.ndarray  # (n, 3)
     frames: np.ndarray  # (n, 3, 3) columns: the camera's x, y, z axes
     touching: np.ndarray  # (n, k) bool: the worm touches nozzle k (or its weld)
+    rim: np.ndarray  # (n,) bool: the worm touches the access hole's rim
+    reach: np.ndarray  # (n, 2) the least and most horizontal distance of the worm's geoms
+    # (their bounding spheres) from the vessel's axis: wholly inside or outside the wall
 
 
 def reactor_scene(scene: Scene) -> RpvScene:
@@ -69,12 +77,16 @@ def run_mission(
     progress: bool = True,
     seed: int = 0,
 ) -> tuple[Trajectory, Views]:
-    """Pilot the route on the scene by remote control until the worm is back (or the time is
-    up), then replay what the camera saw; ``traj.info["commands"]`` is the stream sent."""
+    """Pilot the route (or a tour, ``mission.tour``) on the scene by remote control until the
+    worm is back (or the time is up), then replay what the camera saw;
+    ``traj.info["commands"]`` is the stream sent."""
     params = params or MissionParams()
-    pilot = Pilot(scene.params, route)
+    turn_clear = partial(_turn_clear, scene.vessel, RouteParams())
+    pilot = Pilot(scene.params, route, approach(scene.vessel), scene.surface, turn_clear)
     traj = rollout(scene, pilot, params.max_duration, progress, seed, until_finished=True)
-    traj.info.update(finished=pilot.finished, commands=list(pilot.sent))
+    traj.info.update(
+        finished=pilot.finished, commands=list(pilot.sent), looks_skipped=pilot.skipped
+    )
     return traj, replay_views(scene, traj)
 
 
@@ -123,6 +135,39 @@ def render_mission(
     )
 
 
+def _turn_clear(
+    layout: VesselLayout, room: RouteParams, centre: np.ndarray, axis: np.ndarray, turn: float
+) -> bool:
+    """Whether the worm at ``centre`` with its axis along ``axis`` can turn by ``turn`` (rad)
+    on the spot with its outline keeping ``room.margin`` from every nozzle, weld and the wall
+    (as the route planner checks a turn, from where the worm really is)."""
+    normal = centre / np.linalg.norm(centre)
+    heading = axis / np.linalg.norm(axis)
+    half = room.worm_length / 2
+    steps = max(2, math.ceil(abs(turn) / SWEEP_STEP) + 1)
+    return all(
+        outline_problem(
+            layout,
+            room,
+            "turns",
+            footprint(centre, rotate(heading, normal, a), -half, half, room.worm_width / 2),
+        )
+        is None
+        for a in np.linspace(0.0, turn, steps)
+    )
+
+
+def approach(layout: VesselLayout) -> tuple[tuple[np.ndarray, bool], ...]:
+    """The way in from the start to the route's start, for a scene that enters by a port:
+    along the hole's axis, unsteered, to where the whole worm is on the deck inside the wall,
+    then up onto the head (``Pilot.approach``); none for a start on the head."""
+    port = layout.port
+    if not port.fixture:
+        return ()
+    deck = port.at(port.shelf_end + DECK_ARRIVAL)
+    return ((layout.start, False), (deck, True))
+
+
 def replay_views(scene: RpvScene, traj: Trajectory) -> Views:
     """Head camera pose and nozzle contacts at every recorded state (positions only)."""
     model = scene.spec.compile()
@@ -136,27 +181,32 @@ def replay_views(scene: RpvScene, traj: Trajectory) -> Views:
             if name == f"nozzle_{label}" or name.startswith(f"weld_{label}_"):
                 nozzle_of[g] = k
     worm = worm_geoms(model)
+    rim = np.array([model.geom(g).name.startswith("rim_") for g in range(model.ngeom)])
     n = len(traj.time)
     positions, frames = np.zeros((n, 3)), np.zeros((n, 3, 3))
     touching = np.zeros((n, len(layout.labels)), bool)
+    on_rim, reach = np.zeros(n, bool), np.zeros((n, 2))
+    bound = model.geom_rbound[worm]
     for i, qpos in enumerate(traj.qpos):
         data.qpos[:] = qpos
         mujoco.mj_fwdPosition(model, data)
         positions[i] = data.cam_xpos[camera]
         frames[i] = data.cam_xmat[camera].reshape(3, 3)
+        radius = np.hypot(data.geom_xpos[worm, 0], data.geom_xpos[worm, 1])
+        reach[i] = (radius - bound).min(), (radius + bound).max()
         if data.ncon:
             g1, g2 = data.contact.geom1, data.contact.geom2
-            hit = (data.contact.dist < 0) & (
-                (worm[g1] & (nozzle_of[g2] >= 0)) | (worm[g2] & (nozzle_of[g1] >= 0))
-            )
+            touch = data.contact.dist < 0
+            hit = touch & ((worm[g1] & (nozzle_of[g2] >= 0)) | (worm[g2] & (nozzle_of[g1] >= 0)))
             touching[i, np.maximum(nozzle_of[g1[hit]], nozzle_of[g2[hit]])] = True
-    return Views(positions, frames, touching)
+            on_rim[i] = bool(np.any(touch & ((worm[g1] & rim[g2]) | (worm[g2] & rim[g1]))))
+    return Views(positions, frames, touching, on_rim, reach)
 
 
 def surface_point(scene: RpvScene, points: np.ndarray) -> np.ndarray:
-    """Points (n, 3) projected radially onto the head (the worm's track on the surface)."""
-    radius = scene.vessel.head_radius
-    track: np.ndarray = points * (radius / np.linalg.norm(points, axis=-1, keepdims=True))
+    """Points (n, 3) projected onto the surface along its normal (the worm's track on it)."""
+    surface = scene.surface
+    track: np.ndarray = points - surface.height(points)[:, None] * surface.normal(points)
     return track
 
 
@@ -172,35 +222,64 @@ def grade(
     track = surface_point(scene, metrics.body_centre(traj))
     to_top = np.linalg.norm(track - route.top, axis=1)
     back = float(np.linalg.norm(track[-1] - scene.vessel.start))
-    welds = inspect_welds(traj.time, views.positions, views.frames, scene.vessel)
-    every = max(1, round(COVERAGE_SAMPLE_S / (traj.time[1] - traj.time[0])))
-    coverage = ring_coverage(views.positions[::every], views.frames[::every], scene.vessel)
-    covered = coverage.mean(axis=1)  # each weld's fraction of its ring
-    found = cracks_found(
-        views.positions[::every], views.frames[::every], scene.vessel, scene.cracks
-    )
+    seen, welds = inspection(scene, traj.time, views)
     fell = metrics.fell(traj, scene.surface)
     reached = bool(to_top.min() <= params.top_tolerance)
     returned = back <= params.return_tolerance
     finished = bool(traj.info.get("finished", False))
+    passage = _passage(scene.vessel, views)
+    through = passage["entered"] is not False and passage["exited"] is not False
     result = {
-        "completed": finished and reached and returned and not fell,
+        "completed": finished and reached and returned and not fell and through,
         "reached_top": reached,
         "returned": returned,
         "fell": fell,
-        "welds_total": len(welds),
-        "welds_inspected": sum(w.inspected for w in welds),
-        "welds_covered": int(np.sum(covered == 1.0)),
-        "weld_coverage_min": float(covered.min()),
-        "weld_coverage_mean": float(covered.mean()),
-        "collisions": _collisions(views.touching),
+        **seen,
+        "collisions": _onsets(views.touching),
+        **passage,
         **_timing(traj),
         "path_length_mm": _path_length_mm(traj, track),
         "planned_path_length_mm": route.length * 1e3,
         "closest_to_top_mm": float(to_top.min() * 1e3),
         "return_error_mm": back * 1e3,
         "commands_finished": finished,
+        "looks_skipped": int(traj.info.get("looks_skipped", 0)),
         "max_slip_mm": metrics.max_slip(traj, scene.surface) * 1e3,
+    }
+    return result, welds
+
+
+INSPECTION_KEYS = (
+    "welds_total",
+    "welds_inspected",
+    "welds_covered",
+    "weld_coverage_min",
+    "weld_coverage_mean",
+    "cracks_placed",
+    "cracks_found",
+    "welds",
+    "cracks",
+)
+
+
+def inspection(
+    scene: RpvScene, time: np.ndarray, views: Views
+) -> tuple[dict[str, Any], list[WeldResult]]:
+    """What the head camera saw over the recorded samples at ``time``: the welds inspected
+    and covered, the cracks found (``INSPECTION_KEYS``), and each weld's inspection."""
+    welds = inspect_welds(time, views.positions, views.frames, scene.vessel)
+    every = max(1, round(COVERAGE_SAMPLE_S / (time[1] - time[0])))
+    coverage = ring_coverage(views.positions[::every], views.frames[::every], scene.vessel)
+    covered = coverage.mean(axis=1)  # each weld's fraction of its ring
+    found = cracks_found(
+        views.positions[::every], views.frames[::every], scene.vessel, scene.cracks
+    )
+    result = {
+        "welds_total": len(welds),
+        "welds_inspected": sum(w.inspected for w in welds),
+        "welds_covered": int(np.sum(covered == 1.0)),
+        "weld_coverage_min": float(covered.min()),
+        "weld_coverage_mean": float(covered.mean()),
         "cracks_placed": len(scene.cracks),
         "cracks_found": int(found.sum()),
         "welds": [_weld_row(w, c) for w, c in zip(welds, covered, strict=True)],
@@ -217,10 +296,24 @@ def grade(
     return result, welds
 
 
-def _collisions(touching: np.ndarray) -> int:
-    """How many times the worm came to touch a nozzle: the samples where a touch begins."""
-    onsets = touching & ~np.vstack([np.zeros_like(touching[:1]), touching[:-1]])
+def _onsets(touching: np.ndarray) -> int:
+    """How many times the worm came to touch something (a nozzle (n, k), the rim (n,)): the
+    samples where a touch begins."""
+    onsets = touching & ~np.concatenate([np.zeros_like(touching[:1]), touching[:-1]])
     return int(onsets.sum())
+
+
+def _passage(layout: VesselLayout, views: Views) -> dict[str, Any]:
+    """Through the port: ``entered`` once the whole worm is inside the wall's inner face,
+    ``exited`` once, after that, it is wholly outside its outer face again; touches of the rim
+    (``rim_contacts``). None for a start on the head."""
+    port = layout.port
+    if not port.fixture:
+        return {"entered": None, "exited": None, "rim_contacts": _onsets(views.rim)}
+    inside = np.flatnonzero(views.reach[:, 1] < port.wall_inner)
+    entered = inside.size > 0
+    exited = entered and bool(np.any(views.reach[inside[0] :, 0] > port.wall_outer))
+    return {"entered": entered, "exited": exited, "rim_contacts": _onsets(views.rim)}
 
 
 def _timing(traj: Trajectory) -> dict[str, float | None]:

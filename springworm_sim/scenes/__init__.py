@@ -22,20 +22,26 @@ SCENES: dict[str, SceneBuilder] = {
 """Every scene by name; its keyword arguments (metres, or degrees if named so) are its
 parameters, which must be positive unless ``SIGNED_OPTIONS`` gives their range."""
 
+MAX_LENGTH = 100.0  # m: a scene's lengths (heights, depths, radii) are finite and at most this
+
 SIGNED_OPTIONS: dict[str, tuple[float, float]] = {
     "heading_deg": (-90.0, 90.0),
     "cracks": (0.0, 1000.0),
     "crack_seed": (0.0, 2.0**31 - 1),
+    "hole_deg": (-180.0, 180.0),
+    "hole2_deg": (-180.0, 180.0),
+    "shelf_length": (0.0, MAX_LENGTH),
+    "sill_depth": (0.0, MAX_LENGTH),
+    "entry": (0.0, 2.0),
 }
 """Options that may be zero or negative, with their allowed ranges: a start heading (up the
 wall or pipe at 0, to the left if positive, no further round than horizontal), and the rpv
-head's synthetic cracks, how many and the seed that places them."""
+head's synthetic cracks, how many and the seed that places them, and its access port: the
+hole's azimuth, the deck's reach and depth (zero allowed) and whether the worm enters by it."""
 
 UPPER_BOUNDS: dict[str, float] = {"start_deg": 90.0}
 """Positive options with a ceiling of their own (a start on the sphere no further from its top
 than the equator); the others are lengths of at most ``MAX_LENGTH``."""
-
-MAX_LENGTH = 100.0  # m: a scene's lengths (heights, depths, radii) are finite and at most this
 
 
 def scene_options(name: str) -> dict[str, float]:

@@ -28,8 +28,11 @@ import numpy as np
 from springworm_sim import names
 from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes.base import STEEL_RGBA, Scene, add_surface, attach_worm, new_world
-from springworm_sim.scenes.terrains import sphere_pose
+from springworm_sim.scenes.port import RIM_DEPTH, add_deck, add_rim
+from springworm_sim.scenes.surfaces import Decked, Surface
+from springworm_sim.scenes.terrains import claw_span, sphere_pose, straddle_pose
 from springworm_sim.scenes.vessel import (
+    DECK_WIDTH,
     Crack,
     RpvGeometry,
     VesselLayout,
@@ -42,10 +45,8 @@ NOZZLE_RGBA = (0.62, 0.63, 0.62, 1.0)  # Alloy 600, brighter than the head's ste
 WELD_RGBA = (0.55, 0.45, 0.32, 1.0)  # weld metal, bronze-tinted so the camera picks it out
 CRACK_RGBA = (0.04, 0.03, 0.03, 1.0)  # a crack's dark line
 WALL_SEGMENTS = 48  # box segments around the wall's circle
-WALL_THICKNESS = 0.02  # m
 WALL_HEIGHT = 0.8  # m above the head where the wall meets it: over the nozzles' tops
 WELD_CAPSULES = 12  # capsules around each weld ring
-HOLE_SLABS = 10  # horizontal slabs framing the round hole
 SINK = 0.01  # m each nozzle and the wall reach into the head below their lowest contact
 
 
@@ -69,6 +70,12 @@ def rpv(
     wall_radius: float = RpvGeometry.wall_radius,
     hole_diameter: float = RpvGeometry.hole_diameter,
     start_deg: float = RpvGeometry.start_deg,
+    hole_deg: float = RpvGeometry.hole_deg,
+    hole2_deg: float = RpvGeometry.hole2_deg,
+    wall_thickness: float = RpvGeometry.wall_thickness,
+    shelf_length: float = RpvGeometry.shelf_length,
+    sill_depth: float = RpvGeometry.sill_depth,
+    entry: float = RpvGeometry.entry,
     cracks: float = 0,
     crack_seed: float = 0,
 ) -> Scene:
@@ -89,6 +96,12 @@ def rpv(
         wall_radius,
         hole_diameter,
         start_deg,
+        hole_deg,
+        hole2_deg,
+        wall_thickness,
+        shelf_length,
+        sill_depth,
+        entry,
     )
     return _rpv_scene(params, payload, geometry, int(cracks), int(crack_seed))
 
@@ -118,17 +131,31 @@ def _rpv_scene(
     for k, label in enumerate(layout.labels):
         _add_nozzle(world, params, layout, k, label)
     _add_wall(world, params, layout, geometry.hole_diameter)
+    add_rim(world, params, layout)
+    add_deck(world, params, layout)
     _add_cracks(world, layout, cracks)
     _add_overview(world, layout)
+    attach_worm(spec, params, payload, *_start_pose(params, layout))
+    return RpvScene("rpv", spec, _surface(layout), params, vessel=layout, cracks=cracks)
+
+
+def _surface(layout: VesselLayout) -> Surface:
+    """The surface the worm moves on: the head, and the fixture's deck if it is in place."""
+    port = layout.port
+    if not port.fixture:
+        return layout.surface
+    return Decked(layout.surface, port.deck_z, port.inward, port.shelf_end, DECK_WIDTH / 2)
+
+
+def _start_pose(params: Params, layout: VesselLayout) -> tuple[np.ndarray, np.ndarray]:
+    """The worm's tail frame at the start: on the head heading up, or on the launch plate
+    heading in through the hole."""
     start = layout.start
-    polar = math.acos(start[2] / head_radius)
-    attach_worm(
-        spec,
-        params,
-        payload,
-        *sphere_pose(params, head_radius, polar, math.atan2(start[1], start[0])),
-    )
-    return RpvScene("rpv", spec, layout.surface, params, vessel=layout, cracks=cracks)
+    if not layout.port.fixture:
+        polar = math.acos(start[2] / layout.head_radius)
+        return sphere_pose(params, layout.head_radius, polar, math.atan2(start[1], start[0]))
+    half = claw_span(params) / 2 * layout.port.inward
+    return straddle_pose(params, start - half, start + half, np.array([0.0, 0.0, 1.0]))
 
 
 def _add_cracks(world: mujoco.MjsBody, layout: VesselLayout, cracks: tuple[Crack, ...]) -> None:
@@ -227,34 +254,44 @@ WallBox = tuple[int, float, float, float, float]
 
 
 def _wall_boxes(layout: VesselLayout, hole_diameter: float) -> list[WallBox]:
-    """The wall's boxes: a full-height one for each segment but the hole's, which has one
-    below the hole, one above and a pair of slabs each side of it at every height."""
-    outer = layout.wall_radius + WALL_THICKNESS
+    """The wall's boxes: a full-height one for each segment but the holes', each of which has
+    one below the hole, one above and one each side of the square cut round it (the rim,
+    ``scenes.port``, fills the square round the circle)."""
+    outer = layout.port.wall_outer
     bottom = float(layout.head_z(outer, 0.0)) - SINK
     top = float(layout.head_z(layout.wall_radius, 0.0)) + WALL_HEIGHT
     width = 2 * outer * math.tan(math.pi / WALL_SEGMENTS)
-    hole_z, r = layout.hole[2], hole_diameter / 2
-    boxes = [(k, 0.0, bottom, width / 2, top) for k in range(1, WALL_SEGMENTS)]
-    boxes += [(0, 0.0, bottom, width / 2, hole_z - r), (0, 0.0, hole_z + r, width / 2, top)]
-    slab = 2 * r / HOLE_SLABS
-    for n in range(HOLE_SLABS):
-        z0 = hole_z - r + n * slab
-        chord = math.sqrt(r**2 - (z0 + slab / 2 - hole_z) ** 2)
-        side = (width / 2 - chord) / 2
-        boxes += [(0, s * (chord + side), z0, side, z0 + slab) for s in (-1, 1)]
+    hole_z, r = layout.hole[2], hole_diameter / 2 + RIM_DEPTH
+    side = (width / 2 - r) / 2
+    holes = _hole_segments(layout)
+    boxes = [(k, 0.0, bottom, width / 2, top) for k in range(WALL_SEGMENTS) if k not in holes]
+    for k in holes:
+        boxes += [(k, 0.0, bottom, width / 2, hole_z - r), (k, 0.0, hole_z + r, width / 2, top)]
+        boxes += [(k, s * (r + side), hole_z - r, side, hole_z + r) for s in (-1, 1)]
     return boxes
+
+
+def _hole_segments(layout: VesselLayout) -> list[int]:
+    """The wall segments holding the ports' holes, counted round from the first port's."""
+    first = math.atan2(-layout.ports[0].inward[1], -layout.ports[0].inward[0])
+    step = 2 * math.pi / WALL_SEGMENTS
+    return [
+        round((math.atan2(-p.inward[1], -p.inward[0]) - first) / step) % WALL_SEGMENTS
+        for p in layout.ports
+    ]
 
 
 def _add_wall(
     world: mujoco.MjsBody, params: Params, layout: VesselLayout, hole_diameter: float
 ) -> None:
-    """The round wall, one segment facing the start holding the access hole."""
-    facing = math.atan2(layout.hole[1], layout.hole[0])
+    """The round wall, a segment facing each port holding its hole; the site
+    ``access_hole`` at the one in use."""
+    facing = math.atan2(-layout.ports[0].inward[1], -layout.ports[0].inward[0])
     for n, (k, offset, z0, half, z1) in enumerate(_wall_boxes(layout, hole_diameter)):
         a = facing + 2 * math.pi * k / WALL_SEGMENTS
         radial = np.array([math.cos(a), math.sin(a), 0.0])
         tangent = np.array([-math.sin(a), math.cos(a), 0.0])
-        centre = radial * (layout.wall_radius + WALL_THICKNESS / 2) + tangent * offset
+        centre = radial * (layout.wall_radius + layout.port.wall_outer) / 2 + tangent * offset
         add_surface(
             world,
             params,
@@ -263,7 +300,7 @@ def _add_wall(
             type=mujoco.mjtGeom.mjGEOM_BOX,
             pos=[*centre[:2], (z0 + z1) / 2],
             quat=[math.cos(a / 2), 0, 0, math.sin(a / 2)],
-            size=[WALL_THICKNESS / 2, half, (z1 - z0) / 2],
+            size=[(layout.port.wall_outer - layout.wall_radius) / 2, half, (z1 - z0) / 2],
             rgba=STEEL_RGBA,
         )
     inward = -layout.hole[:2] / np.linalg.norm(layout.hole[:2])

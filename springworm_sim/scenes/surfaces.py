@@ -6,6 +6,7 @@ measure heading, advance and slip along it.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -152,3 +153,54 @@ class Sphere(Surface):
         norm = np.linalg.norm(chord)
         side = 0.0 if norm == 0 else float(step * (chord / norm) @ self.left(p0))
         return side if direction == "left" else -side
+
+
+@dataclass(frozen=True)
+class Decked(Surface):
+    """A sphere with a level deck laid into it along a horizontal line from outside: on the
+    deck (at least ``shelf_end`` out from the vertical axis along ``-inward``, within
+    ``half_width`` of that line) the plane z = ``deck_z``, forward along ``inward``; elsewhere
+    the sphere, forward up towards its top. Along the way the distance is the deck's length
+    and then the sphere's arc from where the deck meets it."""
+
+    sphere: Sphere
+    deck_z: float
+    inward: np.ndarray  # horizontal unit vector, towards the axis
+    shelf_end: float
+    half_width: float
+
+    def _on_deck(self, p: np.ndarray) -> np.ndarray:
+        p = np.asarray(p, float)
+        out = -(p[..., :2] @ self.inward[:2])
+        across = p[..., 0] * self.inward[1] - p[..., 1] * self.inward[0]
+        on: np.ndarray = (out >= self.shelf_end) & (np.abs(across) <= self.half_width)
+        return on
+
+    def normal(self, p: np.ndarray) -> np.ndarray:
+        up = np.broadcast_to([0.0, 0.0, 1.0], np.shape(p))
+        return np.where(self._on_deck(p)[..., None], up, self.sphere.normal(p))
+
+    def forward_at(self, p: np.ndarray) -> np.ndarray:
+        inward = np.broadcast_to(self.inward, np.shape(p))
+        return np.where(self._on_deck(p)[..., None], inward, self.sphere.forward_at(p))
+
+    def height(self, points: np.ndarray) -> np.ndarray:
+        points = np.asarray(points, float)
+        above: np.ndarray = np.where(
+            self._on_deck(points), points[..., 2] - self.deck_z, self.sphere.height(points)
+        )
+        return above
+
+    def along(self, p: np.ndarray) -> float:
+        """Distance (m) along the way in from where the deck meets the sphere to point p."""
+        p = np.asarray(p, float)
+        if self._on_deck(p):
+            return float(self.shelf_end + p[:2] @ self.inward[:2])
+        polar = math.acos(min(1.0, p[2] / float(np.linalg.norm(p - self.sphere.centre))))
+        return (math.asin(self.shelf_end / self.sphere.radius) - polar) * self.sphere.radius
+
+    def advance(self, p0: np.ndarray, p1: np.ndarray, direction: str) -> float:
+        if direction not in ("forward", "backward"):
+            return self.sphere.advance(p0, p1, direction)
+        ahead = self.along(p1) - self.along(p0)
+        return ahead if direction == "forward" else -ahead

@@ -39,7 +39,7 @@ def wall(
     # The face looks along +x; seen from it with the head up, the worm's left is -y.
     psi = math.radians(heading_deg)
     below = np.array([0.0, 0.0, start_height - _tail_claw_setback(params)])
-    above = below + _claw_span(params) * np.array([0.0, -math.sin(psi), math.cos(psi)])
+    above = below + claw_span(params) * np.array([0.0, -math.sin(psi), math.cos(psi)])
     attach_worm(spec, params, payload, *straddle_pose(params, below, above, np.array([1.0, 0, 0])))
     surface = Plane(np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     return Scene("wall", spec, surface, params)
@@ -52,7 +52,7 @@ def _frame_quat(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
     return quat
 
 
-def _claw_span(params: Params) -> float:
+def claw_span(params: Params) -> float:
     """Distance (m) between the claw centres of the straight worm at rest."""
     bb, c = params.backbone, params.claws
     return bb.rest_length + 2 * (bb.plate_thickness + c.offset)
@@ -101,7 +101,7 @@ def pipe(
     add_floor(spec.worldbody, params, 3.0)
     # The tail claw on the pipe at azimuth 0 (+x); seen from outside with the head up, the
     # worm's left is towards -azimuth. The head claw is one claw span along the helix.
-    psi, span = math.radians(heading_deg), _claw_span(params)
+    psi, span = math.radians(heading_deg), claw_span(params)
     turn = -span * math.sin(psi) / radius
     below = np.array([radius, 0.0, start_height - _tail_claw_setback(params)])
     above = np.array(
@@ -141,7 +141,7 @@ def sphere_pose(
     midway between its claws at ``polar``/``azimuth`` (rad), heading up towards the top."""
     # Both claws on the surface: the body lies along the chord between the points under the
     # claws, which straddle the start point, with y0 along the normal there.
-    half = _claw_span(params) / 2 / radius
+    half = claw_span(params) / 2 / radius
     ca, sa = math.cos(azimuth), math.sin(azimuth)
     turn = np.array([[ca, -sa, 0.0], [sa, ca, 0.0], [0.0, 0.0, 1.0]])
     below, above = (

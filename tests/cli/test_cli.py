@@ -114,7 +114,11 @@ def test_a_command_stream_that_is_not_text_is_refused(tmp_path):
     [
         (["--scene", "flat"], "the mission runs on the rpv scene"),
         (["--camera", "side"], "expected overview or head"),
-        (["--route", "missing.txt"], "--route missing.txt: file not found"),
+        (["--scope", "sortie", "--route", "missing.txt"], "--route missing.txt: file not found"),
+        (["--route", "r.txt"], "--route: gives one sortie's route; use it with --scope sortie"),
+        (["--scope", "all"], "--scope all"),
+        (["--scene", "rpv:entry=0"], "--scope full: enters by the ports it needs"),
+        (["--workers", "0"], "--workers 0: must be >= 1"),
         (["--video", "m.avi"], "expected an .mp4 or .gif file"),
         (["--phases", "p.json"], "--phases p.json: expected a .csv file"),
     ],

@@ -33,3 +33,41 @@ def test_pilot_steers_to_each_waypoint_and_retraces_the_route_tail_first(params)
     assert lines[-1].startswith("backward") and not lines[0].startswith("turn")
     # Back at the start: nothing left to send.
     assert pilot.next_commands(start - half, start + half) == []
+
+
+def test_pilot_follows_a_tours_goals_looking_round_then_going_on(params):
+    from springworm_sim.mission.geodesic import rotate
+    from springworm_sim.mission.pilot import Goal, Pilot
+    from springworm_sim.mission.tour import Tour
+
+    route = plan_route(vessel_layout(SMALL))
+    start, heading = route.waypoints[0], route.legs[0].heading
+    normal = start / np.linalg.norm(start)
+    left = rotate(heading, normal, math.radians(40))
+    goals = (Goal(start, False, False, left), Goal(start, False, False, heading))
+    end = route.legs[0].end
+    tour = Tour(route.legs[:1], goals=(*goals, Goal(end, False, True), Goal(start, True, True)))
+    pilot = Pilot(params, tour, burst=3)
+    assert pilot.next_commands(start - 0.06 * heading, start + 0.06 * heading) == ["turn 40"]
+    assert pilot.next_commands(start - 0.06 * left, start + 0.06 * left) == ["turn -40"]
+    assert pilot.next_commands(start - 0.06 * heading, start + 0.06 * heading) == ["forward 3"]
+    # at the leg's end it comes back tail first, and then it is done
+    back = pilot.next_commands(end - 0.06 * heading, end + 0.06 * heading)
+    assert back[-1].startswith("backward")
+    assert pilot.next_commands(start - 0.06 * heading, start + 0.06 * heading) == []
+
+
+def test_pilot_holds_its_course_on_an_unsteered_approach_and_steers_after_it(params):
+    from springworm_sim.mission.pilot import Pilot
+
+    route = plan_route(vessel_layout(SMALL))
+    start, heading = route.waypoints[0], route.legs[0].heading
+    normal = start / np.linalg.norm(start)
+    outside = start - 0.3 * heading
+    pilot = Pilot(params, route, approach=((outside, False),), burst=3)
+    right = math.radians(-10)
+    yawed = math.cos(right) * heading + math.sin(right) * np.cross(normal, heading)
+    # 10 degrees off on the approach: it goes straight on (a turn in the hole would hit its rim)
+    assert pilot.next_commands(outside - 0.06 * yawed, outside + 0.06 * yawed) == ["forward 3"]
+    # on the route's first leg it steers again
+    assert pilot.next_commands(start - 0.06 * yawed, start + 0.06 * yawed)[0] == "turn 10"

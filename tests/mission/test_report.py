@@ -15,7 +15,8 @@ def short_mission(tmp_path_factory):
     out = tmp_path_factory.mktemp("mission")
     route = out / "route.txt"
     route.write_text("27.5 8.2\n")  # polar, azimuth (deg): 1.5 degrees up from the start
-    args = ["mission", "--route", str(route), "--cracks", "6", "--seed", "1", "--quiet"]
+    args = ["mission", "--scope", "sortie", "--route", str(route), "--cracks", "6", "--seed", "1"]
+    args += ["--quiet"]
     args += ["--report", str(out / "r.md"), "--metrics", str(out / "m.json")]
     assert main(args) == 0
     return out

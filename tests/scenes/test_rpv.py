@@ -34,7 +34,7 @@ def _check_access_hole_is_open(model, data) -> None:
     mujoco.mju_quat2Mat(mat, axis)
     inward = mat.reshape(3, 3)[:, 2]
     geomid = np.zeros(1, np.int32)
-    walls = {k for k in range(model.ngeom) if model.geom(k).name.startswith("wall_")}
+    walls = {k for k in range(model.ngeom) if model.geom(k).name.startswith(("wall_", "rim_"))}
 
     def first_hit(origin: np.ndarray) -> int:
         mujoco.mj_ray(model, data, origin, inward, None, 1, -1, geomid)
@@ -71,3 +71,32 @@ def test_rpv_scene_compiles_steps_and_is_dark(params):
     foot = mid / np.linalg.norm(mid) * layout.head_radius
     assert np.linalg.norm(foot - layout.start) < 0.01
     _check_access_hole_is_open(model, data)
+
+
+def test_the_worm_fits_the_hole_over_the_deck(params):
+    """With the fixture in place, the deck is the hole's sill: a 65 mm wide, 74 mm tall worm
+    lying on it, centred, clears the rim by under 2 mm all round; 3 mm off centre it does not."""
+    scene = build_scene("rpv:entry=1", params)
+    port = scene.vessel.port
+    model = scene.spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    rim = {k for k in range(model.ngeom) if model.geom(k).name.startswith("rim_")}
+    across = np.cross([0.0, 0.0, 1.0], port.inward)
+    outside = port.at(port.wall_outer + 0.05)
+    geomid = np.zeros(1, np.int32)
+
+    def hits_rim(side: float, height: float) -> bool:
+        origin = outside + side * across + [0.0, 0.0, height]
+        mujoco.mj_ray(model, data, origin, port.inward, None, 1, -1, geomid)
+        return int(geomid[0]) in rim
+
+    corners = [(s * w, h) for s in (-1, 1) for w, h in ((0.0325, 0.001), (0.0325, 0.074))]
+    assert not any(hits_rim(w, h) for w, h in corners)
+    assert all(hits_rim(w + s * 0.003, h) for s in (-1, 1) for w, h in corners if w * s > 0)
+    # The worm starts on the launch plate outside, heading in along the hole's axis.
+    mid = (data.site(names.TAIL_ORIGIN).xpos + data.site(names.HEAD_ORIGIN).xpos) / 2
+    assert np.linalg.norm(mid[:2]) > port.wall_outer + 0.1
+    heading = data.site(names.HEAD_ORIGIN).xpos - data.site(names.TAIL_ORIGIN).xpos
+    assert heading @ port.inward > 0.99 * np.linalg.norm(heading)
+    assert model.geom("deck").conaffinity[0] & names.FERRO_BIT

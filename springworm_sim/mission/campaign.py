@@ -1,0 +1,274 @@
+"""The whole inspection: every sortie of a survey (``mission.survey``) flown from the launch
+plate outside the hole and back, and the head graded over all of them.
+
+Each sortie is a rollout of its own from the scene's start: it ends back on the launch plate
+(within ``MissionParams.return_tolerance``), where the operator lets the claws' coils cool and
+sets the worm square on the plate for the next. Sorties share nothing, so they fly in parallel
+processes, and the result does not depend on how many: each rollout is deterministic.
+
+The graded whole joins the sorties one after another (``joined``): its coverage and cracks
+are those of every pose of every sortie; its report and video show every sortie.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from springworm_sim.mission.coverage import ring_coverage
+from springworm_sim.mission.run import (
+    COVERAGE_SAMPLE_S,
+    MissionParams,
+    MissionRun,
+    Views,
+    fly,
+    inspection,
+    reactor_scene,
+)
+from springworm_sim.mission.survey import Survey, plan_survey, way_in
+from springworm_sim.mission.tour import Tour, plan_tours
+from springworm_sim.params import ParamError, Params
+from springworm_sim.params.io import parse_spec
+from springworm_sim.scenes import build_scene
+from springworm_sim.scenes.rpv import RpvScene
+from springworm_sim.sim.simulation import Trajectory
+
+TIME_ALLOWANCE = 2.0  # times a sortie's estimated time before it is called off
+SUMMED = (
+    "collisions",
+    "rim_contacts",
+    "looks_skipped",
+    "sim_time_s",
+    "path_length_mm",
+    "planned_path_length_mm",
+)
+ALL = ("completed", "reached_top", "returned", "entered", "exited")
+TABLE = (
+    *ALL,
+    "fell",
+    "collisions",
+    "rim_contacts",
+    "sim_time_s",
+    "path_length_mm",
+    "return_error_mm",
+    "welds_covered",
+)
+
+
+@dataclass(frozen=True)
+class Campaign:
+    """A flown survey: each sortie's run, and all of them joined and graded as one."""
+
+    runs: tuple[MissionRun, ...]
+    joined: MissionRun
+
+
+@dataclass(frozen=True)
+class PortPlan:
+    """The sorties by one port: its scene spec (the fixture in that port), scene, survey and
+    tours."""
+
+    spec: str
+    scene: RpvScene
+    survey: Survey
+    tours: tuple[Tour, ...]
+
+
+@dataclass(frozen=True)
+class Inspection:
+    """The whole inspection of a head: the plan by each port used, the sorties flown."""
+
+    plans: tuple[PortPlan, ...]
+    campaign: Campaign
+
+    @property
+    def flights(self) -> list[tuple[str, Tour]]:
+        """Every sortie: the scene spec it flies on and its tour, port by port."""
+        return [(plan.spec, tour) for plan in self.plans for tour in plan.tours]
+
+
+def entry_scene(spec: str, params: Params, port: int = 1) -> tuple[str, RpvScene]:
+    """The ``rpv`` scene spec with the deployment fixture in ``port``, and its scene; refused
+    if the spec sets ``entry`` (the inspection chooses the ports)."""
+    name, options = parse_spec(spec, "scene")
+    if name != "rpv":
+        raise ParamError(f"--scene {spec}: the mission runs on the rpv scene")
+    if "entry" in options:
+        raise ParamError(
+            "--scope full: enters by the ports it needs; drop entry from --scene, or use "
+            "--scope sortie"
+        )
+    spec = f"{spec}{',' if ':' in spec else ':'}entry={port}"
+    return spec, reactor_scene(build_scene(spec, params))
+
+
+def plan_ports(spec: str, params: Params) -> tuple[PortPlan, ...]:
+    """The survey by port 1, and if its fixture hides part of a ring from every place the worm
+    can reach from there (the welds either side of it), the survey by port 2 of what is left,
+    the way in by both and port 1's looks counted as seen; one clear error naming the welds if
+    even that leaves some of a ring unseen."""
+    first = _port_plan(spec, params, 1, None, require_all=False)
+    if first.survey.predicted.all():
+        return (first,)
+    layout = first.scene.vessel
+    seen = [way_in(layout), first.survey.look_poses()]
+    return first, _port_plan(spec, params, 2, seen, require_all=True)
+
+
+def _port_plan(
+    spec: str,
+    params: Params,
+    port: int,
+    seen: list[tuple[np.ndarray, np.ndarray] | None] | None,
+    require_all: bool,
+) -> PortPlan:
+    """The survey and tours by one port, counting as imaged what ``seen`` poses image."""
+    spec, scene = entry_scene(spec, params, port)
+    layout = scene.vessel
+    poses = [p for p in [way_in(layout), *(seen or [])] if p is not None]
+    passing = (np.concatenate([p for p, _ in poses]), np.concatenate([f for _, f in poses]))
+    heading = layout.surface.forward_at(layout.inside)
+    survey = plan_survey(layout, layout.inside, heading, passing=passing, require_all=require_all)
+    return PortPlan(spec, scene, survey, plan_tours(survey))
+
+
+def inspect_head(
+    spec: str,
+    params: Params,
+    mission: MissionParams | None = None,
+    progress: bool = True,
+    seed: int = 0,
+    workers: int = 1,
+) -> Inspection:
+    """Plan the survey of the head ``spec`` by its ports and fly every sortie: ``springworm
+    mission --scope full`` and the ``rpv_full`` benchmark."""
+    plans = plan_ports(spec, params)
+    flights = [(plan.spec, tour) for plan in plans for tour in plan.tours]
+    campaign = fly_campaign(plans[0].scene, params, flights, mission, progress, seed, workers)
+    return Inspection(plans, campaign)
+
+
+def fly_campaign(
+    scene: RpvScene,
+    params: Params,
+    sorties: Sequence[tuple[str, Tour]],
+    mission: MissionParams | None = None,
+    progress: bool = True,
+    seed: int = 0,
+    workers: int = 1,
+) -> Campaign:
+    """Fly every sortie, each on its scene spec (``workers`` at a time), with a progress bar
+    of sorties, welds covered and simulated time, and grade the whole on ``scene``'s head."""
+    start = time.perf_counter()
+    bar = tqdm(total=len(sorties), unit="sortie", desc="mission", disable=not progress)
+    runs: list[MissionRun] = []
+    seen = np.zeros((len(scene.vessel.labels), 1), bool)
+    for run in _flown(params, sorties, mission, seed, workers):
+        runs.append(run)
+        seen = seen | _rings(scene, run)
+        bar.set_postfix(
+            welds_covered=f"{int(seen.all(axis=1).sum())}/{len(seen)}",
+            sim_s=f"{sum(r.metrics['sim_time_s'] for r in runs):.0f}",
+        )
+        bar.update(1)
+    bar.close()
+    return Campaign(tuple(runs), join(scene, runs, time.perf_counter() - start))
+
+
+def _flown(
+    params: Params,
+    sorties: Sequence[tuple[str, Tour]],
+    mission: MissionParams | None,
+    seed: int,
+    workers: int,
+) -> Iterator[MissionRun]:
+    """Each sortie's run, in order."""
+    jobs = [(spec, params, tour, mission, seed) for spec, tour in sorties]
+    if workers <= 1 or len(jobs) <= 1:
+        yield from map(_fly_sortie, jobs)
+        return
+    with ProcessPoolExecutor(min(workers, len(jobs))) as pool:
+        yield from pool.map(_fly_sortie, jobs)
+
+
+def _fly_sortie(job: tuple[str, Params, Tour, MissionParams | None, int]) -> MissionRun:
+    """One sortie, on a scene built where it runs (a process of its own)."""
+    spec, params, tour, mission, seed = job
+    scene = reactor_scene(build_scene(spec, params))
+    mission = mission or MissionParams()
+    # A sortie is called off at twice its estimated time (or the mission's limit, if longer).
+    limit = max(mission.max_duration, TIME_ALLOWANCE * tour.estimated_s)
+    return fly(scene, tour, replace(mission, max_duration=limit), progress=False, seed=seed)
+
+
+def _rings(scene: RpvScene, run: MissionRun) -> np.ndarray:
+    """Which ring points (k, m) the run's head camera imaged."""
+    t = run.traj.time
+    every = max(1, round(COVERAGE_SAMPLE_S / (t[1] - t[0])))
+    views = run.views
+    rings: np.ndarray = ring_coverage(views.positions[::every], views.frames[::every], scene.vessel)
+    return rings
+
+
+def join(scene: RpvScene, runs: Sequence[MissionRun], wall_time_s: float) -> MissionRun:
+    """The sorties one after another as one run: trajectories and views end to end, the
+    inspection graded over all of them, the travel summed or required of every sortie."""
+    traj = _joined_trajectory([r.traj for r in runs])
+    views = Views(
+        *(np.concatenate([getattr(r.views, f) for r in runs]) for f in Views.__dataclass_fields__)
+    )
+    seen, welds = inspection(scene, traj.time, views)
+    grades = [r.metrics for r in runs]
+    result: dict[str, Any] = {
+        **{key: all(g[key] for g in grades) for key in ALL},
+        "fell": any(g["fell"] for g in grades),
+        **seen,
+        **{key: sum(g[key] for g in grades) for key in SUMMED},
+        "sorties": len(runs),
+        "wall_time_s": wall_time_s,
+        "real_time_factor": sum(g["sim_time_s"] for g in grades) / wall_time_s,
+        "max_slip_mm": max(g["max_slip_mm"] for g in grades),
+        "sortie_table": [
+            {"sortie": n, **{key: g[key] for key in TABLE}} for n, g in enumerate(grades)
+        ],
+    }
+    result["completed"] = result["completed"] and seen["welds_covered"] == seen["welds_total"]
+    return MissionRun(traj, views, result, welds)
+
+
+def _joined_trajectory(trajs: Sequence[Trajectory]) -> Trajectory:
+    """Trajectories end to end, each one's clock starting a sample after the last one's end."""
+    dt = trajs[0].time[1] - trajs[0].time[0]
+    offsets = np.cumsum([0.0, *(t.time[-1] + dt for t in trajs[:-1])])
+
+    def cat(field: str) -> np.ndarray:
+        return np.concatenate([getattr(t, field) for t in trajs])
+
+    first = trajs[0]
+    return replace(
+        first,
+        time=np.concatenate([t.time + o for t, o in zip(trajs, offsets, strict=True)]),
+        qpos=cat("qpos"),
+        tail=cat("tail"),
+        head=cat("head"),
+        claws={c: np.concatenate([t.claws[c] for t in trajs]) for c in first.claws},
+        magnets_on={c: np.concatenate([t.magnets_on[c] for t in trajs]) for c in first.magnets_on},
+        seated={c: np.concatenate([t.seated[c] for t in trajs]) for c in first.seated},
+        phase_log=[
+            (when + o, index, anchor, gait)
+            for t, o in zip(trajs, offsets, strict=True)
+            for when, index, anchor, gait in t.phase_log
+        ],
+        cycle_log=[when + o for t, o in zip(trajs, offsets, strict=True) for when in t.cycle_log],
+        cycles=sum(t.cycles for t in trajs),
+        wall_time_s=sum(t.wall_time_s for t in trajs),
+        qpos_final=trajs[-1].qpos_final,
+        controls=cat("controls"),
+        info={"commands": [c for t in trajs for c in t.info.get("commands", [])]},
+    )

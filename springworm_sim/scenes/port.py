@@ -1,0 +1,142 @@
+"""The access port of scene ``rpv``: the round hole in the vessel's wall and, for an entry, the
+deployment fixture that carries the worm through it.
+
+- The hole's rim: ``RIM_BOXES`` steel boxes ``rim_N`` round the hole's axis, their inner faces
+  tangent to the 100 mm circle (an inscribed polygon would narrow it; this one is 0.2 % wider
+  at its corners), filling the square cut in the wall's segment round it.
+- The fixture (``RpvGeometry.entry``): a level steel deck ``deck`` along the hole's axis, from a
+  launch plate outside the wall, through the hole, where its top is the hole's sill
+  ``sill_depth`` below the centre, to where the head rises through it ``shelf_length`` inside.
+  A worm 74 mm tall and 65 mm wide passes the 100 mm circle only level and centred within a
+  millimetre; the deck keeps it level in the hole, and is long enough inside for the whole worm
+  to be through the wall before it climbs onto the head (a concave bend of the head's slope
+  there, 27 degrees on the article's head).
+- The fixture's guides: low-friction (PTFE-faced) rails ``guide_N`` on the deck, as wide apart
+  as the hole's floor, from the launch plate's end to the wall, and inside from the wall
+  flaring out to the shelf's end. The pilot steers in 2 degree steps (the article's angle
+  resolution), which leaves the worm a few millimetres off the hole's axis when it comes back
+  down onto the shelf, more than the hole's millimetre allows; the flare takes it in and the
+  rails line it up with the hole, as a docking guide does.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from springworm_sim.params import Params
+from springworm_sim.scenes.base import STEEL_RGBA, add_surface
+from springworm_sim.scenes.vessel import DECK_WIDTH, Port, VesselLayout
+
+RIM_BOXES = 36  # round the hole: 10 degrees each
+RIM_DEPTH = 0.024  # m from the circle outwards: past the corners of the square cut round it
+DECK_THICKNESS = 0.02  # m
+LAUNCH_LENGTH = 0.4  # m of deck outside the wall
+DECK_SINK = 0.012  # m the deck reaches on into the head past where the head rises through it
+DECK_RGBA = (0.36, 0.38, 0.42, 1.0)  # a painted fixture, darker than the wall
+GUIDE_HEIGHT = 0.015  # m above the deck: up the claws' sides, under the body
+GUIDE_THICKNESS = 0.008  # m
+GUIDE_STRAIGHT = 0.21  # m of straight guide inside the wall before the flare: the worm's
+# length, so that it is straight in the guides before its tail reaches the hole
+GUIDE_FLARE = 0.01  # m each guide opens out by at the shelf's end
+GUIDE_FRICTION = 0.1  # PTFE on the claws' metal: the guides steer, they do not hold back
+GUIDE_RGBA = (0.9, 0.9, 0.85, 1.0)  # white PTFE
+
+
+def rim_boxes(port: Port) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Each of the port's rim boxes: its centre, rotation (columns: along the hole's axis,
+    round it, away from it) and half sizes."""
+    axis = port.inward
+    side = np.cross([0.0, 0.0, 1.0], axis)  # horizontal, across the hole
+    r = port.radius
+    half_width = (r + RIM_DEPTH) * math.tan(math.pi / RIM_BOXES) + 0.001
+    half = np.array([(port.wall_outer - port.wall_inner) / 2, half_width, RIM_DEPTH / 2])
+    boxes = []
+    for n in range(RIM_BOXES):
+        a = 2 * math.pi * n / RIM_BOXES
+        away = math.cos(a) * side + math.sin(a) * np.array([0.0, 0.0, 1.0])
+        round_ = np.cross(away, axis)
+        frame = np.column_stack([axis, round_, away])
+        boxes.append((port.centre + away * (r + RIM_DEPTH / 2), frame, half))
+    return boxes
+
+
+def add_rim(world: mujoco.MjsBody, params: Params, layout: VesselLayout) -> None:
+    """Every hole's rim: steel boxes ``rim_N`` round its circle."""
+    boxes = [box for port in layout.ports for box in rim_boxes(port)]
+    for n, (centre, frame, half) in enumerate(boxes):
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, frame.ravel())
+        add_surface(
+            world,
+            params,
+            True,
+            name=f"rim_{n}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            pos=list(centre),
+            quat=list(quat),
+            size=list(half),
+            rgba=STEEL_RGBA,
+        )
+
+
+def guide_segments(layout: VesselLayout) -> list[tuple[float, float, float, float]]:
+    """The guides' inner faces, each side of the hole's axis: (from, to) as (distance from
+    the vessel's axis, half the width between the guides) pairs, outside then inside."""
+    port = layout.port
+    half = math.sqrt(port.radius**2 - (port.centre[2] - port.deck_z) ** 2)  # the hole's floor
+    straight = port.wall_inner - GUIDE_STRAIGHT
+    return [
+        (port.wall_outer + LAUNCH_LENGTH, half, port.wall_outer, half),
+        (port.wall_inner, half, straight, half),
+        (straight, half, port.shelf_end, half + GUIDE_FLARE),
+    ]
+
+
+def add_deck(world: mujoco.MjsBody, params: Params, layout: VesselLayout) -> None:
+    """The deployment fixture's deck ``deck`` and guides ``guide_N``, if the layout has it in
+    place."""
+    port = layout.port
+    if not port.fixture:
+        return
+    near, far = port.shelf_end - DECK_SINK, port.wall_outer + LAUNCH_LENGTH
+    centre = port.at((near + far) / 2, -DECK_THICKNESS / 2)
+    yaw = math.atan2(-port.inward[1], -port.inward[0])
+    add_surface(
+        world,
+        params,
+        True,
+        name="deck",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        pos=list(centre),
+        quat=[math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)],
+        size=[(far - near) / 2, DECK_WIDTH / 2, DECK_THICKNESS / 2],
+        rgba=DECK_RGBA,
+    )
+    across = np.cross([0.0, 0.0, 1.0], port.inward)
+    n = 0
+    for r0, w0, r1, w1 in guide_segments(layout):
+        for side in (-1.0, 1.0):
+            a, b = (
+                port.at(r, GUIDE_HEIGHT / 2) + side * w * across for r, w in ((r0, w0), (r1, w1))
+            )
+            along = (b - a) / np.linalg.norm(b - a)
+            out = side * np.cross([0.0, 0.0, 1.0], along) * np.sign(along @ port.inward)
+            centre = (a + b) / 2 + out * GUIDE_THICKNESS / 2
+            heading = math.atan2(along[1], along[0])
+            guide = add_surface(
+                world,
+                params,
+                False,
+                name=f"guide_{n}",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                pos=list(centre),
+                quat=[math.cos(heading / 2), 0.0, 0.0, math.sin(heading / 2)],
+                size=[float(np.linalg.norm(b - a)) / 2, GUIDE_THICKNESS / 2, GUIDE_HEIGHT / 2],
+                rgba=GUIDE_RGBA,
+            )
+            guide.friction = [GUIDE_FRICTION, 0.005, 0.0001]
+            guide.priority = 1  # its friction, not the claws', in a contact with them
+            n += 1

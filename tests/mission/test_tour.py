@@ -1,0 +1,66 @@
+"""The whole inspection's plan: the survey by each port, its chains packed into tours."""
+
+import numpy as np
+import pytest
+
+from springworm_sim.mission.coverage import ring_coverage
+from springworm_sim.mission.survey import SurveyParams, camera_pose, way_in
+from springworm_sim.mission.tour import PORT_S
+from springworm_sim.params import Params
+
+
+@pytest.fixture(scope="module")
+def plans():
+    """The plan of the article's head by its ports."""
+    from springworm_sim.mission.campaign import plan_ports
+
+    return plan_ports("rpv", Params())
+
+
+def test_every_chain_is_flown_once_and_tours_keep_to_the_sortie_time(plans):
+    limit = SurveyParams().max_sortie_s
+    for plan in plans:
+        survey, tours = plan.survey, plan.tours
+        assert sorted(n for t in tours for n in t.chains) == list(range(len(survey.sorties)))
+        assert all(t.estimated_s <= limit for t in tours if len(t.chains) > 1)
+        # Together they save travel: the chains' shared legs and the port are flown fewer times.
+        alone = sum(s.estimated_s + PORT_S for s in survey.sorties)
+        assert sum(t.estimated_s for t in tours) <= alone
+    assert sum(t.estimated_s for t in plans[0].tours) < 0.8 * sum(
+        s.estimated_s + PORT_S for s in plans[0].survey.sorties
+    )
+
+
+def test_port_1s_fixture_hides_part_of_two_rings_which_sorties_by_port_2_see(plans):
+    first, second = plans  # the article's head needs both ports
+    hidden = ~first.survey.predicted
+    assert 0 < hidden.sum() <= 4
+    assert {first.scene.vessel.labels[k] for k in np.flatnonzero(hidden.any(axis=1))} == {
+        "6_3",
+        "6_4",
+    }  # the two nozzles either side of port 1
+    assert second.survey.predicted.all()
+
+
+def test_the_tours_looks_and_the_ways_in_image_every_point_of_every_ring(plans):
+    layout = plans[0].scene.vessel
+    poses = [way_in(p.scene.vessel) for p in plans]
+    for plan in plans:
+        looks = [g for t in plan.tours for g in t.goals if g.look is not None]
+        poses.append(
+            camera_pose(np.array([g.point for g in looks]), np.array([g.look for g in looks]))
+        )
+    positions = np.concatenate([p for p, _ in poses])
+    frames = np.concatenate([f for _, f in poses])
+    assert ring_coverage(positions, frames, layout).all()
+
+
+def test_a_tour_flies_each_leg_out_once_and_back_once_and_ends_facing_in_at_the_entry(plans):
+    for plan in plans:
+        for tour in plan.tours:
+            moves = [g for g in tour.goals if g.look is None]
+            assert sum(not g.backward for g in moves) == len(tour.legs)
+            assert sum(g.backward for g in moves) == len(tour.legs)
+            last = tour.goals[-1]
+            np.testing.assert_allclose(last.point, plan.scene.vessel.inside)
+            np.testing.assert_allclose(last.look, plan.survey.sorties[0].heading)
