@@ -135,7 +135,7 @@ def _port_plan(
     passing = (np.concatenate([p for p, _ in poses]), np.concatenate([f for _, f in poses]))
     heading = layout.surface.forward_at(layout.inside)
     survey = plan_survey(layout, layout.inside, heading, passing=passing, require_all=require_all)
-    return PortPlan(spec, scene, survey, plan_tours(survey))
+    return PortPlan(spec, scene, survey, plan_tours(survey, layout=layout))
 
 
 def inspect_head(

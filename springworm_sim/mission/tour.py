@@ -23,9 +23,13 @@ import numpy as np
 from springworm_sim.mission.geodesic import rotate
 from springworm_sim.mission.leg import Leg
 from springworm_sim.mission.pilot import Goal
+from springworm_sim.mission.room import RouteParams, leg_problem
 from springworm_sim.mission.route import Route
 from springworm_sim.mission.survey import Sortie, Survey, SurveyParams
+from springworm_sim.scenes.vessel import VesselLayout
 
+REALIGN_STRIDES = 5  # strides of the leg out and back that puts the worm on its way out:
+# farther than the pilot's 2.5 strides without steering
 PORT_S = 200.0  # s in through the port onto the head and back out (estimate: 0.55 m each way)
 
 
@@ -46,22 +50,36 @@ class Tour(Route):
         return top
 
 
-def plan_tours(survey: Survey, params: SurveyParams | None = None) -> tuple[Tour, ...]:
-    """The survey's chains packed into tours, in tree order, each within the sortie time."""
+def plan_tours(
+    survey: Survey, params: SurveyParams | None = None, layout: VesselLayout | None = None
+) -> tuple[Tour, ...]:
+    """The survey's chains packed into tours, in tree order, each within the sortie time; on
+    ``layout``, each ending with ``realign_leg``'s leg out and back where it is clear."""
     params = params or SurveyParams()
     order = sorted(range(len(survey.sorties)), key=lambda n: _tree_key(survey.sorties[n]))
+    realign = realign_leg(survey, layout) if layout is not None and survey.sorties else None
     tours: list[Tour] = []
     group: list[int] = []
     for n in order:
-        trial = _tour(survey.sorties, [*group, n], params)
+        trial = _tour(survey.sorties, [*group, n], params, realign)
         if group and trial.estimated_s > params.max_sortie_s:
-            tours.append(_tour(survey.sorties, group, params))
+            tours.append(_tour(survey.sorties, group, params, realign))
             group = [n]
         else:
             group.append(n)
     if group:
-        tours.append(_tour(survey.sorties, group, params))
+        tours.append(_tour(survey.sorties, group, params, realign))
     return tuple(tours)
+
+
+def realign_leg(survey: Survey, layout: VesselLayout) -> Leg | None:
+    """A leg straight on from the entry along the heading the worm came in with, if clear: the
+    tour's last turn, to face the way out, pivots on a claw and leaves the worm a few
+    centimetres off its line in; out along this leg and back tail first puts it back on it,
+    steering, before it goes out between the nozzles either side of the way (None: no room)."""
+    first = survey.sorties[0]
+    leg = Leg(first.start, first.heading, 0.0, REALIGN_STRIDES)
+    return leg if leg_problem(layout, RouteParams(), leg, first.heading) is None else None
 
 
 def _tree_key(sortie: Sortie) -> tuple[tuple[float, float], ...]:
@@ -77,7 +95,9 @@ def _shared(a: Sequence[Leg], b: Sequence[Leg]) -> int:
     return k
 
 
-def _tour(sorties: Sequence[Sortie], chains: list[int], params: SurveyParams) -> Tour:
+def _tour(
+    sorties: Sequence[Sortie], chains: list[int], params: SurveyParams, realign: Leg | None
+) -> Tour:
     """The tour flying these chains in order: its goals and its estimated time."""
     looks = _looks_by_station(sorties, chains)
     first = sorties[chains[0]]
@@ -94,9 +114,11 @@ def _tour(sorties: Sequence[Sortie], chains: list[int], params: SurveyParams) ->
             legs.append(leg)
         path = chain
     goals += _back(path, 0, first)
+    if realign is not None:
+        goals += [Goal(realign.end, False, True), Goal(realign.start, True, True)]
     travel = sum(
         2 * (abs(leg.turn_deg) * params.turn_s_per_deg + leg.strides * params.stride_s)
-        for leg in legs
+        for leg in [*legs, *([realign] if realign else [])]
     )
     looked = sum(params.station_s(t) for s in (sorties[n] for n in chains) for _, t in s.looks)
     return Tour(tuple(legs), tuple(goals), tuple(chains), travel + looked + PORT_S)

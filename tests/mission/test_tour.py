@@ -5,7 +5,7 @@ import pytest
 
 from springworm_sim.mission.coverage import ring_coverage
 from springworm_sim.mission.survey import SurveyParams, camera_pose, way_in
-from springworm_sim.mission.tour import PORT_S
+from springworm_sim.mission.tour import PORT_S, REALIGN_STRIDES
 from springworm_sim.params import Params
 
 
@@ -24,7 +24,8 @@ def test_every_chain_is_flown_once_and_tours_keep_to_the_sortie_time(plans):
         assert sorted(n for t in tours for n in t.chains) == list(range(len(survey.sorties)))
         assert all(t.estimated_s <= limit for t in tours if len(t.chains) > 1)
         # Together they save travel: the chains' shared legs and the port are flown fewer times.
-        alone = sum(s.estimated_s + PORT_S for s in survey.sorties)
+        own = PORT_S + 2 * REALIGN_STRIDES * SurveyParams().stride_s  # in, out, back on line
+        alone = sum(s.estimated_s + own for s in survey.sorties)
         assert sum(t.estimated_s for t in tours) <= alone
     assert sum(t.estimated_s for t in plans[0].tours) < 0.8 * sum(
         s.estimated_s + PORT_S for s in plans[0].survey.sorties
@@ -55,12 +56,19 @@ def test_the_tours_looks_and_the_ways_in_image_every_point_of_every_ring(plans):
     assert ring_coverage(positions, frames, layout).all()
 
 
-def test_a_tour_flies_each_leg_out_once_and_back_once_and_ends_facing_in_at_the_entry(plans):
+def test_a_tour_flies_each_leg_out_once_and_back_once_and_ends_back_on_its_way_in(plans):
     for plan in plans:
+        entry, heading = plan.scene.vessel.inside, plan.survey.sorties[0].heading
         for tour in plan.tours:
             moves = [g for g in tour.goals if g.look is None]
-            assert sum(not g.backward for g in moves) == len(tour.legs)
-            assert sum(g.backward for g in moves) == len(tour.legs)
-            last = tour.goals[-1]
-            np.testing.assert_allclose(last.point, plan.scene.vessel.inside)
-            np.testing.assert_allclose(last.look, plan.survey.sorties[0].heading)
+            # every leg out and back, and the leg that puts the worm back on its way in
+            assert sum(not g.backward for g in moves) == len(tour.legs) + 1
+            assert sum(g.backward for g in moves) == len(tour.legs) + 1
+            face, out, back = tour.goals[-3:]
+            np.testing.assert_allclose(face.point, entry)
+            np.testing.assert_allclose(face.look, heading)  # facing the way it came in
+            ahead = out.point - entry
+            assert not out.backward and out.steer and back.backward and back.steer
+            assert np.linalg.norm(ahead) == pytest.approx(REALIGN_STRIDES * 0.034, rel=0.01)
+            assert ahead @ heading > 0.99 * np.linalg.norm(ahead)
+            np.testing.assert_allclose(back.point, entry)
