@@ -34,10 +34,14 @@ SHEET_COLUMNS = 4
 TILE = (320, 240)  # px, width and height of a contact-sheet tile (the camera's 4:3)
 HEADLINE = (
     "completed",
+    "sorties",
     "reached_top",
     "returned",
+    "entered",
+    "exited",
     "fell",
     "collisions",
+    "rim_contacts",
     "welds_total",
     "welds_inspected",
     "welds_covered",

@@ -249,24 +249,11 @@ def grade(
     return result, welds
 
 
-INSPECTION_KEYS = (
-    "welds_total",
-    "welds_inspected",
-    "welds_covered",
-    "weld_coverage_min",
-    "weld_coverage_mean",
-    "cracks_placed",
-    "cracks_found",
-    "welds",
-    "cracks",
-)
-
-
 def inspection(
     scene: RpvScene, time: np.ndarray, views: Views
 ) -> tuple[dict[str, Any], list[WeldResult]]:
     """What the head camera saw over the recorded samples at ``time``: the welds inspected
-    and covered, the cracks found (``INSPECTION_KEYS``), and each weld's inspection."""
+    and covered, the cracks found, and each weld's inspection."""
     welds = inspect_welds(time, views.positions, views.frames, scene.vessel)
     every = max(1, round(COVERAGE_SAMPLE_S / (time[1] - time[0])))
     coverage = ring_coverage(views.positions[::every], views.frames[::every], scene.vessel)
