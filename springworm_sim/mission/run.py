@@ -19,10 +19,11 @@ import numpy as np
 
 from springworm_sim import names
 from springworm_sim.mission.coverage import cracks_found, ring_coverage
-from springworm_sim.mission.geodesic import footprint, rotate
+from springworm_sim.mission.geodesic import rotate
 from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at
+from springworm_sim.mission.leg import Leg
 from springworm_sim.mission.pilot import Pilot
-from springworm_sim.mission.room import SWEEP_STEP, RouteParams, outline_problem
+from springworm_sim.mission.room import RouteParams, leg_problem
 from springworm_sim.mission.route import Route
 from springworm_sim.params import ParamError
 from springworm_sim.runner.rollout import rollout
@@ -143,18 +144,8 @@ def _turn_clear(
     (as the route planner checks a turn, from where the worm really is)."""
     normal = centre / np.linalg.norm(centre)
     heading = axis / np.linalg.norm(axis)
-    half = room.worm_length / 2
-    steps = max(2, math.ceil(abs(turn) / SWEEP_STEP) + 1)
-    return all(
-        outline_problem(
-            layout,
-            room,
-            "turns",
-            footprint(centre, rotate(heading, normal, a), -half, half, room.worm_width / 2),
-        )
-        is None
-        for a in np.linspace(0.0, turn, steps)
-    )
+    on_spot = Leg(centre, rotate(heading, normal, turn), math.degrees(turn), 0)
+    return leg_problem(layout, room, on_spot, heading) is None
 
 
 def approach(layout: VesselLayout) -> tuple[tuple[np.ndarray, bool], ...]:

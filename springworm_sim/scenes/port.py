@@ -69,17 +69,36 @@ def add_rim(world: mujoco.MjsBody, params: Params, layout: VesselLayout) -> None
     for n, (centre, frame, half) in enumerate(boxes):
         quat = np.zeros(4)
         mujoco.mju_mat2Quat(quat, frame.ravel())
-        add_surface(
-            world,
-            params,
-            True,
-            name=f"rim_{n}",
-            type=mujoco.mjtGeom.mjGEOM_BOX,
-            pos=list(centre),
-            quat=list(quat),
-            size=list(half),
-            rgba=STEEL_RGBA,
-        )
+        _box(world, params, True, f"rim_{n}", centre, quat, half, STEEL_RGBA)
+
+
+def _box(
+    world: mujoco.MjsBody,
+    params: Params,
+    steel: bool,
+    name: str,
+    centre: np.ndarray,
+    quat: np.ndarray,
+    half: np.ndarray,
+    rgba: tuple[float, ...],
+) -> mujoco.MjsGeom:
+    """One of the port's static boxes: steel (the magnets pull on it) or not."""
+    return add_surface(
+        world,
+        params,
+        steel,
+        name=name,
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        pos=list(centre),
+        quat=list(quat),
+        size=list(half),
+        rgba=rgba,
+    )
+
+
+def _yaw(angle: float) -> np.ndarray:
+    """The quaternion of a turn by ``angle`` (rad) about the vertical."""
+    return np.array([math.cos(angle / 2), 0.0, 0.0, math.sin(angle / 2)])
 
 
 def guide_segments(layout: VesselLayout) -> list[tuple[float, float, float, float]]:
@@ -103,18 +122,9 @@ def add_deck(world: mujoco.MjsBody, params: Params, layout: VesselLayout) -> Non
         return
     near, far = port.shelf_end - DECK_SINK, port.wall_outer + LAUNCH_LENGTH
     centre = port.at((near + far) / 2, -DECK_THICKNESS / 2)
-    yaw = math.atan2(-port.inward[1], -port.inward[0])
-    add_surface(
-        world,
-        params,
-        True,
-        name="deck",
-        type=mujoco.mjtGeom.mjGEOM_BOX,
-        pos=list(centre),
-        quat=[math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)],
-        size=[(far - near) / 2, DECK_WIDTH / 2, DECK_THICKNESS / 2],
-        rgba=DECK_RGBA,
-    )
+    yaw = _yaw(math.atan2(-port.inward[1], -port.inward[0]))
+    size = np.array([(far - near) / 2, DECK_WIDTH / 2, DECK_THICKNESS / 2])
+    _box(world, params, True, "deck", centre, yaw, size, DECK_RGBA)
     across = np.cross([0.0, 0.0, 1.0], port.inward)
     n = 0
     for r0, w0, r1, w1 in guide_segments(layout):
@@ -125,18 +135,9 @@ def add_deck(world: mujoco.MjsBody, params: Params, layout: VesselLayout) -> Non
             along = (b - a) / np.linalg.norm(b - a)
             out = side * np.cross([0.0, 0.0, 1.0], along) * np.sign(along @ port.inward)
             centre = (a + b) / 2 + out * GUIDE_THICKNESS / 2
-            heading = math.atan2(along[1], along[0])
-            guide = add_surface(
-                world,
-                params,
-                False,
-                name=f"guide_{n}",
-                type=mujoco.mjtGeom.mjGEOM_BOX,
-                pos=list(centre),
-                quat=[math.cos(heading / 2), 0.0, 0.0, math.sin(heading / 2)],
-                size=[float(np.linalg.norm(b - a)) / 2, GUIDE_THICKNESS / 2, GUIDE_HEIGHT / 2],
-                rgba=GUIDE_RGBA,
-            )
+            heading = _yaw(math.atan2(along[1], along[0]))
+            size = np.array([np.linalg.norm(b - a) / 2, GUIDE_THICKNESS / 2, GUIDE_HEIGHT / 2])
+            guide = _box(world, params, False, f"guide_{n}", centre, heading, size, GUIDE_RGBA)
             guide.friction = [GUIDE_FRICTION, 0.005, 0.0001]
             guide.priority = 1  # its friction, not the claws', in a contact with them
             n += 1
