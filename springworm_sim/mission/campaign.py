@@ -44,6 +44,7 @@ SUMMED = (
     "collisions",
     "rim_contacts",
     "looks_skipped",
+    "looks_shortened",
     "sim_time_s",
     "path_length_mm",
     "planned_path_length_mm",
@@ -110,31 +111,36 @@ def entry_scene(spec: str, params: Params, port: int = 1) -> tuple[str, RpvScene
 
 def plan_ports(spec: str, params: Params) -> tuple[PortPlan, ...]:
     """The survey by port 1, and if its fixture hides part of a ring from every place the worm
-    can reach from there (the welds either side of it), the survey by port 2 of what is left,
-    the way in by both and port 1's looks counted as seen; one clear error naming the welds if
-    even that leaves some of a ring unseen."""
+    can reach from there (the welds either side of it), the survey by port 2 of what is left
+    (what port 1's survey images wherever the worm stands counts as seen); one clear error
+    naming the welds if even that leaves some of a ring unseen."""
     first = _port_plan(spec, params, 1, None, require_all=False)
-    if first.survey.predicted.all():
+    sure = first.survey.predicted & ~first.survey.fragile
+    if sure.all():
         return (first,)
-    layout = first.scene.vessel
-    seen = [way_in(layout), first.survey.look_poses()]
-    return first, _port_plan(spec, params, 2, seen, require_all=True)
+    return first, _port_plan(spec, params, 2, sure, require_all=True)
 
 
 def _port_plan(
     spec: str,
     params: Params,
     port: int,
-    seen: list[tuple[np.ndarray, np.ndarray] | None] | None,
+    covered: np.ndarray | None,
     require_all: bool,
 ) -> PortPlan:
-    """The survey and tours by one port, counting as imaged what ``seen`` poses image."""
+    """The survey and tours by one port, counting as imaged the ``covered`` ring points (the
+    other port's survey's) and what the way in images."""
     spec, scene = entry_scene(spec, params, port)
     layout = scene.vessel
-    poses = [p for p in [way_in(layout), *(seen or [])] if p is not None]
-    passing = (np.concatenate([p for p, _ in poses]), np.concatenate([f for _, f in poses]))
     heading = layout.surface.forward_at(layout.inside)
-    survey = plan_survey(layout, layout.inside, heading, passing=passing, require_all=require_all)
+    survey = plan_survey(
+        layout,
+        layout.inside,
+        heading,
+        passing=way_in(layout),
+        require_all=require_all,
+        covered=covered,
+    )
     return PortPlan(spec, scene, survey, plan_tours(survey, layout=layout))
 
 

@@ -4,11 +4,18 @@ The article's worm is remote-controlled on the head: an operator watches it and 
 commands. The pilot does the same with the command language of ``control.remote``: before each
 burst of ``burst`` strides it looks at the worm from outside (where it is on the head and which
 way it points, as an overview camera shows it: ``Observation.overview``), sends ``turn`` to
-face the next waypoint when it is off by the gait's 2 degree resolution or more (unless it is
-within ``STEER_FROM`` strides), then
-``forward`` (``backward`` on the way down, retracing the route tail first). A waypoint is
-reached within half a stride. Open-loop commands drift: the crawl's heading wanders a few
-degrees over a metre, which the 47 mm a lattice corridor has to spare does not absorb.
+face the way to the next waypoint when it is off by the gait's 2 degree resolution or more
+(unless it is within ``STEER_FROM`` strides), then ``forward`` (``backward`` on the way down,
+retracing the route tail first). A waypoint is reached within half a stride. Open-loop
+commands drift: the crawl's heading wanders a few degrees over a metre, which the 47 mm a
+lattice corridor has to spare does not absorb. The way is the planned line from the waypoint
+before: the pilot aims at the point ``LOOKAHEAD`` strides on along it (pure pursuit), so a
+worm that left a station off to the side comes back into the lane the route checked, instead
+of crossing the lattice on a parallel line of its own.
+
+At a station the pilot turns the worm to each look's heading, as far as the turn is clear
+(``turn_clear``, from where the worm really is); a look it cannot turn at least half way to
+is skipped (``skipped``), and one it turns part way counts in ``shortened``.
 
 A mission that enters by the port first follows the ``approach`` waypoints, from the start on
 the launch plate to the route's start on the head, and leaves by them at the end, tail first;
@@ -36,6 +43,8 @@ from springworm_sim.scenes.surfaces import Surface
 
 BURST = 4  # strides between looks: about 16 s, an operator's pace
 STEER_FROM = 2.5  # strides: nearer a waypoint than this the pilot no longer turns towards it
+LOOKAHEAD = 3.0  # strides along the planned line ahead of the worm that the pilot aims at:
+# 50 mm off the line (the most measured) is then a 26 degree turn back towards it
 
 
 class Goal(NamedTuple):
@@ -71,7 +80,10 @@ class Pilot:
     name: str = "mission"
     direction: str = "forward"
     sent: list[str] = field(default_factory=list)  # every command, in order
-    skipped: int = 0  # looks not made: the worm was too near something to turn that far
+    skipped: int = 0  # looks not made: the worm was too near something to turn half way
+    shortened: int = 0  # looks turned only part of the way, as far as was clear
+    # each look: where it was planned (the station), and where the worm was (centre, axis)
+    stances: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         # In by the approach, then the route's own goals (a tour's, ``mission.tour``) or up
@@ -95,6 +107,7 @@ class Pilot:
             self._goals = up + [Goal(p, True, steer) for p, steer in points[-2::-1]]
         self._goal = 0
         self._heading_for = -1  # the goal the last burst of strides went towards
+        self._origin = points[0][0]  # where the line to the next waypoint starts
         # Every burst's steps join one program, which chains them and keeps their logs.
         self._program: Program | None = None
 
@@ -124,10 +137,8 @@ class Pilot:
             goal = self._goals[self._goal]
             if goal.look is not None:  # turn on the spot to look that way, once
                 self._goal += 1
-                turn = _quantised(axis, goal.look, normal)
-                if turn and self.turn_clear and not self.turn_clear(centre, axis, turn):
-                    self.skipped += 1
-                    continue
+                self.stances.append((goal.point, centre, axis))
+                turn = self._clear_part(centre, axis, _quantised(axis, goal.look, normal))
                 if turn:
                     return [f"turn {math.degrees(turn):g}"]
                 continue
@@ -135,22 +146,54 @@ class Pilot:
             to_goal -= (to_goal @ normal) * normal
             distance = float(np.linalg.norm(to_goal))
             # A goal the last burst went past (now behind the worm as it goes) is reached;
-            # unsteered, the worm goes on along its axis, so its strides count along that.
+            # unsteered (or within STEER_FROM of it), the worm goes on along its axis, so its
+            # strides count along that: a stride on from beside a goal only passes it.
             along = float(to_goal @ axis) / float(np.linalg.norm(axis))
             ahead = -along if goal.backward else along
-            strides = min(self.burst, round((distance if goal.steer else ahead) / STRIDE))
+            aim = goal.steer and distance > STEER_FROM * STRIDE
+            strides = min(self.burst, round((distance if aim else ahead) / STRIDE))
             passed = self._goal == self._heading_for and ahead < -STRIDE / 2
             if strides > 0 and not passed:
                 break
+            self._origin = goal.point
             self._goal += 1
         else:
             return []
         self._heading_for = self._goal
         # Within a couple of strides the bearing swings wildly with every millimetre: go on.
-        aim = goal.steer and distance > STEER_FROM * STRIDE
-        turn = _quantised(axis, -to_goal if goal.backward else to_goal, normal) if aim else 0.0
+        way = self._pursuit(centre, goal.point, normal)
+        turn = _quantised(axis, -way if goal.backward else way, normal) if aim else 0.0
         lines = [f"turn {math.degrees(turn):g}"] if turn else []
         return [*lines, f"{'backward' if goal.backward else 'forward'} {strides}"]
+
+    def _pursuit(self, centre: np.ndarray, goal: np.ndarray, normal: np.ndarray) -> np.ndarray:
+        """The way (a tangent at ``centre``) to the point ``LOOKAHEAD`` strides on along the
+        line from ``_origin`` to ``goal`` from the worm's place beside it (the goal itself
+        once that is nearer)."""
+        line = goal - self._origin
+        length = float(np.linalg.norm(line))
+        aim = goal
+        if length > 0:
+            on = float(np.clip((centre - self._origin) @ line / length, 0.0, length))
+            aim = self._origin + line * min(1.0, (on + LOOKAHEAD * STRIDE) / length)
+        way = aim - centre
+        tangent: np.ndarray = way - (way @ normal) * normal
+        return tangent
+
+    def _clear_part(self, centre: np.ndarray, axis: np.ndarray, turn: float) -> float:
+        """As much of ``turn`` (rad) as the worm can make on the spot clear of everything, in
+        whole steps of the gait's resolution; none, counted as skipped, if that is under
+        half of it."""
+        if not turn or self.turn_clear is None or self.turn_clear(centre, axis, turn):
+            return turn
+        steps = round(abs(turn) / ANGLE_RESOLUTION)
+        for k in range(steps - 1, (steps + 1) // 2 - 1, -1):
+            part = math.copysign(k * ANGLE_RESOLUTION, turn)
+            if self.turn_clear(centre, axis, part):
+                self.shortened += 1
+                return part
+        self.skipped += 1
+        return 0.0
 
     def __call__(self, t: float, dt: float, obs: Observation) -> Command:
         """The running program's command; before it starts and whenever a burst is done, the

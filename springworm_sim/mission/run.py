@@ -38,6 +38,9 @@ from springworm_sim.sim.simulation import Trajectory, worm_geoms
 HEAD_CAMERA = names.HEAD_CAMERA
 OVERVIEW_CAMERA = names.OVERVIEW_CAMERA
 DECK_ARRIVAL = 0.11  # m past the shelf's end: the whole worm on the deck inside the wall
+LOOK_MARGIN = 0.01  # m the worm's outline keeps through a look's turn, checked from where it
+# really is: the planner's 20 mm less the worm's place on arrival, which the operator sees;
+# what is left is the turn's own wander (measured, scripts/look_poses.py: up to about 10 mm)
 PATH_SAMPLE_S = 1.0  # s between the points the path length is summed over (not the gait's sway)
 COVERAGE_SAMPLE_S = 0.1  # s between the camera poses the coverage looks from: 10 mm of crawl
 MARK_RGBA = (1.0, 0.85, 0.0, 0.9)
@@ -82,11 +85,15 @@ def run_mission(
     worm is back (or the time is up), then replay what the camera saw;
     ``traj.info["commands"]`` is the stream sent."""
     params = params or MissionParams()
-    turn_clear = partial(_turn_clear, scene.vessel, RouteParams())
+    turn_clear = partial(_turn_clear, scene.vessel, RouteParams(margin=LOOK_MARGIN))
     pilot = Pilot(scene.params, route, approach(scene.vessel), scene.surface, turn_clear)
     traj = rollout(scene, pilot, params.max_duration, progress, seed, until_finished=True)
     traj.info.update(
-        finished=pilot.finished, commands=list(pilot.sent), looks_skipped=pilot.skipped
+        finished=pilot.finished,
+        commands=list(pilot.sent),
+        looks_skipped=pilot.skipped,
+        looks_shortened=pilot.shortened,
+        stances=list(pilot.stances),
     )
     return traj, replay_views(scene, traj)
 
@@ -141,7 +148,7 @@ def _turn_clear(
 ) -> bool:
     """Whether the worm at ``centre`` with its axis along ``axis`` can turn by ``turn`` (rad)
     on the spot with its outline keeping ``room.margin`` from every nozzle, weld and the wall
-    (as the route planner checks a turn, from where the worm really is)."""
+    (as the route planner checks a turn, from where the worm really is: ``LOOK_MARGIN``)."""
     normal = centre / np.linalg.norm(centre)
     heading = axis / np.linalg.norm(axis)
     on_spot = Leg(centre, rotate(heading, normal, turn), math.degrees(turn), 0)
@@ -235,6 +242,7 @@ def grade(
         "return_error_mm": back * 1e3,
         "commands_finished": finished,
         "looks_skipped": int(traj.info.get("looks_skipped", 0)),
+        "looks_shortened": int(traj.info.get("looks_shortened", 0)),
         "max_slip_mm": metrics.max_slip(traj, scene.surface) * 1e3,
     }
     return result, welds

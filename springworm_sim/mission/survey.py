@@ -87,6 +87,11 @@ class SurveyParams:
     turn_s_per_deg: float = 0.2  # s per degree turned (estimate: a turning cycle of up to 20
     # degrees takes about a crawl cycle's 4 s)
     look_s: float = 1.0  # s held still per look (assumed: the inspection's 1 s in view)
+    place_tolerance: float = 0.02  # m a look's station may be off along and across the way
+    # (measured, scripts/look_poses.py: the pilot stops within half a 34 mm stride along, and
+    # arrives up to about 25 mm to the side)
+    heading_tolerance_deg: float = 3.0  # degrees a look's heading may be off (measured: the
+    # gait's 2 degree steps, turns ending up to 3 degrees short)
 
     def __post_init__(self) -> None:
         limits = {
@@ -96,6 +101,8 @@ class SurveyParams:
             "stride_s": (0.1, 100.0),
             "turn_s_per_deg": (0.0, 10.0),
             "look_s": (0.0, 600.0),
+            "place_tolerance": (0.0, 0.2),
+            "heading_tolerance_deg": (0.0, 30.0),
         }
         check_ranges(self, "survey", limits)
         steps = self.look_step_deg / TURN_STEP_DEG
@@ -214,11 +221,14 @@ class Sortie:
 @dataclass(frozen=True)
 class Survey:
     """The sorties, the coverage their looks are predicted to give (welds k, ring points m),
-    and where the worm can stop (s, 3): each station once for each way it can arrive there."""
+    where the worm can stop (s, 3): each station once for each way it can arrive there, and
+    the ring points predicted only with the worm exactly on its station (k, m; the rest are
+    imaged wherever within ``SurveyParams``' tolerances it stands)."""
 
     sorties: tuple[Sortie, ...]
     predicted: np.ndarray
     stations: np.ndarray
+    fragile: np.ndarray
 
     def look_poses(self) -> tuple[np.ndarray, np.ndarray]:
         """Every sortie's look poses: camera positions (n, 3) and frames (n, 3, 3)."""
@@ -279,13 +289,15 @@ class _Tree:
 @dataclass(frozen=True)
 class _Looks:
     """Every look the reached states allow: state, turn (degrees), the camera's position
-    (n, 3) and frame (n, 3, 3), and the ring points it images (n, k * m)."""
+    (n, 3) and frame (n, 3, 3), and the ring points it images (n, k * m) wherever within the
+    tolerances the worm stands (``seen``) and from exactly its station (``exact``)."""
 
     states: np.ndarray
     turns: np.ndarray
     positions: np.ndarray
     frames: np.ndarray
     seen: np.ndarray
+    exact: np.ndarray
 
     def joined(self, other: _Looks) -> _Looks:
         """These looks, then ``other``'s."""
@@ -294,7 +306,13 @@ class _Looks:
 
     def without(self, passed: np.ndarray) -> _Looks:
         """These looks, imaging none of the ``passed`` points (k * m,): seen already."""
-        return dataclasses.replace(self, seen=self.seen & ~passed)
+        return dataclasses.replace(self, seen=self.seen & ~passed, exact=self.exact & ~passed)
+
+    def sure_or_exact(self) -> tuple[_Looks, np.ndarray]:
+        """These looks, counting as seen from exactly the station the points no look sees
+        wherever the worm stands; and those points (k * m,)."""
+        fragile = np.logical_and(~self.seen.any(axis=0), self.exact.any(axis=0))
+        return dataclasses.replace(self, seen=self.seen | (self.exact & fragile)), fragile
 
 
 def plan_survey(
@@ -307,13 +325,15 @@ def plan_survey(
     optics: Optics | None = None,
     passing: tuple[np.ndarray, np.ndarray] | None = None,
     require_all: bool = True,
+    covered: np.ndarray | None = None,
 ) -> Survey:
     """The sorties from ``entry`` (3,) on the head, where the worm arrives heading along the
     unit tangent ``entry_heading``, whose looks image every weld ring all round; one
     ``ParamError`` line naming the welds when some of a ring is seen from nowhere reachable.
     ``passing``: camera positions (n, 3) and frames (n, 3, 3) every sortie passes through (the
-    way in, ``way_in``); what they image needs no look. With ``require_all`` false, a ring
-    point no look images is left out of the plan (``Survey.predicted`` shows it) instead."""
+    way in, ``way_in``); what they image needs no look, nor do the ``covered`` ring points
+    (k, m; another survey's ``predicted``). With ``require_all`` false, a ring point no look
+    images is left out of the plan (``Survey.predicted`` shows it) instead."""
     params, route = params or SurveyParams(), route or RouteParams()
     camera, optics = camera or Camera(), optics or Optics()
     entry, entry_heading = np.asarray(entry, float), np.asarray(entry_heading, float)
@@ -332,16 +352,18 @@ def plan_survey(
         if passing
         else np.zeros(flat[0].shape[0], bool)
     )
-    looks = _looks(layout, params, camera, optics, tree, 0).without(passed)
+    if covered is not None:
+        passed |= np.asarray(covered, bool).reshape(-1)
+    looks = _looks(layout, route, params, camera, optics, tree, 0).without(passed)
     tree, looks = _refine(layout, route, params, camera, optics, tree, looks, stations, passed)
-    looks = looks.without(passed)
+    looks, fragile = looks.without(passed).sure_or_exact()
     coverable = (np.any(looks.seen, axis=0) | passed).reshape(shape)
     if require_all and not coverable.all():
         raise ParamError(_refusal(layout, camera, optics, looks, ~coverable))
     chosen = _prune(tree, looks, _cover(params, tree, looks))
     predicted = (np.any(looks.seen[chosen], axis=0) | passed).reshape(shape)
     sorties = _sorties(params, tree, entry, entry_heading, looks, chosen)
-    return Survey(sorties, predicted, tree.places)
+    return Survey(sorties, predicted, tree.places, predicted & fragile.reshape(shape))
 
 
 def _lattice(layout: VesselLayout, route: RouteParams, spacing: float, checker: bool) -> np.ndarray:
@@ -506,7 +528,9 @@ def _refine(
     grown = _Tree(
         tree.states + tuple(s for s, _ in leaves), tree.sweeps + tuple(w for _, w in leaves)
     )
-    return grown, looks.joined(_looks(layout, params, camera, optics, grown, len(tree.states)))
+    return grown, looks.joined(
+        _looks(layout, route, params, camera, optics, grown, len(tree.states))
+    )
 
 
 def _on(points: np.ndarray, others: np.ndarray) -> np.ndarray:
@@ -646,6 +670,7 @@ def _reach(camera: Camera, optics: Optics) -> float:
 
 def _looks(
     layout: VesselLayout,
+    route: RouteParams,
     params: SurveyParams,
     camera: Camera,
     optics: Optics,
@@ -653,8 +678,9 @@ def _looks(
     first: int,
 ) -> _Looks:
     """Every look the tree's states from ``first`` on allow within a sortie's time, and the
-    ring points each images. Only the points within ``_reach`` of the worm are tried (a
-    cheap cut that loses none)."""
+    ring points each images from every one of its ``_stances``: wherever within the survey's
+    tolerances the worm really stands. Only the points within ``_reach`` of the worm are
+    tried (a cheap cut that loses none)."""
     rings = weld_rings(layout, camera.ring_points)
     points, normals = rings.points.reshape(-1, 3), rings.normals.reshape(-1, 3)
     states, turns = [], []
@@ -667,13 +693,43 @@ def _looks(
     arrival = np.array([tree.states[k].heading for k in states]).reshape(-1, 3)
     headings = _turned(arrival, places, np.radians(turns))
     positions, frames = camera_pose(places, headings)
+    stances = [camera_pose(*stance) for stance in _stances(params, places, headings)]
     seen = np.zeros((len(states), len(points)), bool)
+    exact = seen.copy()
     for k, at in enumerate(places):
         close = np.flatnonzero(np.linalg.norm(points - at, axis=1) <= _reach(camera, optics))
-        seen[k, close] = imaged(
-            positions[k], frames[k], points[close], normals[close], layout, optics, camera
+        sure = np.ones(len(close), bool)
+        for stance, (where, frame) in enumerate(stances):  # the exact stance first
+            todo = close[sure]
+            sure[sure] = imaged(
+                where[k], frame[k], points[todo], normals[todo], layout, optics, camera
+            )
+            if stance == 0:
+                exact[k, close] = sure
+        seen[k, close] = sure
+    return _Looks(np.array(states, int), np.array(turns), positions, frames, seen, exact)
+
+
+def _stances(
+    params: SurveyParams, places: np.ndarray, headings: np.ndarray
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Where the worm may really stand for looks planned at ``places`` (n, 3) heading along
+    ``headings`` (n, 3): there, and off by ``place_tolerance`` ahead, behind, left and right,
+    each turned by ``heading_tolerance_deg`` one way or the other (places (n, 3), headings)."""
+    normals = places / np.linalg.norm(places, axis=1, keepdims=True)
+    left = np.cross(normals, headings)
+    off, turn = params.place_tolerance, math.radians(params.heading_tolerance_deg)
+    stances = [(places, headings)]
+    for ahead, aside, sign in ((1, 0, 1), (-1, 0, -1), (0, 1, -1), (0, -1, 1)):
+        moved = places + off * (ahead * headings + aside * left)
+        moved *= np.linalg.norm(places, axis=1, keepdims=True) / np.linalg.norm(
+            moved, axis=1, keepdims=True
         )
-    return _Looks(np.array(states, int), np.array(turns), positions, frames, seen)
+        facing = _turned(headings, moved, np.full(len(places), sign * turn))
+        up = moved / np.linalg.norm(moved, axis=1, keepdims=True)
+        facing -= np.sum(facing * up, axis=1, keepdims=True) * up
+        stances.append((moved, facing / np.linalg.norm(facing, axis=1, keepdims=True)))
+    return stances
 
 
 def _cover(params: SurveyParams, tree: _Tree, looks: _Looks) -> list[int]:

@@ -71,3 +71,47 @@ def test_pilot_holds_its_course_on_an_unsteered_approach_and_steers_after_it(par
     assert pilot.next_commands(outside - 0.06 * yawed, outside + 0.06 * yawed) == ["forward 3"]
     # on the route's first leg it steers again
     assert pilot.next_commands(start - 0.06 * yawed, start + 0.06 * yawed)[0] == "turn 10"
+
+
+def test_pilot_steers_back_onto_the_planned_line_not_straight_at_the_waypoint(params):
+    from springworm_sim.mission.geodesic import rotate
+    from springworm_sim.mission.pilot import Goal, Pilot
+    from springworm_sim.mission.tour import Tour
+
+    route = plan_route(vessel_layout(SMALL))
+    leg = route.legs[0]
+    start, heading = leg.start, leg.heading
+    normal = start / np.linalg.norm(start)
+    left = np.cross(normal, heading)
+    tour = Tour(route.legs[:1], goals=(Goal(leg.end, False, True),))
+    pilot = Pilot(params, tour, burst=3)
+    # 50 mm to the left of the line, facing along it, the leg's end well ahead
+    at = start + 0.05 * left
+    first = pilot.next_commands(at - 0.06 * heading, at + 0.06 * heading)[0]
+    straight = math.degrees(math.atan2(-0.05, leg.length))
+    turn = float(first.split()[1])
+    assert first.startswith("turn") and turn < straight - 4  # harder right than the bearing
+    assert rotate(heading, normal, math.radians(turn)) @ left < 0
+
+
+def test_pilot_turns_a_look_as_far_as_is_clear_and_skips_one_it_cannot_half_make(params):
+    from springworm_sim.mission.geodesic import rotate
+    from springworm_sim.mission.pilot import Goal, Pilot
+    from springworm_sim.mission.tour import Tour
+
+    route = plan_route(vessel_layout(SMALL))
+    start, heading = route.waypoints[0], route.legs[0].heading
+    normal = start / np.linalg.norm(start)
+    looks = [rotate(heading, normal, math.radians(a)) for a in (40, 80)]
+    goals = tuple(Goal(start, False, False, h) for h in looks)
+    tour = Tour(route.legs[:1], goals=goals)
+
+    def clear(centre, axis, turn):  # room to turn 30 degrees either way, no more
+        return abs(math.degrees(turn)) <= 30 + 1e-9
+
+    pilot = Pilot(params, tour, turn_clear=clear)
+    on = start - 0.06 * heading, start + 0.06 * heading
+    assert pilot.next_commands(*on) == ["turn 30"]
+    assert (pilot.shortened, pilot.skipped) == (1, 0)
+    assert pilot.next_commands(*on) == []  # 80 degrees: not even half is clear
+    assert pilot.skipped == 1

@@ -56,9 +56,34 @@ def test_the_plan_images_every_point_of_every_ring(survey):
     assert survey.predicted.all()
 
 
-def test_the_looks_camera_poses_image_what_the_plan_predicts(survey):
-    """The coverage module, given the looks' camera poses, agrees point for point."""
-    assert np.array_equal(ring_coverage(*survey.look_poses(), LAYOUT), survey.predicted)
+def test_the_looks_image_what_the_plan_predicts_wherever_within_tolerance_the_worm_stands(
+    survey,
+):
+    """The coverage module, given the looks' camera poses, sees all the plan counts; and so it
+    does with every look off its station by the survey's tolerance, ahead and turned left or
+    behind and turned right, or to either side: what the worm really does (the pilot stops
+    within half a stride, up to about 25 mm aside, a few degrees off)."""
+    assert not (survey.predicted & ~ring_coverage(*survey.look_poses(), LAYOUT)).any()
+    sure = survey.predicted & ~survey.fragile
+    assert survey.fragile.sum() < 0.02 * survey.fragile.size  # few seen from one place only
+    limits = SurveyParams()
+    off, turn = limits.place_tolerance, math.radians(limits.heading_tolerance_deg)
+    for ahead, aside, sign in ((1, 0, 1), (-1, 0, -1), (0, 1, -1), (0, -1, 1)):
+        centres, headings = [], []
+        for sortie in survey.sorties:
+            for at, arrival, turns in sortie.stops():
+                normal = at / np.linalg.norm(at)
+                for t in turns:
+                    facing = rotate(arrival, normal, math.radians(t))
+                    moved = at + off * (ahead * facing + aside * np.cross(normal, facing))
+                    moved *= np.linalg.norm(at) / np.linalg.norm(moved)
+                    up = moved / np.linalg.norm(moved)
+                    facing = rotate(facing, normal, sign * turn)
+                    facing -= (facing @ up) * up
+                    centres.append(moved)
+                    headings.append(facing / np.linalg.norm(facing))
+        shifted = ring_coverage(*camera_pose(np.array(centres), np.array(headings)), LAYOUT)
+        assert not (sure & ~shifted).any(), (ahead, aside)
 
 
 def test_every_leg_of_every_sortie_is_clear(survey):
