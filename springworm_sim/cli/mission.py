@@ -44,6 +44,8 @@ def cmd_mission(args: argparse.Namespace) -> None:
     check_choice("--scope", args.scope, ("full", "sortie"))
     if not 1 <= args.fps <= 60:
         raise ParamError(f"--fps {args.fps}: must be in [1, 60]")
+    if not 0.1 <= args.speed <= 1000:
+        raise ParamError(f"--speed {args.speed:g}: must be in [0.1, 1000]")
     if args.workers is not None and args.workers < 1:
         raise ParamError(f"--workers {args.workers}: must be >= 1")
     outputs = trajectory_outputs(args)
@@ -176,7 +178,9 @@ def _mission_video(args: argparse.Namespace, scene: RpvScene, run: MissionRun, p
     from springworm_sim.mission.run import HEAD_CAMERA, OVERVIEW_CAMERA, render_mission
 
     camera = HEAD_CAMERA if args.camera == "head" else OVERVIEW_CAMERA
-    render_mission(scene, run, path, camera, fps=args.fps, progress=not args.quiet)
+    render_mission(
+        scene, run, path, camera, fps=args.fps, progress=not args.quiet, speed=args.speed
+    )
 
 
 def add_mission_command(sub: Subparsers) -> None:
@@ -214,7 +218,15 @@ def add_mission_command(sub: Subparsers) -> None:
         type=int,
         default=10,
         metavar="N",
-        help="video frames per simulated second (the video plays at the mission's real pace)",
+        help="video frames per second of the video",
+    )
+    p.add_argument(
+        "--speed",
+        type=float,
+        default=1.0,
+        metavar="X",
+        help="the video plays X times the mission's real pace (default 1; the whole "
+        "inspection is about 4 simulated hours: --speed 60 shows it in 4 minutes)",
     )
     p.add_argument(
         "--report",

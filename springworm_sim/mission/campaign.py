@@ -249,7 +249,8 @@ def join(scene: RpvScene, runs: Sequence[MissionRun], wall_time_s: float) -> Mis
 
 
 def _joined_trajectory(trajs: Sequence[Trajectory]) -> Trajectory:
-    """Trajectories end to end, each one's clock starting a sample after the last one's end."""
+    """Trajectories end to end, each one's clock starting a sample after the last one's end;
+    ``info["sortie_starts"]``: the sample each one starts at."""
     dt = trajs[0].time[1] - trajs[0].time[0]
     offsets = np.cumsum([0.0, *(t.time[-1] + dt for t in trajs[:-1])])
 
@@ -276,5 +277,8 @@ def _joined_trajectory(trajs: Sequence[Trajectory]) -> Trajectory:
         wall_time_s=sum(t.wall_time_s for t in trajs),
         qpos_final=trajs[-1].qpos_final,
         controls=cat("controls"),
-        info={"commands": [c for t in trajs for c in t.info.get("commands", [])]},
+        info={
+            "commands": [c for t in trajs for c in t.info.get("commands", [])],
+            "sortie_starts": np.cumsum([0, *(len(t.time) for t in trajs[:-1])]).tolist(),
+        },
     )

@@ -60,16 +60,21 @@ def report_files(report: Path) -> tuple[Path, Path]:
 
 def head_map(scene: RpvScene, run: MissionRun, path: Path) -> None:
     """The head from above: each nozzle a disc coloured by its weld's coverage, the worm's
-    track, the start and the hole, each crack a cross (red where found)."""
+    track (each sortie's from its start), the access holes, each crack a cross (red where
+    found)."""
     layout, welds = scene.vessel, run.metrics["welds"]
     fig, ax = plt.subplots(figsize=(7, 7))
     cmap = plt.get_cmap("viridis")
     for (x, y), row in zip(layout.axes, welds, strict=True):
         ax.add_patch(Circle((x, y), layout.weld_radius, color=cmap(row["coverage"])))
     track = metrics.body_centre(run.traj)
-    ax.plot(track[:, 0], track[:, 1], color="tab:orange", lw=1.5, label="the worm's track")
-    ax.plot(*layout.start[:2], "o", color="tab:orange", label="start")
-    ax.plot(*layout.hole[:2], "s", color="black", label="access hole")
+    starts = run.traj.info.get("sortie_starts", [0])
+    for n, (first, end) in enumerate(zip(starts, [*starts[1:], len(track)], strict=True)):
+        label = "the worm's track" + (f" ({len(starts)} sorties)" if len(starts) > 1 else "")
+        ax.plot(*track[first:end, :2].T, color="tab:orange", lw=1.2, label=None if n else label)
+        ax.plot(*track[first, :2], "o", color="tab:orange", label=None if n else "start")
+    holes = np.array([port.centre for port in layout.ports])
+    ax.plot(*holes[:, :2].T, "s", color="black", ls="none", label="access holes")
     ax.add_patch(Circle((0, 0), layout.wall_radius, fill=False, color="grey", lw=1))
     for row in run.metrics["cracks"]:
         k = layout.weld_names.index(row["weld"])

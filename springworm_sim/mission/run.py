@@ -129,17 +129,26 @@ def render_mission(
     camera: str = OVERVIEW_CAMERA,
     fps: int = 10,
     progress: bool = True,
+    speed: float = 1.0,
 ) -> int:
-    """The mission replayed from ``camera`` (the overview or ``HEAD_CAMERA``), the weld in view
-    ringed; returns the frame count. The vessel is dark: the overview is a viewer's aid, lit
-    by a render-only headlight; the head camera sees by the worm's own lamp."""
+    """The mission replayed from ``camera`` (the overview or ``HEAD_CAMERA``) at ``speed``
+    times its real pace, the weld in view ringed; returns the frame count. The vessel is
+    dark: the overview is a viewer's aid, lit by a render-only headlight; the head camera sees
+    by the worm's own lamp."""
     model = scene.spec.compile()
     if camera == OVERVIEW_CAMERA:
         light_up(model)
     decorate = weld_marker(scene, run.views)
     traj = run.traj
     return render_video(
-        model, traj.time, traj.qpos, path, camera, fps=fps, progress=progress, decorate=decorate
+        model,
+        traj.time / speed,
+        traj.qpos,
+        path,
+        camera,
+        fps=fps,
+        progress=progress,
+        decorate=decorate,
     )
 
 

@@ -119,6 +119,7 @@ def test_a_command_stream_that_is_not_text_is_refused(tmp_path):
         (["--scope", "all"], "--scope all"),
         (["--scene", "rpv:entry=0"], "--scope full: enters by the ports it needs"),
         (["--workers", "0"], "--workers 0: must be >= 1"),
+        (["--speed", "0"], "--speed 0: must be in [0.1, 1000]"),
         (["--video", "m.avi"], "expected an .mp4 or .gif file"),
         (["--phases", "p.json"], "--phases p.json: expected a .csv file"),
     ],

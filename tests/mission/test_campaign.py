@@ -35,3 +35,4 @@ def test_sorties_joined_are_graded_as_one_inspection(one_leg):
     assert one["completed"] and not m["completed"]
     t = joined.traj.time
     assert len(t) == 2 * len(run.traj.time) and np.all(np.diff(t) > 0)
+    assert joined.traj.info["sortie_starts"] == [0, len(run.traj.time)]  # the map's tracks
