@@ -25,7 +25,7 @@ def main(argv: list[str]) -> None:
     """Plan, fly the one sortie, print each look's offsets."""
     port, index = int(argv[0]), int(argv[1])
     seed = int(argv[2]) if len(argv) > 2 else 0
-    plan = plan_ports("rpv", Params())[port - 1]
+    plan = next(p for p in plan_ports("rpv", Params()) if p.port == port)
     tour = plan.tours[index]
     scene = reactor_scene(build_scene(plan.spec, Params()))
     traj, _ = run_mission(scene, tour, MissionParams(max_duration=2 * tour.estimated_s), True, seed)

@@ -107,6 +107,29 @@ class Scenario:
 
 
 FIG8 = "article Fig. 8 / issue 3 table"
+
+
+def _whole_inspection(name: str, scene: str, how: str) -> Scenario:
+    """The whole inspection of the head on ``scene`` (which port it enters by first): every
+    weld all round, in and out on every sortie; hours of simulated time, so only when named."""
+    return Scenario(
+        name,
+        "weld_coverage_min",
+        (
+            equals("completed", True, f"issue 20: the whole inspection, {how}"),
+            equals("entered", True, "article Fig. 10: in through the 100 mm hole"),
+            equals("exited", True, "issue 20: out through the hole at the end of every sortie"),
+            HOLDS,
+            at_least("weld_coverage_min", 1.0, "issue 20: every weld imaged all round"),
+            at_most("collisions", 0, "the worm passes between the nozzles without touching them"),
+        ),
+        scene=scene,
+        kind="inspection",
+        duration=36000.0,
+        on_request=True,
+    )
+
+
 SCENARIOS: tuple[Scenario, ...] = (
     Scenario("validation", "pitch max head position error (mm)", kind="validation"),
     Scenario(
@@ -275,22 +298,8 @@ SCENARIOS: tuple[Scenario, ...] = (
         kind="mission",
         duration=600.0,
     ),
-    Scenario(
-        "rpv_full",
-        "weld_coverage_min",
-        (
-            equals("completed", True, "issue 20: the whole inspection, every sortie in and out"),
-            equals("entered", True, "article Fig. 10: in through the 100 mm hole"),
-            equals("exited", True, "issue 20: out through the hole at the end of every sortie"),
-            HOLDS,
-            at_least("weld_coverage_min", 1.0, "issue 20: every weld imaged all round"),
-            at_most("collisions", 0, "the worm passes between the nozzles without touching them"),
-        ),
-        scene="rpv",
-        kind="inspection",
-        duration=36000.0,
-        on_request=True,
-    ),
+    _whole_inspection("rpv_full", "rpv", "every sortie in and out"),
+    _whole_inspection("rpv_full_port2", "rpv:entry=2", "in by port 2 first, as by port 1"),
 )
 """Every benchmark by name: the [locomotion] table, its negative controls and the validation."""
 

@@ -109,7 +109,7 @@ def _full(
         raise ParamError("--route: gives one sortie's route; use it with --scope sortie")
     workers = args.workers or os.cpu_count() or 1
     done = inspect_head(spec, params, progress=not args.quiet, seed=args.seed, workers=workers)
-    tours = [(n, tour) for n, p in enumerate(done.plans, 1) for tour in p.tours]
+    tours = [(p.port, tour) for p in done.plans for tour in p.tours]
     predicted = np.any([p.survey.predicted for p in done.plans], axis=0)
     plan = {
         "route": "survey",

@@ -72,9 +72,10 @@ class Campaign:
 
 @dataclass(frozen=True)
 class PortPlan:
-    """The sorties by one port: its scene spec (the fixture in that port), scene, survey and
-    tours."""
+    """The sorties by one port: its number, its scene spec (the fixture in that port), scene,
+    survey and tours."""
 
+    port: int
     spec: str
     scene: RpvScene
     survey: Survey
@@ -94,31 +95,42 @@ class Inspection:
         return [(plan.spec, tour) for plan in self.plans for tour in plan.tours]
 
 
-def entry_scene(spec: str, params: Params, port: int = 1) -> tuple[str, RpvScene]:
-    """The ``rpv`` scene spec with the deployment fixture in ``port``, and its scene; refused
-    if the spec sets ``entry`` (the inspection chooses the ports)."""
+def first_port(spec: str) -> tuple[str, int]:
+    """The ``rpv`` scene spec less its ``entry`` option, and the port the inspection enters by
+    first: ``entry`` (1 or 2), port 1 if it has none."""
     name, options = parse_spec(spec, "scene")
     if name != "rpv":
         raise ParamError(f"--scene {spec}: the mission runs on the rpv scene")
-    if "entry" in options:
+    entry = options.pop("entry", "1")
+    if entry not in ("1", "2"):
         raise ParamError(
-            "--scope full: enters by the ports it needs; drop entry from --scene, or use "
-            "--scope sortie"
+            f"--scene {spec}: --scope full enters by port 1 or 2 first (entry=1 or 2), got "
+            f"entry={entry}"
         )
+    rest = ",".join(f"{key}={value}" for key, value in options.items())
+    return f"{name}:{rest}" if rest else name, int(entry)
+
+
+def entry_scene(spec: str, params: Params, port: int = 1) -> tuple[str, RpvScene]:
+    """The ``rpv`` scene spec (less any ``entry``) with the deployment fixture in ``port``,
+    and its scene."""
+    spec, _ = first_port(spec)
     spec = f"{spec}{',' if ':' in spec else ':'}entry={port}"
     return spec, reactor_scene(build_scene(spec, params))
 
 
 def plan_ports(spec: str, params: Params) -> tuple[PortPlan, ...]:
-    """The survey by port 1, and if its fixture hides part of a ring from every place the worm
-    can reach from there (the welds either side of it), the survey by port 2 of what is left
-    (what port 1's survey images wherever the worm stands counts as seen); one clear error
-    naming the welds if even that leaves some of a ring unseen."""
-    first = _port_plan(spec, params, 1, None, require_all=False)
+    """The survey by the first port (``first_port``), and if its fixture hides part of a ring
+    from every place the worm can reach from there (the welds either side of it), the survey
+    by the other port of what is left (what the first's survey images wherever the worm
+    stands counts as seen); one clear error naming the welds if even that leaves some of a
+    ring unseen."""
+    spec, port = first_port(spec)
+    first = _port_plan(spec, params, port, None, require_all=False)
     sure = first.survey.predicted & ~first.survey.fragile
     if sure.all():
         return (first,)
-    return first, _port_plan(spec, params, 2, sure, require_all=True)
+    return first, _port_plan(spec, params, 3 - port, sure, require_all=True)
 
 
 def _port_plan(
@@ -141,7 +153,7 @@ def _port_plan(
         require_all=require_all,
         covered=covered,
     )
-    return PortPlan(spec, scene, survey, plan_tours(survey, layout=layout))
+    return PortPlan(port, spec, scene, survey, plan_tours(survey, layout=layout))
 
 
 def inspect_head(

@@ -73,9 +73,10 @@ class Pilot:
     # (point, steer): waypoints from the start to the route's, the first the start itself
     approach: tuple[tuple[np.ndarray, bool], ...] = ()
     surface: Surface | None = None  # its normal is the one to steer about; the head's if None
-    # whether the worm, at this centre with this axis, can turn by this much (rad) on the spot
-    # clear of everything: a look that cannot is skipped, as an operator watching would
-    turn_clear: Callable[[np.ndarray, np.ndarray, float], bool] | None = None
+    # whether the worm, at this centre with this axis (tail plate to head plate) and its spring
+    # this much (m) shorter than at the start, can turn by this much (rad) on the spot clear of
+    # everything: a look that cannot is skipped, as an operator watching would
+    turn_clear: Callable[[np.ndarray, np.ndarray, float, float], bool] | None = None
     burst: int = BURST
     name: str = "mission"
     direction: str = "forward"
@@ -108,6 +109,7 @@ class Pilot:
         self._goal = 0
         self._heading_for = -1  # the goal the last burst of strides went towards
         self._origin = points[0][0]  # where the line to the next waypoint starts
+        self._span = 0.0  # tail plate to head plate at the start, the spring at rest
         # Every burst's steps join one program, which chains them and keeps their logs.
         self._program: Program | None = None
 
@@ -133,6 +135,7 @@ class Pilot:
         normal = self.surface.normal(centre) if self.surface else centre / np.linalg.norm(centre)
         axis = head - tail
         axis -= (axis @ normal) * normal
+        self._span = self._span or float(np.linalg.norm(axis))
         while self._goal < len(self._goals):
             goal = self._goals[self._goal]
             if goal.look is not None:  # turn on the spot to look that way, once
@@ -184,12 +187,13 @@ class Pilot:
         """As much of ``turn`` (rad) as the worm can make on the spot clear of everything, in
         whole steps of the gait's resolution; none, counted as skipped, if that is under
         half of it."""
-        if not turn or self.turn_clear is None or self.turn_clear(centre, axis, turn):
+        shorter = max(0.0, self._span - float(np.linalg.norm(axis)))
+        if not turn or self.turn_clear is None or self.turn_clear(centre, axis, turn, shorter):
             return turn
         steps = round(abs(turn) / ANGLE_RESOLUTION)
         for k in range(steps - 1, (steps + 1) // 2 - 1, -1):
             part = math.copysign(k * ANGLE_RESOLUTION, turn)
-            if self.turn_clear(centre, axis, part):
+            if self.turn_clear(centre, axis, part, shorter):
                 self.shortened += 1
                 return part
         self.skipped += 1

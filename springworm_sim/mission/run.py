@@ -8,6 +8,7 @@ contacts with nozzles), so the physics loop stays what every other rollout runs.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from functools import partial
@@ -18,6 +19,7 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
+from springworm_sim.control.phases import TURN_CONTRACTION, TURN_STEP
 from springworm_sim.mission.coverage import cracks_found, ring_coverage
 from springworm_sim.mission.geodesic import rotate
 from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at
@@ -153,15 +155,29 @@ def render_mission(
 
 
 def _turn_clear(
-    layout: VesselLayout, room: RouteParams, centre: np.ndarray, axis: np.ndarray, turn: float
+    layout: VesselLayout,
+    room: RouteParams,
+    centre: np.ndarray,
+    axis: np.ndarray,
+    turn: float,
+    shorter: float,
 ) -> bool:
-    """Whether the worm at ``centre`` with its axis along ``axis`` can turn by ``turn`` (rad)
-    on the spot with its outline keeping ``room.margin`` from every nozzle, weld and the wall
-    (as the route planner checks a turn, from where the worm really is: ``LOOK_MARGIN``)."""
+    """Whether the worm at ``centre`` with its axis along ``axis``, its spring ``shorter`` (m)
+    than at rest, can turn by ``turn`` (rad) on the spot with its outline keeping
+    ``room.margin`` from every nozzle, weld and the wall, as the route planner checks a turn,
+    from where the worm really is (``LOOK_MARGIN``), and in the shape it turns in: the gait
+    turns with the spring contracted by ``TURN_CONTRACTION`` from the tail claw, which holds
+    (so the head end comes back, and after a turn the spring stays short), and bent by up to
+    a turning cycle's ``TURN_STEP``, which bows it out by the arc's sag."""
     normal = centre / np.linalg.norm(centre)
     heading = axis / np.linalg.norm(axis)
-    on_spot = Leg(centre, rotate(heading, normal, turn), math.degrees(turn), 0)
-    return leg_problem(layout, room, on_spot, heading) is None
+    half = room.worm_length / 2 - shorter / 2  # where the tail end is now, from the centre
+    length = room.worm_length - max(shorter, TURN_CONTRACTION)
+    middle = centre + (length / 2 - half) * heading
+    sag = length / TURN_STEP * (1 - math.cos(TURN_STEP / 2))
+    shape = dataclasses.replace(room, worm_length=length, worm_width=room.worm_width + 2 * sag)
+    on_spot = Leg(middle, rotate(heading, normal, turn), math.degrees(turn), 0)
+    return leg_problem(layout, shape, on_spot, heading) is None
 
 
 def approach(layout: VesselLayout) -> tuple[tuple[np.ndarray, bool], ...]:

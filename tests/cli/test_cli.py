@@ -117,7 +117,7 @@ def test_a_command_stream_that_is_not_text_is_refused(tmp_path):
         (["--scope", "sortie", "--route", "missing.txt"], "--route missing.txt: file not found"),
         (["--route", "r.txt"], "--route: gives one sortie's route; use it with --scope sortie"),
         (["--scope", "all"], "--scope all"),
-        (["--scene", "rpv:entry=0"], "--scope full: enters by the ports it needs"),
+        (["--scene", "rpv:entry=0"], "--scope full enters by port 1 or 2 first"),
         (["--workers", "0"], "--workers 0: must be >= 1"),
         (["--speed", "0"], "--speed 0: must be in [0.1, 1000]"),
         (["--video", "m.avi"], "expected an .mp4 or .gif file"),

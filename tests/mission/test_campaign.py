@@ -36,3 +36,19 @@ def test_sorties_joined_are_graded_as_one_inspection(one_leg):
     t = joined.traj.time
     assert len(t) == 2 * len(run.traj.time) and np.all(np.diff(t) > 0)
     assert joined.traj.info["sortie_starts"] == [0, len(run.traj.time)]  # the map's tracks
+
+
+def test_the_inspection_enters_by_port_2_first_when_the_scene_says_so():
+    """``rpv:entry=2``: port 2's survey first, and port 1's of what port 2's fixture hides;
+    the two together image every point of every ring."""
+    from springworm_sim.mission.campaign import plan_ports
+    from springworm_sim.params import Params
+
+    plans = plan_ports("rpv:entry=2", Params())
+    assert [p.port for p in plans] == [2, 1]
+    assert (
+        plans[0].spec == "rpv:entry=2"
+        and plans[0].scene.vessel.port is plans[0].scene.vessel.ports[1]
+    )
+    assert np.any([p.survey.predicted for p in plans], axis=0).all()
+    assert len(plans[0].tours) > len(plans[1].tours)

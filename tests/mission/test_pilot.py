@@ -106,7 +106,7 @@ def test_pilot_turns_a_look_as_far_as_is_clear_and_skips_one_it_cannot_half_make
     goals = tuple(Goal(start, False, False, h) for h in looks)
     tour = Tour(route.legs[:1], goals=goals)
 
-    def clear(centre, axis, turn):  # room to turn 30 degrees either way, no more
+    def clear(centre, axis, turn, shorter):  # room to turn 30 degrees either way, no more
         return abs(math.degrees(turn)) <= 30 + 1e-9
 
     pilot = Pilot(params, tour, turn_clear=clear)
