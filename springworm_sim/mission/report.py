@@ -83,8 +83,9 @@ def head_map(scene: RpvScene, run: MissionRun, path: Path) -> None:
     sm = plt.cm.ScalarMappable(cmap=cmap, norm=Normalize(0, 1))
     fig.colorbar(sm, ax=ax, shrink=0.7, label="fraction of the weld's ring imaged")
     ax.set_aspect("equal")
-    ax.set_xlim(-layout.wall_radius, layout.wall_radius)
-    ax.set_ylim(-layout.wall_radius, layout.wall_radius)
+    reach = max(layout.wall_radius, float(np.abs(track[:, :2]).max())) + 0.05  # launch plates
+    ax.set_xlim(-reach, reach)
+    ax.set_ylim(-reach, reach)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.legend(loc="lower left", fontsize=8)
