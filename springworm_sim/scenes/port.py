@@ -12,11 +12,13 @@ deployment fixture that carries the worm through it.
   to be through the wall before it climbs onto the head (a concave bend of the head's slope
   there, 27 degrees on the article's head).
 - The fixture's guides: low-friction (PTFE-faced) rails ``guide_N`` on the deck, as wide apart
-  as the hole's floor, from the launch plate's end to the wall, and inside from the wall
-  flaring out to the shelf's end. The pilot steers in 2 degree steps (the article's angle
-  resolution), which leaves the worm a few millimetres off the hole's axis when it comes back
-  down onto the shelf, more than the hole's millimetre allows; the flare takes it in and the
-  rails line it up with the hole, as a docking guide does.
+  as the hole's floor, from the launch plate's end to the wall, flaring out over its last
+  0.1 m to the wall, and inside from the wall flaring out to the shelf's end. The pilot steers
+  in 2 degree steps (the article's angle resolution), which leaves the worm a few millimetres
+  off the hole's axis when it comes back down onto the shelf, more than the hole's millimetre
+  allows; the flare takes it in and the rails line it up with the hole, as a docking guide
+  does. On the way out the tail claw leads, unguided through the wall; the outer guides'
+  flare takes it in there.
 """
 
 from __future__ import annotations
@@ -40,7 +42,10 @@ GUIDE_HEIGHT = 0.015  # m above the deck: up the claws' sides, under the body
 GUIDE_THICKNESS = 0.008  # m
 GUIDE_STRAIGHT = 0.21  # m of straight guide inside the wall before the flare: the worm's
 # length, so that it is straight in the guides before its tail reaches the hole
-GUIDE_FLARE = 0.01  # m each guide opens out by at the shelf's end
+GUIDE_FLARE = 0.01  # m each guide opens out by at the shelf's end, and the outer ones at the
+# wall: the tail claw leads on the way out, unguided through the wall (measured, sortie 8 of the
+# whole inspection: it reached square outer guide ends 12 to 14 mm off the line and stuck)
+OUTER_FLARE = 0.1  # m outside the wall over which the outer guides close in to the hole's floor
 GUIDE_FRICTION = 0.1  # PTFE on the claws' metal: the guides steer, they do not hold back
 GUIDE_RGBA = (0.9, 0.9, 0.85, 1.0)  # white PTFE
 
@@ -108,7 +113,8 @@ def guide_segments(layout: VesselLayout) -> list[tuple[float, float, float, floa
     half = math.sqrt(port.radius**2 - (port.centre[2] - port.deck_z) ** 2)  # the hole's floor
     straight = port.wall_inner - GUIDE_STRAIGHT
     return [
-        (port.wall_outer + LAUNCH_LENGTH, half, port.wall_outer, half),
+        (port.wall_outer + LAUNCH_LENGTH, half, port.wall_outer + OUTER_FLARE, half),
+        (port.wall_outer + OUTER_FLARE, half, port.wall_outer, half + GUIDE_FLARE),
         (port.wall_inner, half, straight, half),
         (straight, half, port.shelf_end, half + GUIDE_FLARE),
     ]
