@@ -37,6 +37,7 @@ from springworm_sim.params import ParamError, Params
 from springworm_sim.params.io import parse_spec
 from springworm_sim.scenes import build_scene
 from springworm_sim.scenes.rpv import RpvScene
+from springworm_sim.scenes.vessel import VesselLayout
 from springworm_sim.sim.simulation import Trajectory
 
 TIME_ALLOWANCE = 2.0  # times a sortie's estimated time before it is called off
@@ -182,21 +183,24 @@ def fly_campaign(
     workers: int = 1,
 ) -> Campaign:
     """Fly every sortie, each on its scene spec (``workers`` at a time), with a progress bar
-    of sorties, welds covered and simulated time, and grade the whole on ``scene``'s head."""
+    of sorties, welds covered and simulated time, and grade the whole on ``scene``'s head,
+    each sortie's views with its own port's fixture in place."""
     start = time.perf_counter()
+    specs = {spec: reactor_scene(build_scene(spec, params)).vessel for spec, _ in sorties}
+    layouts = [specs[spec] for spec, _ in sorties]
     bar = tqdm(total=len(sorties), unit="sortie", desc="mission", disable=not progress)
     runs: list[MissionRun] = []
     seen = np.zeros((len(scene.vessel.labels), 1), bool)
     for run in _flown(params, sorties, mission, seed, workers):
+        seen = seen | _rings(layouts[len(runs)], run)
         runs.append(run)
-        seen = seen | _rings(scene, run)
         bar.set_postfix(
             welds_covered=f"{int(seen.all(axis=1).sum())}/{len(seen)}",
             sim_s=f"{sum(r.metrics['sim_time_s'] for r in runs):.0f}",
         )
         bar.update(1)
     bar.close()
-    return Campaign(tuple(runs), join(scene, runs, time.perf_counter() - start))
+    return Campaign(tuple(runs), join(scene, runs, time.perf_counter() - start, layouts))
 
 
 def _flown(
@@ -225,23 +229,31 @@ def _fly_sortie(job: tuple[str, Params, Tour, MissionParams | None, int]) -> Mis
     return fly(scene, tour, replace(mission, max_duration=limit), progress=False, seed=seed)
 
 
-def _rings(scene: RpvScene, run: MissionRun) -> np.ndarray:
-    """Which ring points (k, m) the run's head camera imaged."""
+def _rings(layout: VesselLayout, run: MissionRun) -> np.ndarray:
+    """Which ring points (k, m) the run's head camera imaged, on its ``layout``."""
     t = run.traj.time
     every = max(1, round(COVERAGE_SAMPLE_S / (t[1] - t[0])))
     views = run.views
-    rings: np.ndarray = ring_coverage(views.positions[::every], views.frames[::every], scene.vessel)
+    rings: np.ndarray = ring_coverage(views.positions[::every], views.frames[::every], layout)
     return rings
 
 
-def join(scene: RpvScene, runs: Sequence[MissionRun], wall_time_s: float) -> MissionRun:
+def join(
+    scene: RpvScene,
+    runs: Sequence[MissionRun],
+    wall_time_s: float,
+    layouts: Sequence[VesselLayout] = (),
+) -> MissionRun:
     """The sorties one after another as one run: trajectories and views end to end, the
-    inspection graded over all of them, the travel summed or required of every sortie."""
+    inspection graded over all of them (each on its ``layouts`` entry, by default the
+    scene's), the travel summed or required of every sortie."""
     traj = _joined_trajectory([r.traj for r in runs])
     views = Views(
         *(np.concatenate([getattr(r.views, f) for r in runs]) for f in Views.__dataclass_fields__)
     )
-    seen, welds = inspection(scene, traj.time, views)
+    starts = traj.info["sortie_starts"]
+    spans = list(zip(starts, layouts, strict=True)) if layouts else []
+    seen, welds = inspection(scene, traj.time, views, spans)
     grades = [r.metrics for r in runs]
     result: dict[str, Any] = {
         **{key: all(g[key] for g in grades) for key in ALL},

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from springworm_sim.mission.inspection import Optics, camera_view, sight_hits
+from springworm_sim.mission.inspection import Optics, camera_view, fixture_hits, sight_hits
 from springworm_sim.params import ParamError
 from springworm_sim.params.fields import check_ranges
 from springworm_sim.scenes.vessel import Crack, VesselLayout, ring_points
@@ -172,6 +172,9 @@ def _imaged(
     )
     n, p = np.nonzero(ok)
     # a ring point lies just outside its own nozzle, which hides it only from the far side
-    ok[n, p] = ~sight_hits(layout, positions[n], points[p]).any(axis=1)
+    cams, targets = positions[n], points[p]
+    ok[n, p] = ~(
+        sight_hits(layout, cams, targets).any(axis=1) | fixture_hits(layout, cams, targets)
+    )
     seen: np.ndarray = ok.any(axis=0)
     return seen

@@ -25,6 +25,7 @@ import numpy as np
 
 from springworm_sim.params.fields import check_ranges
 from springworm_sim.robot.worm import CAMERA_FOVY_DEG, LAMP_CUTOFF_DEG
+from springworm_sim.scenes.port import GUIDE_HEIGHT, guide_faces
 from springworm_sim.scenes.vessel import VesselLayout
 
 
@@ -173,8 +174,30 @@ def _occluded(layout: VesselLayout, cameras: np.ndarray, welds: np.ndarray) -> n
     """Whether another nozzle stands between each camera (m, 3) and weld (m,)."""
     hit = sight_hits(layout, cameras, layout.feet[welds])
     hit[np.arange(len(welds)), welds] = False  # a weld's own nozzle hides only its far side
-    hidden: np.ndarray = np.any(hit, axis=1)
+    hidden: np.ndarray = np.any(hit, axis=1) | fixture_hits(layout, cameras, layout.feet[welds])
     return hidden
+
+
+def fixture_hits(layout: VesselLayout, cameras: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """Whether the deployment fixture's guides (``scenes.port``) stand between each camera
+    (q, 3) and target point (q, 3): the sight line crosses a guide's inner face lower than the
+    guide's top."""
+    faces = guide_faces(layout.port)
+    hit = np.zeros(len(cameras), bool)
+    if not len(faces):
+        return hit
+    d = (targets - cameras)[:, None, :2]  # (q, 1, 2)
+    e = (faces[:, 1] - faces[:, 0])[None]  # (1, f, 2)
+    w = faces[None, :, 0] - cameras[:, None, :2]  # (q, f, 2)
+    cross = d[..., 0] * e[..., 1] - d[..., 1] * e[..., 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = (w[..., 0] * e[..., 1] - w[..., 1] * e[..., 0]) / cross  # along the sight line
+        u = (w[..., 0] * d[..., 1] - w[..., 1] * d[..., 0]) / cross  # along the face
+    z = cameras[:, None, 2] + s * (targets - cameras)[:, None, 2]
+    top = layout.port.deck_z + GUIDE_HEIGHT
+    crossed = (s >= 0) & (s <= 1) & (u >= 0) & (u <= 1) & (z <= top)
+    hit[:] = crossed.any(axis=1)
+    return hit
 
 
 def sight_hits(layout: VesselLayout, cameras: np.ndarray, targets: np.ndarray) -> np.ndarray:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
@@ -274,17 +275,26 @@ def grade(
 
 
 def inspection(
-    scene: RpvScene, time: np.ndarray, views: Views
+    scene: RpvScene,
+    time: np.ndarray,
+    views: Views,
+    layouts: Sequence[tuple[int, VesselLayout]] = (),
 ) -> tuple[dict[str, Any], list[WeldResult]]:
     """What the head camera saw over the recorded samples at ``time``: the welds inspected
-    and covered, the cracks found, and each weld's inspection."""
+    and covered, the cracks found, and each weld's inspection. ``layouts``: from which sample
+    on which layout holds (the fixture moves with the worm from port to port; by default the
+    scene's throughout): what its guides hide."""
     welds = inspect_welds(time, views.positions, views.frames, scene.vessel)
     every = max(1, round(COVERAGE_SAMPLE_S / (time[1] - time[0])))
-    coverage = ring_coverage(views.positions[::every], views.frames[::every], scene.vessel)
+    spans = list(layouts) or [(0, scene.vessel)]
+    ends = [start for start, _ in spans[1:]] + [len(time)]
+    parts = [
+        (views.positions[start:end:every], views.frames[start:end:every], layout)
+        for (start, layout), end in zip(spans, ends, strict=True)
+    ]
+    coverage = np.any([ring_coverage(*part) for part in parts], axis=0)
+    found = np.any([cracks_found(*part, scene.cracks) for part in parts], axis=0)
     covered = coverage.mean(axis=1)  # each weld's fraction of its ring
-    found = cracks_found(
-        views.positions[::every], views.frames[::every], scene.vessel, scene.cracks
-    )
     result = {
         "welds_total": len(welds),
         "welds_inspected": sum(w.inspected for w in welds),

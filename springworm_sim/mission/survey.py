@@ -23,10 +23,12 @@ Pure geometry, no physics rollout:
    look and the ring points it images (``coverage.imaged``). Where some ring points are still
    unseen, stations on the quarter-pitch lattice near them, each one leg from the tree, add
    their looks. A weld some of whose ring no look images is refused (``ParamError``).
-5. **Cover.** A greedy set cover picks looks, the most new points per second each adds (its
-   turns and the travel to its station, none where a chosen sortie passes); then a sortie
-   gives way where looks from stations the other sorties pass see all that only it saw, and
-   looks the others make redundant are dropped.
+5. **Cover.** A greedy set multicover picks looks, the most covers per second each adds (its
+   turns and the travel to its station, none where a chosen sortie passes), until each point
+   is seen ``looks_per_point`` times where its looks allow (``mission.redundancy``: a look
+   where the worm turns all round counts twice, as do looks from two stations); then a
+   sortie gives way where looks from stations the other sorties pass give every point the
+   covers it gave, and looks the others make redundant are dropped.
 6. **Sorties.** The chosen stations, farthest first: each sortie goes out along the tree's
    chain of legs to the farthest station still to do, looking there and at the stations on
    the way while its time allows, and comes back by retracing the legs tail first (as
@@ -53,6 +55,7 @@ from springworm_sim.mission.coverage import Camera, imaged, weld_rings
 from springworm_sim.mission.geodesic import footprint, rotate
 from springworm_sim.mission.inspection import Optics, camera_view
 from springworm_sim.mission.leg import TURN_STEP_DEG, Leg, leg_to
+from springworm_sim.mission.redundancy import Multicover
 from springworm_sim.mission.room import (
     SWEEP_STEP,
     RouteParams,
@@ -92,6 +95,11 @@ class SurveyParams:
     # arrives up to about 25 mm to the side)
     heading_tolerance_deg: float = 3.0  # degrees a look's heading may be off (measured: the
     # gait's 2 degree steps, turns ending up to 3 degrees short)
+    looks_per_point: int = 2  # covers wanted at each ring point where its looks allow: a look
+    # where the worm turns all round counts as two, looks at tight stations count one each when
+    # their stations are twice the place tolerance apart (measured: with one, the whole
+    # inspection lost 1 to 4 points of six rings, each seen from one tight station whose looks
+    # the worm, off it, could not turn to; ``mission.redundancy``)
 
     def __post_init__(self) -> None:
         limits = {
@@ -105,6 +113,10 @@ class SurveyParams:
             "heading_tolerance_deg": (0.0, 30.0),
         }
         check_ranges(self, "survey", limits)
+        if self.looks_per_point not in (1, 2):
+            raise ParamError(
+                f"survey.looks_per_point: must be 1 or 2, got {self.looks_per_point!r}"
+            )
         steps = self.look_step_deg / TURN_STEP_DEG
         if abs(steps - round(steps)) > 1e-9:
             raise ParamError(
@@ -221,14 +233,17 @@ class Sortie:
 @dataclass(frozen=True)
 class Survey:
     """The sorties, the coverage their looks are predicted to give (welds k, ring points m),
-    where the worm can stop (s, 3): each station once for each way it can arrive there, and
-    the ring points predicted only with the worm exactly on its station (k, m; the rest are
-    imaged wherever within ``SurveyParams``' tolerances it stands)."""
+    where the worm can stop (s, 3): each station once for each way it can arrive there, the
+    ring points predicted only with the worm exactly on its station (k, m; the rest are
+    imaged wherever within ``SurveyParams``' tolerances it stands), and those seen twice
+    (k, m: by a look where the worm turns all round, or from two stations; or on the way
+    in, or by the other port's survey)."""
 
     sorties: tuple[Sortie, ...]
     predicted: np.ndarray
     stations: np.ndarray
     fragile: np.ndarray
+    twice: np.ndarray
 
     def look_poses(self) -> tuple[np.ndarray, np.ndarray]:
         """Every sortie's look poses: camera positions (n, 3) and frames (n, 3, 3)."""
@@ -360,10 +375,13 @@ def plan_survey(
     coverable = (np.any(looks.seen, axis=0) | passed).reshape(shape)
     if require_all and not coverable.all():
         raise ParamError(_refusal(layout, camera, optics, looks, ~coverable))
-    chosen = _prune(tree, looks, _cover(params, tree, looks))
+    chosen = _prune(params, tree, looks, _cover(params, tree, looks))
     predicted = (np.any(looks.seen[chosen], axis=0) | passed).reshape(shape)
+    twice = (_multicover(params, tree, looks).covers(np.array(chosen)) >= 2) | passed
     sorties = _sorties(params, tree, entry, entry_heading, looks, chosen)
-    return Survey(sorties, predicted, tree.places, predicted & fragile.reshape(shape))
+    return Survey(
+        sorties, predicted, tree.places, predicted & fragile.reshape(shape), twice.reshape(shape)
+    )
 
 
 def _lattice(layout: VesselLayout, route: RouteParams, spacing: float, checker: bool) -> np.ndarray:
@@ -506,12 +524,14 @@ def _refine(
     stations: np.ndarray,
     passed: np.ndarray,
 ) -> tuple[_Tree, _Looks]:
-    """More states where the stations leave ring points unseen: the quarter-pitch lattice's
-    points within the camera's reach of them and ``NEAR`` a state, from which some heading
-    would image one, each one clear leg from the quickest such state; the tree and looks with
-    theirs. ``passed``: the points seen on the way in already."""
+    """More states where the stations leave ring points unseen, or seen fewer than
+    ``looks_per_point`` times (``_multicover``): the quarter-pitch lattice's points within the
+    camera's reach of them and ``NEAR`` a state, from which some heading would image one, each
+    one clear leg from the quickest such state; the tree and looks with theirs. ``passed``:
+    the points seen on the way in already."""
     rings = weld_rings(layout, camera.ring_points)
-    unseen = ~(np.any(looks.seen, axis=0) | passed)
+    wanted = params.looks_per_point
+    unseen = (_multicover(params, tree, looks).demand(wanted) < wanted) & ~passed
     if not unseen.any():
         return tree, looks
     points, normals = rings.points.reshape(-1, 3)[unseen], rings.normals.reshape(-1, 3)[unseen]
@@ -733,35 +753,46 @@ def _stances(
 
 
 def _cover(params: SurveyParams, tree: _Tree, looks: _Looks) -> list[int]:
-    """A greedy set cover of every point the looks image, weighed by time: the look that adds
-    the most points per second it adds to the survey (its turns and hold, and the travel:
-    none from a station a chosen look's sortie passes, the way on from the end of one, else a
-    new sortie's round trip; ties to the lower index), less those the others then make
-    redundant (``_needed``)."""
+    """A greedy set multicover of every point the looks image, each ``looks_per_point`` times
+    from stations apart where it can be (``mission.redundancy``), weighed by time: the look
+    that brings the most points nearer their demand per second it adds to the survey (its
+    turns and hold, and the travel: none from a station a chosen look's sortie passes, the way
+    on from the end of one, else a new sortie's round trip; ties to the lower index), less
+    those the others then make redundant (``Multicover.needed``)."""
+    problem = _multicover(params, tree, looks)
+    demand = problem.demand(params.looks_per_point)
+    cover = problem.start(np.zeros(0, int), demand)
     own = np.array([params.station_s((float(t),)) for t in looks.turns]) + 1e-9
-    seen = looks.seen.copy()
-    gain = seen.sum(axis=1)
+    every = np.arange(len(looks.states))
     chosen: list[int] = []
     passed = np.zeros(len(tree.states), bool)  # on the way to a chosen look, from the entry
     passed[0] = True
+    gain = cover.gains(every)
     while gain.max() > 0:
         cost = own + _travel(tree, passed)[looks.states]
         best = int(np.argmax(gain / cost))
         chosen.append(best)
         passed[tree.chain(int(looks.states[best]))] = True
-        newly = np.flatnonzero(seen[best])
-        gain -= seen[:, newly].sum(axis=1)
-        seen[:, newly] = False
-    return _needed(looks, chosen)
+        cover.add(best)
+        gain = cover.gains(every)
+    return problem.needed(chosen, demand)
 
 
-def _needed(looks: _Looks, chosen: list[int]) -> list[int]:
-    """The chosen looks less those the others make redundant, the last first; sorted."""
-    for look in chosen[::-1]:
-        others = [k for k in chosen if k != look]
-        if not (looks.seen[look] & ~looks.seen[others].any(axis=0)).any():
-            chosen = others
-    return sorted(chosen)
+def _multicover(params: SurveyParams, tree: _Tree, looks: _Looks) -> Multicover:
+    """The looks as a multicover problem (``mission.redundancy``): a look where the worm turns
+    all round counts twice (the pilot does not skip it), as do two looks from two stations:
+    the states' places apart by more than twice the place tolerance (so that no one stance of
+    the worm is off both), joined through any within it."""
+    near = np.linalg.norm(tree.places[:, None] - tree.places[None], axis=2)
+    near = near <= 2 * params.place_tolerance
+    station = np.arange(len(tree.states))
+    while True:  # each state takes the least label within reach, until none changes
+        joined = np.where(near, station[None], len(station)).min(axis=1)
+        if (joined == station).all():
+            break
+        station = joined
+    sure = np.array([sweep.free for sweep in tree.sweeps])[looks.states]
+    return Multicover(looks.seen, station[looks.states], sure)
 
 
 def _travel(tree: _Tree, passed: np.ndarray) -> np.ndarray:
@@ -783,10 +814,14 @@ def _travel(tree: _Tree, passed: np.ndarray) -> np.ndarray:
     return travel
 
 
-def _prune(tree: _Tree, looks: _Looks, chosen: list[int]) -> list[int]:
+def _prune(params: SurveyParams, tree: _Tree, looks: _Looks, chosen: list[int]) -> list[int]:
     """Fewer sorties: a sortie's own looks (at stations no other sortie passes), farthest
-    sortie first, give way to looks from stations the others pass when those see all that
-    only its own saw (a greedy cover); again until none does. The chosen looks' indices."""
+    sortie first, give way to looks from stations the others pass when those give every point
+    the covers its own gave (a greedy multicover); again until none does. The chosen looks'
+    indices."""
+    problem = _multicover(params, tree, looks)
+    demand = problem.demand(params.looks_per_point)
+    target = np.minimum(problem.covers(np.array(chosen, int)), demand)
     kept, changed = set(chosen), True
     while changed:
         changed = False
@@ -799,11 +834,10 @@ def _prune(tree: _Tree, looks: _Looks, chosen: list[int]) -> list[int]:
                 others[way] = True
             own = {k for k in kept if not others[looks.states[k]]}
             rest = sorted(kept - own)
-            need = np.any(looks.seen[sorted(own)], axis=0) & ~np.any(looks.seen[rest], axis=0)
-            swap = _greedy(looks.seen, np.flatnonzero(others[looks.states]), need)
+            swap = _greedy(problem, np.flatnonzero(others[looks.states]), rest, target)
             if swap is not None:
                 kept, changed = set(rest) | swap, True
-    return _needed(looks, sorted(kept, key=lambda k: (looks.states[k], k)))
+    return problem.needed(sorted(kept, key=lambda k: (looks.states[k], k)), demand)
 
 
 def _ways(tree: _Tree, looks: _Looks, chosen: set[int]) -> dict[int, list[int]]:
@@ -814,20 +848,21 @@ def _ways(tree: _Tree, looks: _Looks, chosen: set[int]) -> dict[int, list[int]]:
     return {end: way for end, way in ways.items() if end not in passed}
 
 
-def _greedy(seen: np.ndarray, candidates: np.ndarray, need: np.ndarray) -> set[int] | None:
-    """Looks among ``candidates`` that together see every ``need``ed point, picked greedily
-    (most new points first, ties to the lower index); None if they cannot."""
-    points = np.flatnonzero(need)
-    sub = seen[np.ix_(candidates, points)]
+def _greedy(
+    problem: Multicover, candidates: np.ndarray, rest: list[int], target: np.ndarray
+) -> set[int] | None:
+    """Looks among ``candidates`` that with ``rest`` give every point its ``target`` covers,
+    picked greedily (most points nearer their target first, ties to the lower index); None if
+    they cannot."""
+    cover = problem.start(np.array(rest, int), target)
     picked: set[int] = set()
-    todo = np.ones(len(points), bool)
-    while todo.any():
-        gain = sub[:, todo].sum(axis=1)
+    while (cover.covers < target).any():
+        gain = cover.gains(candidates) if len(candidates) else np.zeros(0, int)
         if not len(gain) or gain.max() == 0:
             return None
-        best = int(np.argmax(gain))
-        picked.add(int(candidates[best]))
-        todo &= ~sub[best]
+        best = int(candidates[int(np.argmax(gain))])
+        picked.add(best)
+        cover.add(best)
     return picked
 
 

@@ -18,11 +18,14 @@ deployment fixture that carries the worm through it.
   off the hole's axis when it comes back down onto the shelf, more than the hole's millimetre
   allows; the flare takes it in and the rails line it up with the hole, as a docking guide
   does. On the way out the tail claw leads, unguided through the wall; the outer guides'
-  flare takes it in there.
+  flare takes it in there. They stand up the plates' sides (``GUIDE_HEIGHT``), so that the
+  worm cannot roll over between them; they are lower than the head camera, and they hide
+  from it what lies beyond them lower down (``mission.inspection.fixture_hits``).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 
 import mujoco
@@ -38,7 +41,11 @@ DECK_THICKNESS = 0.02  # m
 LAUNCH_LENGTH = 0.4  # m of deck outside the wall
 DECK_SINK = 0.012  # m the deck reaches on into the head past where the head rises through it
 DECK_RGBA = (0.36, 0.38, 0.42, 1.0)  # a painted fixture, darker than the wall
-GUIDE_HEIGHT = 0.015  # m above the deck: up the claws' sides, under the body
+GUIDE_HEIGHT = 0.045  # m above the deck: up the claws' sides and the plates' (their lower
+# edge is 14 mm up), so that the worm cannot roll more than about 12 degrees between them
+# (measured, sortie 8 of the whole inspection between guides 15 mm tall: holding by one
+# magnet of its head claw as it crossed the shelf's crease, the worm rolled 70 degrees onto
+# its side and jammed in the hole); lower than the head camera, 67 mm up
 GUIDE_THICKNESS = 0.008  # m
 GUIDE_STRAIGHT = 0.21  # m of straight guide inside the wall before the flare: the worm's
 # length, so that it is straight in the guides before its tail reaches the hole
@@ -106,10 +113,9 @@ def _yaw(angle: float) -> np.ndarray:
     return np.array([math.cos(angle / 2), 0.0, 0.0, math.sin(angle / 2)])
 
 
-def guide_segments(layout: VesselLayout) -> list[tuple[float, float, float, float]]:
+def guide_segments(port: Port) -> list[tuple[float, float, float, float]]:
     """The guides' inner faces, each side of the hole's axis: (from, to) as (distance from
     the vessel's axis, half the width between the guides) pairs, outside then inside."""
-    port = layout.port
     half = math.sqrt(port.radius**2 - (port.centre[2] - port.deck_z) ** 2)  # the hole's floor
     straight = port.wall_inner - GUIDE_STRAIGHT
     return [
@@ -118,6 +124,26 @@ def guide_segments(layout: VesselLayout) -> list[tuple[float, float, float, floa
         (port.wall_inner, half, straight, half),
         (straight, half, port.shelf_end, half + GUIDE_FLARE),
     ]
+
+
+@functools.lru_cache(maxsize=16)
+def guide_faces(port: Port) -> np.ndarray:
+    """The guides' inner faces as seen from above, each side of the hole's axis: (f, 2, 2)
+    their ends' horizontal positions; none without the fixture. They stand ``GUIDE_HEIGHT``
+    above the deck, and hide what lies beyond them from a camera lower than that. Cached (by
+    the port, itself): every sight line the survey draws asks."""
+    if not port.fixture:
+        return np.zeros((0, 2, 2))
+    across = np.cross([0.0, 0.0, 1.0], port.inward)[:2]
+    faces = np.array(
+        [
+            [-port.inward[:2] * r + side * w * across for r, w in ((r0, w0), (r1, w1))]
+            for r0, w0, r1, w1 in guide_segments(port)
+            for side in (-1.0, 1.0)
+        ]
+    )
+    faces.flags.writeable = False
+    return faces
 
 
 def add_deck(world: mujoco.MjsBody, params: Params, layout: VesselLayout) -> None:
@@ -133,7 +159,7 @@ def add_deck(world: mujoco.MjsBody, params: Params, layout: VesselLayout) -> Non
     _box(world, params, True, "deck", centre, yaw, size, DECK_RGBA)
     across = np.cross([0.0, 0.0, 1.0], port.inward)
     n = 0
-    for r0, w0, r1, w1 in guide_segments(layout):
+    for r0, w0, r1, w1 in guide_segments(port):
         for side in (-1.0, 1.0):
             a, b = (
                 port.at(r, GUIDE_HEIGHT / 2) + side * w * across for r, w in ((r0, w0), (r1, w1))

@@ -49,9 +49,10 @@ HOLE_DEG = 11.3  # degrees: the hole's line runs in between the outer nozzles to
 # of the lattice corridors x = 5 pitch / 2, y = pitch / 2
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Port:
-    """The access hole and its deployment fixture (world frame, m)."""
+    """The access hole and its deployment fixture (world frame, m); one is itself only (its
+    arrays compare by element), so that it keys caches."""
 
     centre: np.ndarray  # (3,) the hole's centre, mid-wall
     inward: np.ndarray  # (3,) horizontal unit vector along the hole's axis, towards the pole

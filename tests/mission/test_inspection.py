@@ -8,10 +8,11 @@ import pytest
 from springworm_sim.mission.inspection import (
     InspectionParams,
     Optics,
+    fixture_hits,
     inspect_welds,
     looked_at,
 )
-from springworm_sim.scenes.vessel import VesselLayout, vessel_layout
+from springworm_sim.scenes.vessel import RpvGeometry, VesselLayout, vessel_layout
 from tests.mission.layouts import SMALL, look_at, with_nozzles
 
 
@@ -100,3 +101,19 @@ def test_inspection_counts_the_welds_seen_well_enough():
     assert looked_at(eye, turned, layout) == k
     assert looked_at(eye, turned, layout, Optics(lamp_cutoff=math.radians(3.0))) is None
     assert looked_at(segments[6][0], segments[6][1], layout) is None
+
+
+def test_the_fixtures_guides_hide_what_lies_beyond_them_lower_than_their_top():
+    """From the middle of the deck, a point beside the shelf beyond a guide is hidden when
+    the sight line crosses the guide lower than its 45 mm top, and seen over it when higher;
+    without the fixture nothing is hidden."""
+    layout = vessel_layout(RpvGeometry(entry=1))
+    port = layout.port
+    across = np.cross([0.0, 0.0, 1.0], port.inward)
+    camera = port.at(port.wall_inner - 0.05, 0.03)  # 30 mm up
+    low = port.at(port.wall_inner - 0.1, 0.01) + 0.1 * across  # 100 mm aside, 10 mm up
+    high = port.at(port.wall_inner - 0.1, 0.2) + 0.1 * across
+    cameras, targets = np.array([camera, camera]), np.array([low, high])
+    assert fixture_hits(layout, cameras, targets).tolist() == [True, False]
+    bare = vessel_layout(RpvGeometry())
+    assert not fixture_hits(bare, cameras, targets).any()

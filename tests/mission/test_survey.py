@@ -86,6 +86,16 @@ def test_the_looks_image_what_the_plan_predicts_wherever_within_tolerance_the_wo
         assert not (sure & ~shifted).any(), (ahead, aside)
 
 
+def test_the_plan_sees_most_points_twice_where_one_look_sees_three_quarters_twice(survey):
+    """Two covers a point (``looks_per_point``): a look where the worm turns all round, or
+    looks from two stations, so that one skipped look loses nothing. Asked for one, the plan
+    leaves a quarter of the ring points to a single tight station."""
+    once = plan_survey(LAYOUT, ENTRY, HEADING, SurveyParams(looks_per_point=1))
+    assert not (survey.twice & ~survey.predicted).any()
+    assert survey.twice.mean() > 0.9 > 0.8 > once.twice.mean()
+    assert once.predicted.all()
+
+
 def test_every_leg_of_every_sortie_is_clear(survey):
     """Each leg from where the one before ended, whole strides after a whole 2 degree turn,
     clear (sorties share their first legs: each is checked once)."""
@@ -170,7 +180,14 @@ def test_an_entry_where_the_worm_does_not_fit_is_refused():
 
 
 @pytest.mark.parametrize(
-    "bad", [{"tether": 0.0}, {"look_step_deg": 5.0}, {"max_sortie_s": -1.0}, {"look_s": 1e9}]
+    "bad",
+    [
+        {"tether": 0.0},
+        {"look_step_deg": 5.0},
+        {"max_sortie_s": -1.0},
+        {"look_s": 1e9},
+        {"looks_per_point": 3},
+    ],
 )
 def test_survey_limits_out_of_range_are_refused(bad):
     with pytest.raises(ParamError, match="survey\\."):

@@ -35,7 +35,7 @@ def test_every_chain_is_flown_once_and_tours_keep_to_the_sortie_time(plans):
 def test_port_1s_fixture_hides_part_of_two_rings_which_sorties_by_port_2_see(plans):
     first, second = plans  # the article's head needs both ports
     hidden = ~first.survey.predicted
-    assert 0 < hidden.sum() <= 4
+    assert 0 < hidden.sum() <= 8  # the deck and its guides, 45 mm tall, hide 7 points
     assert {first.scene.vessel.labels[k] for k in np.flatnonzero(hidden.any(axis=1))} == {
         "6_3",
         "6_4",
@@ -44,16 +44,17 @@ def test_port_1s_fixture_hides_part_of_two_rings_which_sorties_by_port_2_see(pla
 
 
 def test_the_tours_looks_and_the_ways_in_image_every_point_of_every_ring(plans):
-    layout = plans[0].scene.vessel
-    poses = [way_in(p.scene.vessel) for p in plans]
+    """Each port's looks and way in, with that port's fixture in place (it moves with the
+    worm: the other port's guides hide nothing then)."""
+    seen = np.zeros((37, 36), bool)
     for plan in plans:
         looks = [g for t in plan.tours for g in t.goals if g.look is not None]
-        poses.append(
-            camera_pose(np.array([g.point for g in looks]), np.array([g.look for g in looks]))
-        )
-    positions = np.concatenate([p for p, _ in poses])
-    frames = np.concatenate([f for _, f in poses])
-    assert ring_coverage(positions, frames, layout).all()
+        for positions, frames in (
+            way_in(plan.scene.vessel),
+            camera_pose(np.array([g.point for g in looks]), np.array([g.look for g in looks])),
+        ):
+            seen |= ring_coverage(positions, frames, plan.scene.vessel)
+    assert seen.all()
 
 
 def test_a_tour_flies_each_leg_out_once_and_back_once_and_ends_back_on_its_way_in(plans):
