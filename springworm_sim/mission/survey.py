@@ -375,9 +375,12 @@ def plan_survey(
     coverable = (np.any(looks.seen, axis=0) | passed).reshape(shape)
     if require_all and not coverable.all():
         raise ParamError(_refusal(layout, camera, optics, looks, ~coverable))
-    chosen = _prune(params, tree, looks, _cover(params, tree, looks))
+    multicover = _multicover(params, tree, looks)
+    demand = multicover.demand(params.looks_per_point)
+    chosen = _cover(params, tree, looks, multicover, demand)
+    chosen = _prune(tree, looks, multicover, demand, chosen)
     predicted = (np.any(looks.seen[chosen], axis=0) | passed).reshape(shape)
-    twice = (_multicover(params, tree, looks).covers(np.array(chosen)) >= 2) | passed
+    twice = (multicover.covers(np.array(chosen)) >= 2) | passed
     sorties = _sorties(params, tree, entry, entry_heading, looks, chosen)
     return Survey(
         sorties, predicted, tree.places, predicted & fragile.reshape(shape), twice.reshape(shape)
@@ -752,15 +755,15 @@ def _stances(
     return stances
 
 
-def _cover(params: SurveyParams, tree: _Tree, looks: _Looks) -> list[int]:
+def _cover(
+    params: SurveyParams, tree: _Tree, looks: _Looks, problem: Multicover, demand: np.ndarray
+) -> list[int]:
     """A greedy set multicover of every point the looks image, each ``looks_per_point`` times
     from stations apart where it can be (``mission.redundancy``), weighed by time: the look
     that brings the most points nearer their demand per second it adds to the survey (its
     turns and hold, and the travel: none from a station a chosen look's sortie passes, the way
     on from the end of one, else a new sortie's round trip; ties to the lower index), less
     those the others then make redundant (``Multicover.needed``)."""
-    problem = _multicover(params, tree, looks)
-    demand = problem.demand(params.looks_per_point)
     cover = problem.start(np.zeros(0, int), demand)
     own = np.array([params.station_s((float(t),)) for t in looks.turns]) + 1e-9
     every = np.arange(len(looks.states))
@@ -814,13 +817,13 @@ def _travel(tree: _Tree, passed: np.ndarray) -> np.ndarray:
     return travel
 
 
-def _prune(params: SurveyParams, tree: _Tree, looks: _Looks, chosen: list[int]) -> list[int]:
+def _prune(
+    tree: _Tree, looks: _Looks, problem: Multicover, demand: np.ndarray, chosen: list[int]
+) -> list[int]:
     """Fewer sorties: a sortie's own looks (at stations no other sortie passes), farthest
     sortie first, give way to looks from stations the others pass when those give every point
     the covers its own gave (a greedy multicover); again until none does. The chosen looks'
     indices."""
-    problem = _multicover(params, tree, looks)
-    demand = problem.demand(params.looks_per_point)
     target = np.minimum(problem.covers(np.array(chosen, int)), demand)
     kept, changed = set(chosen), True
     while changed:
