@@ -108,12 +108,16 @@ def _full(
     if args.route:
         raise ParamError("--route: gives one sortie's route; use it with --scope sortie")
     workers = args.workers or os.cpu_count() or 1
-    done = inspect_head(spec, params, progress=not args.quiet, seed=args.seed, workers=workers)
+    rounds = {} if args.revisits is None else {"revisits": args.revisits}
+    done = inspect_head(
+        spec, params, progress=not args.quiet, seed=args.seed, workers=workers, **rounds
+    )
     tours = [(p.port, tour) for p in done.plans for tour in p.tours]
     predicted = np.any([p.survey.predicted for p in done.plans], axis=0)
     plan = {
         "route": "survey",
         "sortie_ports": [n for n, _ in tours],
+        "sortie_rounds": [p.round for p in done.plans for _ in p.tours],
         "sortie_waypoints_mm": [_mm(np.array([g.point for g in t.goals])) for _, t in tours],
         "sortie_estimated_s": [t.estimated_s for _, t in tours],
         "predicted_coverage": float(predicted.mean()),
@@ -249,6 +253,13 @@ def add_mission_command(sub: Subparsers) -> None:
         help="full: the whole inspection, in through the hole and out, every sortie the survey "
         "plans to see every weld all round; sortie: one sortie from the scene's start, up to "
         "the top and back (the quick bench's) (default: full)",
+    )
+    p.add_argument(
+        "--revisits",
+        type=int,
+        metavar="N",
+        help="with --scope full: rounds of sorties planned, after the footage is reviewed, to "
+        "the parts of rings not yet imaged (0 to 10; default: 2, mission.campaign.REVISITS)",
     )
     p.add_argument(
         "--workers",

@@ -6,6 +6,12 @@ Each sortie is a rollout of its own from the scene's start: it ends back on the 
 sets the worm square on the plate for the next. Sorties share nothing, so they fly in parallel
 processes, and the result does not depend on how many: each rollout is deterministic.
 
+After the planned sorties the operator reviews the footage, as a real inspection does: the
+ring points the head camera imaged, in every sortie's views, count as seen, and the survey plans
+sorties to what is left (``revisits`` rounds at most, each by the ports as the first plan).
+A look the worm could not turn to from where it stood, or one that stood it too far off its
+station, is so flown again, on a tour of its own, arriving otherwise.
+
 The graded whole joins the sorties one after another (``joined``): its coverage and cracks
 are those of every pose of every sortie; its report and video show every sortie.
 """
@@ -15,7 +21,7 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -41,6 +47,8 @@ from springworm_sim.scenes.vessel import VesselLayout
 from springworm_sim.sim.simulation import Trajectory
 
 TIME_ALLOWANCE = 2.0  # times a sortie's estimated time before it is called off
+REVISITS = 2  # rounds of sorties to what the footage so far has not imaged (assumed: an
+# operator goes back for a gap, and a second time; each round costs a sortie or few)
 SUMMED = (
     "collisions",
     "rim_contacts",
@@ -74,13 +82,14 @@ class Campaign:
 @dataclass(frozen=True)
 class PortPlan:
     """The sorties by one port: its number, its scene spec (the fixture in that port), scene,
-    survey and tours."""
+    survey and tours, and the round they fly in (0: the plan; 1 and on: revisits)."""
 
     port: int
     spec: str
     scene: RpvScene
     survey: Survey
     tours: tuple[Tour, ...]
+    round: int = 0
 
 
 @dataclass(frozen=True)
@@ -120,18 +129,25 @@ def entry_scene(spec: str, params: Params, port: int = 1) -> tuple[str, RpvScene
     return spec, reactor_scene(build_scene(spec, params))
 
 
-def plan_ports(spec: str, params: Params) -> tuple[PortPlan, ...]:
+def plan_ports(
+    spec: str, params: Params, seen: np.ndarray | None = None, round: int = 0
+) -> tuple[PortPlan, ...]:
     """The survey by the first port (``first_port``), and if its fixture hides part of a ring
     from every place the worm can reach from there (the welds either side of it), the survey
     by the other port of what is left (what the first's survey images wherever the worm
     stands counts as seen); one clear error naming the welds if even that leaves some of a
-    ring unseen."""
+    ring unseen. A revisit (``round`` 1 and on) plans only what is not ``seen`` (k, m: what
+    the sorties flown so far imaged), each port's plan only if it has a sortie to fly, and
+    leaves out what neither port can image."""
     spec, port = first_port(spec)
-    first = _port_plan(spec, params, port, None, require_all=False)
+    first = _port_plan(spec, params, port, seen, require_all=False, round=round)
     sure = first.survey.predicted & ~first.survey.fragile
-    if sure.all():
-        return (first,)
-    return first, _port_plan(spec, params, 3 - port, sure, require_all=True)
+    if seen is not None:
+        sure |= seen
+    plans = [first]
+    if not sure.all():
+        plans.append(_port_plan(spec, params, 3 - port, sure, seen is None, round))
+    return tuple(p for p in plans if p.tours or seen is None)
 
 
 def _port_plan(
@@ -140,6 +156,7 @@ def _port_plan(
     port: int,
     covered: np.ndarray | None,
     require_all: bool,
+    round: int = 0,
 ) -> PortPlan:
     """The survey and tours by one port, counting as imaged the ``covered`` ring points (the
     other port's survey's) and what the way in images."""
@@ -154,7 +171,7 @@ def _port_plan(
         require_all=require_all,
         covered=covered,
     )
-    return PortPlan(port, spec, scene, survey, plan_tours(survey, layout=layout))
+    return PortPlan(port, spec, scene, survey, plan_tours(survey, layout=layout), round)
 
 
 def inspect_head(
@@ -164,43 +181,66 @@ def inspect_head(
     progress: bool = True,
     seed: int = 0,
     workers: int = 1,
+    revisits: int = REVISITS,
 ) -> Inspection:
-    """Plan the survey of the head ``spec`` by its ports and fly every sortie: ``springworm
+    """Plan the survey of the head ``spec`` by its ports, fly every sortie, and up to
+    ``revisits`` times plan and fly sorties to what the footage has not imaged: ``springworm
     mission --scope full`` and the ``rpv_full`` benchmark."""
-    plans = plan_ports(spec, params)
-    flights = [(plan.spec, tour) for plan in plans for tour in plan.tours]
-    campaign = fly_campaign(plans[0].scene, params, flights, mission, progress, seed, workers)
-    return Inspection(plans, campaign)
-
-
-def fly_campaign(
-    scene: RpvScene,
-    params: Params,
-    sorties: Sequence[tuple[str, Tour]],
-    mission: MissionParams | None = None,
-    progress: bool = True,
-    seed: int = 0,
-    workers: int = 1,
-) -> Campaign:
-    """Fly every sortie, each on its scene spec (``workers`` at a time), with a progress bar
-    of sorties, welds covered and simulated time, and grade the whole on ``scene``'s head,
-    each sortie's views with its own port's fixture in place."""
+    if not 0 <= revisits <= 10:
+        raise ParamError(f"--revisits {revisits}: must be in [0, 10]")
     start = time.perf_counter()
-    specs = {spec: reactor_scene(build_scene(spec, params)).vessel for spec, _ in sorties}
-    layouts = [specs[spec] for spec, _ in sorties]
-    bar = tqdm(total=len(sorties), unit="sortie", desc="mission", disable=not progress)
-    runs: list[MissionRun] = []
-    seen = np.zeros((len(scene.vessel.labels), 1), bool)
-    for run in _flown(params, sorties, mission, seed, workers):
-        seen = seen | _rings(layouts[len(runs)], run)
-        runs.append(run)
-        bar.set_postfix(
-            welds_covered=f"{int(seen.all(axis=1).sum())}/{len(seen)}",
-            sim_s=f"{sum(r.metrics['sim_time_s'] for r in runs):.0f}",
-        )
-        bar.update(1)
-    bar.close()
-    return Campaign(tuple(runs), join(scene, runs, time.perf_counter() - start, layouts))
+    plans = list(plan_ports(spec, params))
+    scene = plans[0].scene
+    flight = _Flight(scene, params, mission, seed, workers, progress)
+    flight.fly(plans)
+    for round in range(1, revisits + 1):
+        if flight.seen.all():
+            break
+        more = plan_ports(spec, params, flight.seen, round)
+        if not more:
+            break
+        plans += more
+        flight.fly(more)
+    flight.bar.close()
+    joined = join(scene, flight.runs, time.perf_counter() - start, flight.layouts)
+    joined.metrics["revisit_sorties"] = sum(len(p.tours) for p in plans if p.round)
+    return Inspection(tuple(plans), Campaign(tuple(flight.runs), joined))
+
+
+@dataclass
+class _Flight:
+    """The sorties flown so far, on their ports' layouts, and the ring points (k, m) their
+    head camera imaged, with a progress bar of sorties, welds covered and simulated time."""
+
+    scene: RpvScene
+    params: Params
+    mission: MissionParams | None
+    seed: int
+    workers: int
+    progress: bool
+    runs: list[MissionRun] = field(default_factory=list)
+    layouts: list[VesselLayout] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.seen = np.zeros((len(self.scene.vessel.labels), 1), bool)
+        self.bar = tqdm(total=0, unit="sortie", desc="mission", disable=not self.progress)
+
+    def fly(self, plans: Sequence[PortPlan]) -> None:
+        """Fly every sortie of ``plans`` (``workers`` at a time)."""
+        sorties = [(plan.spec, tour) for plan in plans for tour in plan.tours]
+        layouts = [plan.scene.vessel for plan in plans for _ in plan.tours]
+        self.bar.total += len(sorties)
+        self.bar.refresh()
+        flown = _flown(self.params, sorties, self.mission, self.seed, self.workers)
+        for run, layout in zip(flown, layouts, strict=True):
+            self.seen = self.seen | _rings(layout, run)
+            self.runs.append(run)
+            self.layouts.append(layout)
+            self.bar.set_postfix(
+                welds_covered=f"{int(self.seen.all(axis=1).sum())}/{len(self.seen)}",
+                sim_s=f"{sum(r.metrics['sim_time_s'] for r in self.runs):.0f}",
+            )
+            self.bar.update(1)
 
 
 def _flown(
