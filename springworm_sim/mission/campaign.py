@@ -37,8 +37,9 @@ from springworm_sim.mission.run import (
     inspection,
     reactor_scene,
 )
-from springworm_sim.mission.survey import Survey, plan_survey, way_in
+from springworm_sim.mission.survey import Survey, plan_survey
 from springworm_sim.mission.tour import Tour, plan_tours
+from springworm_sim.mission.viewpoint import way_in
 from springworm_sim.params import ParamError, Params
 from springworm_sim.params.io import parse_spec
 from springworm_sim.scenes import build_scene

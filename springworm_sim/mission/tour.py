@@ -25,7 +25,8 @@ from springworm_sim.mission.leg import Leg
 from springworm_sim.mission.pilot import Goal
 from springworm_sim.mission.room import RouteParams, leg_problem
 from springworm_sim.mission.route import Route
-from springworm_sim.mission.survey import Sortie, Survey, SurveyParams
+from springworm_sim.mission.survey import Sortie, Survey
+from springworm_sim.mission.survey_params import SurveyParams
 from springworm_sim.scenes.vessel import VesselLayout
 
 REALIGN_STRIDES = 5  # strides of the leg out and back that puts the worm on its way out:

@@ -11,7 +11,9 @@ from springworm_sim.mission.coverage import Camera, ring_coverage
 from springworm_sim.mission.geodesic import rotate
 from springworm_sim.mission.leg import TURN_STEP_DEG, Leg
 from springworm_sim.mission.room import RouteParams, leg_problem
-from springworm_sim.mission.survey import Survey, SurveyParams, camera_pose, plan_survey
+from springworm_sim.mission.survey import Survey, plan_survey
+from springworm_sim.mission.survey_params import SurveyParams
+from springworm_sim.mission.viewpoint import camera_pose
 from springworm_sim.params import ParamError, Params
 from springworm_sim.scenes import build_scene
 from springworm_sim.scenes.vessel import RpvGeometry, vessel_layout

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from springworm_sim.mission.coverage import ring_coverage
-from springworm_sim.mission.survey import SurveyParams, camera_pose, way_in
+from springworm_sim.mission.survey_params import SurveyParams
 from springworm_sim.mission.tour import PORT_S, REALIGN_STRIDES
+from springworm_sim.mission.viewpoint import camera_pose, way_in
 from springworm_sim.params import Params
 
 
