@@ -19,6 +19,7 @@ and an inspector pausing and stepping past it sees it just as well.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -139,11 +140,17 @@ def inspect_welds(
     layout: VesselLayout,
     optics: Optics | None = None,
     params: InspectionParams | None = None,
+    layouts: Sequence[tuple[int, VesselLayout]] = (),
 ) -> list[WeldResult]:
     """Each weld's inspection over a recorded camera path; each sample stands for the time to
-    the next one."""
+    the next one. ``layouts``: from which sample on which layout holds (``spans``)."""
     params = params or InspectionParams()
-    visible, _ = seen(positions, frames, layout, optics, params)
+    visible = np.concatenate(
+        [
+            seen(positions[part], frames[part], held, optics, params)[0]
+            for part, held in spans(len(times), layouts, layout)
+        ]
+    )
     dt = np.diff(np.asarray(times, float), append=times[-1])
     seen_s = dt @ visible
     closest = np.min(
@@ -153,6 +160,17 @@ def inspect_welds(
         WeldResult(name, bool(s >= params.min_time), float(s), float(c))
         for name, s, c in zip(layout.weld_names, seen_s, closest, strict=True)
     ]
+
+
+def spans(
+    n: int, layouts: Sequence[tuple[int, VesselLayout]], default: VesselLayout
+) -> list[tuple[slice, VesselLayout]]:
+    """The samples of ``n`` that each layout holds for, from ``layouts`` (from which sample on
+    which holds: the fixture moves with the worm from port to port); ``default`` throughout
+    if there are none."""
+    starts = list(layouts) or [(0, default)]
+    ends = [start for start, _ in starts[1:]] + [n]
+    return [(slice(start, end), layout) for (start, layout), end in zip(starts, ends, strict=True)]
 
 
 def looked_at(

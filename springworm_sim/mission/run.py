@@ -23,7 +23,7 @@ from springworm_sim import names
 from springworm_sim.control.phases import TURN_CONTRACTION, TURN_STEP
 from springworm_sim.mission.coverage import cracks_found, ring_coverage
 from springworm_sim.mission.geodesic import rotate
-from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at
+from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at, spans
 from springworm_sim.mission.leg import Leg
 from springworm_sim.mission.pilot import Pilot
 from springworm_sim.mission.room import RouteParams, leg_problem
@@ -284,13 +284,11 @@ def inspection(
     and covered, the cracks found, and each weld's inspection. ``layouts``: from which sample
     on which layout holds (the fixture moves with the worm from port to port; by default the
     scene's throughout): what its guides hide."""
-    welds = inspect_welds(time, views.positions, views.frames, scene.vessel)
+    welds = inspect_welds(time, views.positions, views.frames, scene.vessel, layouts=layouts)
     every = max(1, round(COVERAGE_SAMPLE_S / (time[1] - time[0])))
-    spans = list(layouts) or [(0, scene.vessel)]
-    ends = [start for start, _ in spans[1:]] + [len(time)]
     parts = [
-        (views.positions[start:end:every], views.frames[start:end:every], layout)
-        for (start, layout), end in zip(spans, ends, strict=True)
+        (views.positions[part][::every], views.frames[part][::every], layout)
+        for part, layout in spans(len(time), layouts, scene.vessel)
     ]
     coverage = np.any([ring_coverage(*part) for part in parts], axis=0)
     found = np.any([cracks_found(*part, scene.cracks) for part in parts], axis=0)
