@@ -22,6 +22,7 @@ import time
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
+from itertools import repeat
 from typing import Any
 
 import numpy as np
@@ -252,22 +253,30 @@ def _flown(
     workers: int,
 ) -> Iterator[MissionRun]:
     """Each sortie's run, in order."""
-    jobs = [(spec, params, tour, mission, seed) for spec, tour in sorties]
-    if workers <= 1 or len(jobs) <= 1:
-        yield from map(_fly_sortie, jobs)
+    specs, tours = [spec for spec, _ in sorties], [tour for _, tour in sorties]
+    jobs = (specs, repeat(params), tours, repeat(mission), repeat(seed))
+    if workers <= 1 or len(sorties) <= 1:
+        yield from map(fly_sortie, *jobs)
         return
-    with ProcessPoolExecutor(min(workers, len(jobs))) as pool:
-        yield from pool.map(_fly_sortie, jobs)
+    with ProcessPoolExecutor(min(workers, len(sorties))) as pool:
+        yield from pool.map(fly_sortie, *jobs)
 
 
-def _fly_sortie(job: tuple[str, Params, Tour, MissionParams | None, int]) -> MissionRun:
-    """One sortie, on a scene built where it runs (a process of its own)."""
-    spec, params, tour, mission, seed = job
+def fly_sortie(
+    spec: str,
+    params: Params,
+    tour: Tour,
+    mission: MissionParams | None = None,
+    seed: int = 0,
+    progress: bool = False,
+) -> MissionRun:
+    """One sortie on the scene ``spec``, built where it runs (in a process of its own when
+    sorties fly in parallel), called off at ``TIME_ALLOWANCE`` times its estimated time (or
+    the mission's limit, if longer)."""
     scene = reactor_scene(build_scene(spec, params))
     mission = mission or MissionParams()
-    # A sortie is called off at twice its estimated time (or the mission's limit, if longer).
     limit = max(mission.max_duration, TIME_ALLOWANCE * tour.estimated_s)
-    return fly(scene, tour, replace(mission, max_duration=limit), progress=False, seed=seed)
+    return fly(scene, tour, replace(mission, max_duration=limit), progress=progress, seed=seed)
 
 
 def _rings(layout: VesselLayout, run: MissionRun) -> np.ndarray:

@@ -43,7 +43,7 @@ OVERVIEW_CAMERA = names.OVERVIEW_CAMERA
 DECK_ARRIVAL = 0.11  # m past the shelf's end: the whole worm on the deck inside the wall
 LOOK_MARGIN = 0.01  # m the worm's outline keeps through a look's turn, checked from where it
 # really is: the planner's 20 mm less the worm's place on arrival, which the operator sees;
-# what is left is the turn's own wander (measured, scripts/look_poses.py: up to about 10 mm)
+# what is left is the turn's own wander (measured, scripts/fly_tour.py: up to about 10 mm)
 PATH_SAMPLE_S = 1.0  # s between the points the path length is summed over (not the gait's sway)
 COVERAGE_SAMPLE_S = 0.1  # s between the camera poses the coverage looks from: 10 mm of crawl
 MARK_RGBA = (1.0, 0.85, 0.0, 0.9)

@@ -25,7 +25,7 @@ class SurveyParams:
     # degrees takes about a crawl cycle's 4 s)
     look_s: float = 1.0  # s held still per look (assumed: the inspection's 1 s in view)
     place_tolerance: float = 0.02  # m a look's station may be off along and across the way
-    # (measured, scripts/look_poses.py: the pilot stops within half a 34 mm stride along, and
+    # (measured, scripts/fly_tour.py: the pilot stops within half a 34 mm stride along, and
     # arrives up to about 25 mm to the side)
     heading_tolerance_deg: float = 3.0  # degrees a look's heading may be off (measured: the
     # gait's 2 degree steps, turns ending up to 3 degrees short)
