@@ -10,7 +10,10 @@ After the planned sorties the operator reviews the footage, as a real inspection
 ring points the head camera imaged, in every sortie's views, count as seen, and the survey plans
 sorties to what is left (``revisits`` rounds at most, each by the ports as the first plan).
 A look the worm could not turn to from where it stood, or one that stood it too far off its
-station, is so flown again, on a tour of its own, arriving otherwise.
+station, is so flown again on a tour of its own, arriving otherwise; where the survey has no
+other look for a point it is the same look, which can miss it again the same way. A round
+whose sorties are those of the round before is not flown: the flight is deterministic, so it
+would image nothing new.
 
 The graded whole joins the sorties one after another (``joined``): its coverage and cracks
 are those of every pose of every sortie; its report and video show every sortie.
@@ -18,6 +21,7 @@ are those of every pose of every sortie; its report and video show every sortie.
 
 from __future__ import annotations
 
+import pickle
 import time
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -199,7 +203,7 @@ def inspect_head(
         if flight.seen.all():
             break
         more = plan_ports(spec, params, flight.seen, round)
-        if not more:
+        if not more or _same_sorties(more, plans[-len(more) :]):
             break
         plans += more
         flight.fly(more)
@@ -243,6 +247,14 @@ class _Flight:
                 sim_s=f"{sum(r.metrics['sim_time_s'] for r in self.runs):.0f}",
             )
             self.bar.update(1)
+
+
+def _same_sorties(plans: Sequence[PortPlan], before: Sequence[PortPlan]) -> bool:
+    """Whether ``plans`` fly the sorties ``before`` flew: the same tours by the same ports."""
+    return len(plans) == len(before) and all(
+        a.spec == b.spec and pickle.dumps(a.tours) == pickle.dumps(b.tours)
+        for a, b in zip(plans, before, strict=True)
+    )
 
 
 def _flown(

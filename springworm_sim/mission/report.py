@@ -53,6 +53,9 @@ HEADLINE = (
 )
 
 
+WELD_COLUMNS = "| weld | seen (s) | closest (mm) | ring imaged | not imaged at (deg) | inspected |"
+
+
 def report_files(report: Path) -> tuple[Path, Path]:
     """The map and the contact sheet beside ``report``: ``NAME.png`` and ``NAME_welds.png``."""
     return report.with_suffix(".png"), report.with_name(f"{report.stem}_welds.png")
@@ -172,11 +175,10 @@ def report_markdown(scene: RpvScene, run: MissionRun, report: Path) -> str:
     lines += [f"| `{key}` | {_shown(m[key])} |" for key in HEADLINE]
     lines += ["", f"![the head, each weld coloured by coverage]({head_map_file.name})", ""]
     lines += [f"![the head camera's best view of each weld it saw]({sheet_file.name})", ""]
-    lines += ["## Welds", "", "| weld | seen (s) | closest (mm) | ring imaged | inspected |"]
-    lines += ["|---|---|---|---|---|"]
+    lines += ["## Welds", "", WELD_COLUMNS, "|---|---|---|---|---|---|"]
     lines += [
         f"| {w['name']} | {w['seen_s']:.1f} | {w['closest_mm']:.0f} | "
-        f"{100 * w['coverage']:.0f} % | {w['inspected']} |"
+        f"{100 * w['coverage']:.0f} % | {_angles(w['missed_deg'])} | {w['inspected']} |"
         for w in m["welds"]
     ]
     lines += ["", "## Cracks", ""]
@@ -194,6 +196,11 @@ def report_markdown(scene: RpvScene, run: MissionRun, report: Path) -> str:
 def _shown(value: object) -> str:
     """A metric as the report's table shows it."""
     return f"{value:.3g}" if isinstance(value, float) else str(value)
+
+
+def _angles(degrees: list[float]) -> str:
+    """Ring angles (degrees) as a short list, or a dash for none."""
+    return ", ".join(f"{d:.0f}" for d in degrees) or "-"
 
 
 def _phase(row: dict[str, Any]) -> str:

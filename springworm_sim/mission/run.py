@@ -301,7 +301,7 @@ def inspection(
         "weld_coverage_mean": float(covered.mean()),
         "cracks_placed": len(scene.cracks),
         "cracks_found": int(found.sum()),
-        "welds": [_weld_row(w, c) for w, c in zip(welds, covered, strict=True)],
+        "welds": [_weld_row(w, ring) for w, ring in zip(welds, coverage, strict=True)],
         "cracks": [
             {
                 "weld": scene.vessel.weld_names[c.weld],
@@ -353,15 +353,17 @@ def _path_length_mm(traj: Trajectory, track: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(coarse, axis=0), axis=1).sum() * 1e3)
 
 
-def _weld_row(weld: WeldResult, coverage: float) -> dict[str, Any]:
-    """A weld's inspection as the metrics list it (lengths in mm): seen at all, and the
-    fraction of its ring imaged (``mission.coverage``)."""
+def _weld_row(weld: WeldResult, ring: np.ndarray) -> dict[str, Any]:
+    """A weld's inspection as the metrics list it (lengths in mm): seen at all, the fraction
+    of its ring imaged (``mission.coverage``; ``ring``: which of its points) and the angles
+    (degrees, as ``coverage.weld_rings`` counts them) of the points not imaged."""
     return {
         "name": weld.name,
         "inspected": weld.inspected,
         "seen_s": weld.seen_s,
         "closest_mm": weld.closest_m * 1e3,
-        "coverage": float(coverage),
+        "coverage": float(ring.mean()),
+        "missed_deg": [360.0 * m / len(ring) for m in np.flatnonzero(~ring)],
     }
 
 

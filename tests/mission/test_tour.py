@@ -80,7 +80,7 @@ def test_a_revisit_plans_sorties_to_what_the_footage_missed_and_none_when_nothin
     """After the sorties the operator reviews the footage: a revisit plans only the ring
     points not yet imaged (here a gap in 6_2, near the wall, and one in 4_6), in a sortie or
     two from the first port, whose looks image them; with nothing missed it plans nothing."""
-    from springworm_sim.mission.campaign import plan_ports
+    from springworm_sim.mission.campaign import _same_sorties, plan_ports
 
     labels = plans[0].scene.vessel.labels
     seen = np.any([p.survey.predicted for p in plans], axis=0)
@@ -103,3 +103,7 @@ def test_a_revisit_plans_sorties_to_what_the_footage_missed_and_none_when_nothin
         t.estimated_s for p in plans for t in p.tours
     )
     assert plan_ports("rpv", Params(), np.ones_like(seen), round=1) == ()
+    # The same gaps again plan the same sorties, which the next round does not fly (the
+    # flight is deterministic: it would image nothing new); other gaps plan others.
+    assert _same_sorties(plan_ports("rpv", Params(), seen & ~missed, round=2), more)
+    assert not _same_sorties(plans[:1], more)
