@@ -8,11 +8,12 @@ processes, and the result does not depend on how many: each rollout is determini
 
 After the planned sorties the operator reviews the footage, as a real inspection does: the
 ring points the head camera imaged, in every sortie's views, count as seen, and the survey plans
-sorties to what is left (``revisits`` rounds at most, each by the ports as the first plan).
+sorties to what is left (``revisits`` rounds at most, each by the ports as the first plan,
+the odd rounds by the other port first: the first port's looks have just missed what is left).
 A look the worm could not turn to from where it stood, or one that stood it too far off its
 station, is so flown again on a tour of its own, arriving otherwise; where the survey has no
 other look for a point it is the same look, which can miss it again the same way. A round
-whose sorties are those of the round before is not flown: the flight is deterministic, so it
+whose sorties have all been flown before is not flown: the flight is deterministic, so it
 would image nothing new.
 
 The graded whole joins the sorties one after another (``joined``): its coverage and cracks
@@ -144,8 +145,11 @@ def plan_ports(
     stands counts as seen); one clear error naming the welds if even that leaves some of a
     ring unseen. A revisit (``round`` 1 and on) plans only what is not ``seen`` (k, m: what
     the sorties flown so far imaged), each port's plan only if it has a sortie to fly, and
-    leaves out what neither port can image."""
+    leaves out what neither port can image; an odd round goes in by the other port first, so
+    that a point the first port's looks missed is looked at from elsewhere where it can be."""
     spec, port = first_port(spec)
+    if seen is not None and round % 2:
+        port = 3 - port
     first = _port_plan(spec, params, port, seen, require_all=False, round=round)
     sure = first.survey.predicted & ~first.survey.fragile
     if seen is not None:
@@ -203,7 +207,7 @@ def inspect_head(
         if flight.seen.all():
             break
         more = plan_ports(spec, params, flight.seen, round)
-        if not more or _same_sorties(more, plans[-len(more) :]):
+        if not more or _flown_before(more, plans):
             break
         plans += more
         flight.fly(more)
@@ -249,12 +253,11 @@ class _Flight:
             self.bar.update(1)
 
 
-def _same_sorties(plans: Sequence[PortPlan], before: Sequence[PortPlan]) -> bool:
-    """Whether ``plans`` fly the sorties ``before`` flew: the same tours by the same ports."""
-    return len(plans) == len(before) and all(
-        a.spec == b.spec and pickle.dumps(a.tours) == pickle.dumps(b.tours)
-        for a, b in zip(plans, before, strict=True)
-    )
+def _flown_before(plans: Sequence[PortPlan], before: Sequence[PortPlan]) -> bool:
+    """Whether every sortie of ``plans`` is one of ``before``'s: the same tour by the same
+    port, whose flight (deterministic) would image nothing new."""
+    flown = {(p.spec, pickle.dumps(tour)) for p in before for tour in p.tours}
+    return all((p.spec, pickle.dumps(tour)) in flown for p in plans for tour in p.tours)
 
 
 def _flown(

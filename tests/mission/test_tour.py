@@ -79,8 +79,9 @@ def test_a_tour_flies_each_leg_out_once_and_back_once_and_ends_back_on_its_way_i
 def test_a_revisit_plans_sorties_to_what_the_footage_missed_and_none_when_nothing_is(plans):
     """After the sorties the operator reviews the footage: a revisit plans only the ring
     points not yet imaged (here a gap in 6_2, near the wall, and one in 4_6), in a sortie or
-    two from the first port, whose looks image them; with nothing missed it plans nothing."""
-    from springworm_sim.mission.campaign import _same_sorties, plan_ports
+    few, by the other port first in an odd round (the first port's looks have just missed
+    them), whose looks image them; with nothing missed it plans nothing."""
+    from springworm_sim.mission.campaign import _flown_before, plan_ports
 
     labels = plans[0].scene.vessel.labels
     seen = np.any([p.survey.predicted for p in plans], axis=0)
@@ -88,22 +89,24 @@ def test_a_revisit_plans_sorties_to_what_the_footage_missed_and_none_when_nothin
     missed[labels.index("6_2"), 30:] = True
     missed[labels.index("4_6"), :10] = True
     more = plan_ports("rpv", Params(), seen & ~missed, round=1)
-    assert [p.port for p in more] == [1] and more[0].round == 1
-    revisit = more[0]
-    assert 1 <= len(revisit.tours) <= 2
-    assert (revisit.survey.predicted | (seen & ~missed)).all()
-    layout = revisit.scene.vessel
-    images = ring_coverage(*way_in(layout), layout)
-    for tour in revisit.tours:
-        looks = [g for g in tour.goals if g.look is not None]
-        poses = camera_pose(np.array([g.point for g in looks]), np.array([g.look for g in looks]))
-        images |= ring_coverage(*poses, layout)
-    assert images[missed].all()
-    assert sum(t.estimated_s for t in revisit.tours) < 0.25 * sum(
+    assert more[0].port == 2 and {p.round for p in more} == {1}
+    assert 1 <= sum(len(p.tours) for p in more) <= 3
+    images = seen & ~missed
+    for revisit in more:
+        layout = revisit.scene.vessel
+        images |= ring_coverage(*way_in(layout), layout)
+        for tour in revisit.tours:
+            looks = [g for g in tour.goals if g.look is not None]
+            points, headings = np.array([g.point for g in looks]), np.array([g.look for g in looks])
+            images |= ring_coverage(*camera_pose(points, headings), layout)
+    assert images.all()
+    assert sum(t.estimated_s for p in more for t in p.tours) < 0.25 * sum(
         t.estimated_s for p in plans for t in p.tours
     )
     assert plan_ports("rpv", Params(), np.ones_like(seen), round=1) == ()
-    # The same gaps again plan the same sorties, which the next round does not fly (the
-    # flight is deterministic: it would image nothing new); other gaps plan others.
-    assert _same_sorties(plan_ports("rpv", Params(), seen & ~missed, round=2), more)
-    assert not _same_sorties(plans[:1], more)
+    # The even rounds go in by the first port first, as the plan; the same gaps in a later
+    # odd round plan the same sorties, which are not flown again (the flight is
+    # deterministic: it would image nothing new).
+    assert plan_ports("rpv", Params(), seen & ~missed, round=2)[0].port == 1
+    assert _flown_before(plan_ports("rpv", Params(), seen & ~missed, round=3), [*plans, *more])
+    assert not _flown_before(more, plans)
