@@ -123,10 +123,12 @@ def run_suite(
     workers: int | None = None,
     progress: bool = True,
     seeds: int = 1,
+    scheduler: str | None = None,
 ) -> SuiteResult:
-    """Run the scenarios in parallel (longest first, so the pool ends together), each under
-    ``seeds`` seeds (0, 1, ...; the validation bench has none): a scenario passes only if it
-    passes under every seed, and its entry shows the first seed that fails (else seed 0)."""
+    """Run the scenarios in parallel (longest first, so the pool ends together; on the local Dask
+    cluster, or the one at ``scheduler``), each under ``seeds`` seeds (0, 1, ...; the validation
+    bench has none): a scenario passes only if it passes under every seed, and its entry shows
+    the first seed that fails (else seed 0)."""
     if seeds < 1:
         raise ParamError(f"--seeds {seeds}: must be >= 1")
     params = params or Params()
@@ -139,7 +141,9 @@ def run_suite(
         for s in order
         for seed in range(1 if s.kind == "validation" else seeds)
     ]
-    done = run_batch(tasks, workers, processes=True, progress=progress, fn=_run_task)
+    done = run_batch(
+        tasks, workers, processes=True, progress=progress, fn=_run_task, scheduler=scheduler
+    )
     results = tuple(_merge_seeds([r for r in done if r.name == s.name]) for s in scenarios)
     return SuiteResult(results, time.perf_counter() - start, quick, seeds, params)
 

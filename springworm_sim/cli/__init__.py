@@ -1,11 +1,12 @@
 """The ``springworm`` command: parse, call, report. Bad input is one line and exit status 2.
 
 Each subcommand (a module here: ``model``, ``validate``, ``rollout``, ``mission``, ``render``,
-``bench``, ``params``, and the listings ``scenes`` and ``gaits``; what they share in ``common``)
-checks its options before any work, calls the library (``export``, ``validate``, ``runner``,
-``mission``, ``benchmarks``) and writes what comes back, every output file or none. The library
-is imported inside each command, so that a usage error answers at once. Every error is one line,
-``springworm: error: ...``: exit status 2 for bad input, 1 for a run that fails.
+``bench``, ``optimize``, ``sweep``, ``params``, and the listings ``scenes`` and ``gaits``; what
+they share in ``common``) checks its options before any work, calls the library (``export``,
+``validate``, ``runner``, ``mission``, ``benchmarks``, ``optimize``, ``sweep``) and writes what
+comes back, every output file or none. The library is imported inside each command, so that a
+usage error answers at once. Every error is one line, ``springworm: error: ...``: exit status
+2 for bad input, 1 for a run that fails.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from springworm_sim.cli.params import add_params_command, parameter_table
 from springworm_sim.cli.render import add_render_command
 from springworm_sim.cli.rollout import add_rollout_command
 from springworm_sim.cli.scenes import add_scenes_command
+from springworm_sim.cli.sweep import add_sweep_command
 from springworm_sim.cli.validate import add_validate_command
 from springworm_sim.params import ParamError, SimulationError
 
@@ -36,6 +38,7 @@ COMMANDS = (
     add_render_command,
     add_bench_command,
     add_optimize_command,
+    add_sweep_command,
     add_params_command,
     add_scenes_command,
     add_gaits_command,

@@ -11,6 +11,8 @@ from springworm_sim.cli.common import (
     add_command,
     add_param_options,
     add_quiet_option,
+    add_scheduler_option,
+    check_scheduler,
     optional_output,
     output,
     params_from,
@@ -31,6 +33,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
     """The benchmark suite (its JSON, table and, with ``--report``, Markdown and plot), or with
     ``--perf`` the speed figures; exit status 1 on a regression."""
     params = params_from(args)
+    check_scheduler(args.scheduler)
     if args.workers is not None and args.workers < 1:
         raise ParamError(f"--workers {args.workers}: must be >= 1")
     if args.perf and (args.only is not None or args.report or args.seeds != 1):
@@ -69,7 +72,13 @@ def _bench_suite(
         swapped = [s.name for s, o in zip(scenarios, own, strict=True) if s.gait != o.gait]
         print(f"under the --params file's gait {found}: {', '.join(swapped) or 'no scenario'}")
     suite = benchmarks.run_suite(
-        scenarios, args.quick, params, args.workers, progress=not args.quiet, seeds=args.seeds
+        scenarios,
+        args.quick,
+        params,
+        args.workers,
+        progress=not args.quiet,
+        seeds=args.seeds,
+        scheduler=args.scheduler,
     )
     outputs: list[tuple[Path, Writer]] = [(json_path, lambda tmp: write_json(tmp, suite.to_json()))]
     if report:
@@ -124,6 +133,7 @@ def add_bench_command(sub: Subparsers) -> None:
     p.add_argument(
         "--workers", type=int, metavar="N", help="parallel processes (default: every core)"
     )
+    add_scheduler_option(p)
     add_quiet_option(p)
     add_param_options(p)
     p.set_defaults(func=cmd_bench)

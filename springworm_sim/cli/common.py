@@ -21,6 +21,7 @@ PROG = "springworm"
 EXIT_BAD_INPUT = 2
 LISTING_WIDTH = 88  # characters a listing's line wraps at
 MIN_DURATION, MAX_DURATION = 0.01, 1e5  # s: one recorded sample; a day and more
+SCHEDULER_PROTOCOLS = ("tcp", "tls", "ucx", "ws", "wss")  # what a Dask scheduler listens on
 
 Writer = Callable[[Path], None]
 
@@ -231,6 +232,29 @@ def add_seed_option(parser: argparse.ArgumentParser) -> None:
         help="0: the worm as placed; any other seed moves its start by up to 0.5 mm and "
         "0.5 degrees, as a person placing it would",
     )
+
+
+def add_scheduler_option(parser: argparse.ArgumentParser) -> None:
+    """--scheduler: run on an existing Dask cluster instead of a local one."""
+    parser.add_argument(
+        "--scheduler",
+        metavar="tcp://HOST:PORT",
+        help="the scheduler of a running Dask cluster to run on (default: a local cluster "
+        "on this machine's cores)",
+    )
+
+
+def check_scheduler(address: str | None) -> None:
+    """A scheduler's address names a protocol, a host and a port."""
+    if address is None:
+        return
+    protocol, sep, where = address.partition("://")
+    host, colon, port = where.rpartition(":")
+    if not (sep and protocol in SCHEDULER_PROTOCOLS and colon and host and port.isdigit()):
+        raise ParamError(
+            f"--scheduler {address}: expected PROTOCOL://HOST:PORT, e.g. tcp://127.0.0.1:8786 "
+            f"(protocols: {', '.join(SCHEDULER_PROTOCOLS)})"
+        )
 
 
 def add_quiet_option(parser: argparse.ArgumentParser) -> None:

@@ -10,9 +10,11 @@ from springworm_sim.cli.common import (
     add_command,
     add_param_options,
     add_quiet_option,
+    add_scheduler_option,
     add_seed_option,
     check_choice,
     check_run,
+    check_scheduler,
     output,
     params_from,
 )
@@ -64,7 +66,10 @@ def _evaluator(args: argparse.Namespace) -> Evaluator:
     design = [d.strip() for d in (args.design or "").split(",") if d.strip()]
     space = search_space(scenario.gait, design, params)
     duration = args.duration if args.duration is not None else scenario.duration
-    return Evaluator(scenario, space, goal, params, duration, args.seeds, args.seed, args.workers)
+    check_scheduler(args.scheduler)
+    return Evaluator(
+        scenario, space, goal, params, duration, args.seeds, args.seed, args.workers, args.scheduler
+    )
 
 
 def add_optimize_command(sub: Subparsers) -> None:
@@ -114,6 +119,7 @@ def add_optimize_command(sub: Subparsers) -> None:
     p.add_argument(
         "--workers", type=int, metavar="N", help="parallel processes; default: every core"
     )
+    add_scheduler_option(p)
     add_quiet_option(p)
     add_param_options(p)
     p.set_defaults(func=cmd_optimize)

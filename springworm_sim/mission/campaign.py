@@ -25,9 +25,7 @@ from __future__ import annotations
 import pickle
 import time
 from collections.abc import Iterator, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
-from itertools import repeat
 from typing import Any
 
 import numpy as np
@@ -48,6 +46,7 @@ from springworm_sim.mission.tour import Tour, plan_tours
 from springworm_sim.mission.viewpoint import way_in
 from springworm_sim.params import ParamError, Params
 from springworm_sim.params.io import parse_spec
+from springworm_sim.runner import engine
 from springworm_sim.scenes import build_scene
 from springworm_sim.scenes.rpv import RpvScene
 from springworm_sim.scenes.vessel import VesselLayout
@@ -267,14 +266,28 @@ def _flown(
     seed: int,
     workers: int,
 ) -> Iterator[MissionRun]:
-    """Each sortie's run, in order."""
-    specs, tours = [spec for spec, _ in sorties], [tour for _, tour in sorties]
-    jobs = (specs, repeat(params), tours, repeat(mission), repeat(seed))
-    if workers <= 1 or len(sorties) <= 1:
-        yield from map(fly_sortie, *jobs)
+    """Each sortie's run, in order (on the package's cluster when more than one flies)."""
+    jobs = [_Sortie(spec, params, tour, mission, seed) for spec, tour in sorties]
+    if workers <= 1 or len(jobs) <= 1:
+        yield from map(_fly, jobs)
         return
-    with ProcessPoolExecutor(min(workers, len(sorties))) as pool:
-        yield from pool.map(fly_sortie, *jobs)
+    yield from engine.in_order(jobs, _fly, workers, progress=False, unit="sortie")
+
+
+@dataclass(frozen=True)
+class _Sortie:
+    """What a worker needs to fly one sortie."""
+
+    spec: str
+    params: Params
+    tour: Tour
+    mission: MissionParams | None
+    seed: int
+
+
+def _fly(job: _Sortie) -> MissionRun:
+    """``fly_sortie`` of one job."""
+    return fly_sortie(job.spec, job.params, job.tour, job.mission, job.seed)
 
 
 def fly_sortie(

@@ -117,6 +117,7 @@ class Evaluator:
     seeds: int = 2
     seed: int = 0
     workers: int | None = None
+    scheduler: str | None = None  # a Dask cluster's, instead of the local one
 
     def jobs(self, x: Sequence[float]) -> list[RolloutJob]:
         """The rollouts that score ``x``, one a seed."""
@@ -129,7 +130,7 @@ class Evaluator:
     def __call__(self, xs: Sequence[Sequence[float]]) -> list[Candidate]:
         """Every point of ``xs`` scored, all their rollouts at once on the process pool."""
         jobs = [job for x in xs for job in self.jobs(x)]
-        results = run_batch(jobs, self.workers, processes=True, progress=False, fn=safe_job)
+        results = run_batch(jobs, self.workers, True, False, fn=safe_job, scheduler=self.scheduler)
         out = []
         for i, x in enumerate(xs):
             figs = tuple(

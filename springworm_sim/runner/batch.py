@@ -2,25 +2,25 @@
 
 Each job builds its own scene, controller and ``MjData``, so jobs share nothing and the result
 of a job does not depend on what runs beside it: a batch gives the same metrics as running the
-jobs one by one (a test checks it). Threads overlap where MuJoCo releases the GIL (inside
-``mj_step``); processes sidestep the GIL for the Python controller as well.
+jobs one by one (a test checks it). The jobs run on the package's one engine, a Dask cluster
+(``runner.engine``): worker processes, which sidestep the GIL for the Python controller, or
+threads, which overlap where MuJoCo releases the GIL (inside ``mj_step``).
 """
 
 from __future__ import annotations
 
 import os
 from collections.abc import Callable, Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any, TypeVar, overload
 
 import mujoco
-from tqdm import tqdm
 
 from springworm_sim.control.gaits import build_gait
 from springworm_sim.control.remote import parse_commands
 from springworm_sim.interfaces import Controller
 from springworm_sim.params import Params, to_dict, with_overrides
+from springworm_sim.runner import engine
 from springworm_sim.runner.rollout import rollout
 from springworm_sim.scenes import Scene, build_scene
 from springworm_sim.sim import metrics
@@ -105,6 +105,8 @@ def run_batch(
     workers: int | None = None,
     processes: bool = False,
     progress: bool = True,
+    *,
+    scheduler: str | None = None,
 ) -> list[Metrics]: ...
 
 
@@ -116,6 +118,7 @@ def run_batch(
     progress: bool = True,
     *,
     fn: Callable[[Job], Result],
+    scheduler: str | None = None,
 ) -> list[Result]: ...
 
 
@@ -125,20 +128,10 @@ def run_batch(
     processes: bool = False,
     progress: bool = True,
     fn: Callable[[Any], Any] = run_job,
+    scheduler: str | None = None,
 ) -> list[Any]:
-    """Run ``fn`` (by default ``run_job``) on every job on a pool of ``workers`` threads (or
-    processes), with a progress bar; results come back in the order of ``jobs``."""
-    workers = min(len(jobs), workers or default_workers()) or 1
-    executor: Executor = (
-        ProcessPoolExecutor(max_workers=workers)
-        if processes
-        else ThreadPoolExecutor(max_workers=workers)
-    )
-    with (
-        executor,
-        tqdm(total=len(jobs), unit="rollout", disable=not progress, leave=False) as bar,
-    ):
-        futures = [executor.submit(fn, job) for job in jobs]
-        for future in futures:
-            future.add_done_callback(lambda _: bar.update())
-        return [future.result() for future in futures]
+    """Run ``fn`` (by default ``run_job``) on every job on ``workers`` worker processes (or
+    threads) of the local Dask cluster, or on the cluster at ``scheduler``, with a progress
+    bar; results come back in the order of ``jobs``."""
+    workers = workers or default_workers()
+    return list(engine.in_order(jobs, fn, workers, processes, scheduler, progress, "rollout"))

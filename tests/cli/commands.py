@@ -8,6 +8,7 @@ COMMANDS = (
     "render",
     "bench",
     "optimize",
+    "sweep",
     "params",
     "scenes",
     "gaits",

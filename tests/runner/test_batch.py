@@ -13,3 +13,19 @@ def test_batch_gives_the_same_metrics_as_one_by_one(params):
             k: v for k, v in alone.items() if k not in timing
         }
     assert batched[0]["distance_mm"] != batched[1]["distance_mm"]  # the seeds differ
+
+
+def _square(x: int) -> int:
+    return x * x
+
+
+def _sum_of_squares(n: int) -> int:
+    """A job that runs jobs itself, as a benchmark's whole inspection runs its sorties."""
+    return sum(run_batch(list(range(n)), workers=2, processes=True, progress=False, fn=_square))
+
+
+def test_a_job_that_runs_jobs_runs_them_on_the_cluster_it_runs_on():
+    # Each outer job waits on its inner ones from a seceded worker thread: with two worker
+    # processes busy with the outer jobs, a pool started inside them could not run at all.
+    outer = run_batch([2, 3], workers=2, processes=True, progress=False, fn=_sum_of_squares)
+    assert outer == [1, 5]
