@@ -13,7 +13,8 @@ __version__ = "0.2.0.dev0"
 
 # The Gymnasium environments, by versioned id: their constructor's arguments
 # (runner.gym_env.SpringWormGymEnv, whose docstring is their manual). Registered by entry
-# point, so that importing the package stays cheap (no MuJoCo until one is made).
+# point, so that importing the package stays cheap (no MuJoCo until one is made); each also has
+# a vector entry point, N worlds batched on MuJoCo Warp (runner.gym_vector, the warp extra).
 GYM_ENVS: dict[str, dict[str, object]] = {
     "SpringWorm/Flat-v0": {"scene": "flat"},
     "SpringWorm/Wall-v0": {"scene": "wall", "payload": 0.5},
@@ -29,7 +30,12 @@ def _register_gym_envs() -> None:
     from gymnasium.envs.registration import register
 
     for env_id, kwargs in GYM_ENVS.items():
-        register(env_id, "springworm_sim.runner.gym_env:SpringWormGymEnv", kwargs=kwargs)
+        register(
+            env_id,
+            "springworm_sim.runner.gym_env:SpringWormGymEnv",
+            vector_entry_point="springworm_sim.runner.gym_vector:SpringWormVectorEnv",
+            kwargs=kwargs,
+        )
 
 
 _register_gym_envs()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import importlib.util
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -40,9 +41,12 @@ def cmd_bench(args: argparse.Namespace) -> None:
         raise ParamError(
             "--perf: measures the flat crawl; --only, --report and --seeds do not apply"
         )
+    worlds = _check_backend(args)
     json_path = output(args.json, "--json", (".json",))
     report = optional_output(args.report, "--report", (".md",))
-    if args.perf:
+    if worlds:
+        _bench_warp(params, worlds, args, json_path)
+    elif args.perf:
         _bench_perf(params, args.quick, json_path)
     else:
         _bench_suite(args, params, json_path, report)
@@ -56,6 +60,42 @@ def _bench_perf(params: Params, quick: bool, json_path: Path) -> None:
     result = {"perf": perf.measure(params, 25.0 if quick else 45.0)}
     write_together([(json_path, lambda tmp: write_json(tmp, result))])
     print(perf_table(result["perf"]))
+
+
+def _check_backend(args: argparse.Namespace) -> list[int]:
+    """The numbers of worlds of ``--backend warp --worlds N,...`` (none for C MuJoCo)."""
+    if args.backend == "mujoco":
+        if args.worlds is not None or args.device is not None:
+            raise ParamError("--worlds and --device: only with --perf --backend warp")
+        return []
+    if not args.perf:
+        raise ParamError("--backend warp: only with --perf (the suite runs on C MuJoCo)")
+    try:
+        worlds = [int(w) for w in (args.worlds or "1,4").split(",")]
+    except ValueError:
+        worlds = [0]
+    if min(worlds) < 1:
+        raise ParamError(f"--worlds {args.worlds}: must be integers >= 1, comma-separated")
+    if importlib.util.find_spec("mujoco_warp") is None:
+        raise ParamError('--backend warp: needs the warp extra (pip install -e ".[warp]")')
+    return worlds
+
+
+def _bench_warp(
+    params: Params, worlds: list[int], args: argparse.Namespace, json_path: Path
+) -> None:
+    """Measure the batched backend's throughput for each number of worlds; write, print."""
+    from springworm_sim.benchmarks import perf_warp
+    from springworm_sim.outputs import write_json, write_together
+
+    def show(point: perf_warp.WarpPoint) -> None:
+        if not args.quiet:
+            print(f"{point['worlds']} worlds: {point['steps_per_s']:.0f} steps/s", flush=True)
+
+    duration = 0.5 if args.quick else 1.0
+    result = {"perf": {"warp": perf_warp.measure(params, worlds, duration, args.device, show)}}
+    write_together([(json_path, lambda tmp: write_json(tmp, result))])
+    print(perf_warp.warp_table(result["perf"]["warp"]))
 
 
 def _bench_suite(
@@ -111,6 +151,7 @@ def add_bench_command(sub: Subparsers) -> None:
         "--quick --json bench.json --report bench.md",
         "--only flat_forward,wall_lateral --seeds 12 --json b.json",
         "--perf --json perf.json",
+        "--perf --backend warp --worlds 1,64,4096 --json warp.json",
     )
     p.add_argument(
         "--json", required=True, metavar="FILE.json", help="every scenario's result, or the speed"
@@ -129,6 +170,20 @@ def add_bench_command(sub: Subparsers) -> None:
         "--perf",
         action="store_true",
         help="measure speed instead (flat crawl), with a profile of the step",
+    )
+    p.add_argument(
+        "--backend",
+        choices=("mujoco", "warp"),
+        default="mujoco",
+        help="with --perf: C MuJoCo (default) or N worlds batched on MuJoCo Warp",
+    )
+    p.add_argument(
+        "--worlds",
+        metavar="N,...",
+        help="with --backend warp: the numbers of worlds to time (default 1,4)",
+    )
+    p.add_argument(
+        "--device", metavar="NAME", help="with --backend warp: a Warp device (cpu, cuda:0)"
     )
     p.add_argument(
         "--workers", type=int, metavar="N", help="parallel processes (default: every core)"

@@ -142,26 +142,7 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
         self._tendons = np.array([model.tendon(names.cable(i)).id for i in range(1, REELS + 1)])
         self._targets = np.zeros(REELS)
         self.action_space = spaces.Box(-1.0, 1.0, (REELS + 2,), np.float32)
-        self.observation_space = self._observation_space()
-
-    def _observation_space(self) -> spaces.Dict:
-        def box(shape: tuple[int, ...], low: Any = -np.inf, high: Any = np.inf) -> spaces.Box:
-            return spaces.Box(low, high, shape, np.float64)
-
-        magnets = (len(names.CLAWS), names.MAGNETS_PER_CLAW)
-        return spaces.Dict(
-            {
-                "claw_positions": box((len(names.CLAWS), 3)),
-                "cable_lengths": box((REELS,), 0.0),
-                "cable_tension": box((REELS,)),
-                "magnets_in_range": spaces.MultiBinary(magnets),
-                "magnets_seated": spaces.MultiBinary(magnets),
-                "reel_angles": box((REELS,)),
-                "reel_targets": box((REELS,), self._low, self._high),
-                "tail_axes": box((3, 3), -1.0, 1.0),
-                "time": box((1,), 0.0),
-            }
-        )
+        self.observation_space = observation_space(self._low, self._high)
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -224,6 +205,29 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
         }
 
 
+def observation_space(low: np.ndarray, high: np.ndarray) -> spaces.Dict:
+    """The observation's Dict space (the table above), the reels' travel from ``low`` to
+    ``high`` (rad): one world's, which ``SpringWormVectorEnv`` batches."""
+
+    def box(shape: tuple[int, ...], lo: Any = -np.inf, hi: Any = np.inf) -> spaces.Box:
+        return spaces.Box(lo, hi, shape, np.float64)
+
+    magnets = (len(names.CLAWS), names.MAGNETS_PER_CLAW)
+    return spaces.Dict(
+        {
+            "claw_positions": box((len(names.CLAWS), 3)),
+            "cable_lengths": box((REELS,), 0.0),
+            "cable_tension": box((REELS,)),
+            "magnets_in_range": spaces.MultiBinary(magnets),
+            "magnets_seated": spaces.MultiBinary(magnets),
+            "reel_angles": box((REELS,)),
+            "reel_targets": box((REELS,), low, high),
+            "tail_axes": box((3, 3), -1.0, 1.0),
+            "time": box((1,), 0.0),
+        }
+    )
+
+
 def gait_observation(observation: GymObservation) -> Observation:
     """The Gymnasium observation as the gait controllers take it (magnets counted per claw)."""
     touching, seated = observation["magnets_in_range"], observation["magnets_seated"]
@@ -257,4 +261,4 @@ class GymGaitPolicy:
         return normalised
 
 
-__all__ = ["GymGaitPolicy", "SpringWormGymEnv", "gait_observation"]
+__all__ = ["GymGaitPolicy", "SpringWormGymEnv", "gait_observation", "observation_space"]

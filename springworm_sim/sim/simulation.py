@@ -180,6 +180,20 @@ class Plant:
             )
 
 
+def start_qpos(model: mujoco.MjModel, seed: int) -> np.ndarray:
+    """The scene's start pose perturbed as a person placing the robot would: +-0.5 mm and
+    +-0.5 deg, drawn from ``seed`` (seed 0: the pose as built). Every backend starts here."""
+    qpos: np.ndarray = model.qpos0.copy()
+    rng = np.random.default_rng(seed)
+    adr = model.joint(names.ROOT_JOINT).qposadr[0]
+    qpos[adr : adr + 2] += rng.uniform(-5e-4, 5e-4, 2) * (seed != 0)
+    yaw = rng.uniform(-1, 1) * np.radians(0.5) * (seed != 0)
+    turn = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
+    quat = qpos[adr + 3 : adr + 7].copy()
+    mujoco.mju_mulQuat(qpos[adr + 3 : adr + 7], turn, quat)
+    return qpos
+
+
 class Simulation:
     """A compiled scene stepped under the plant's commands and recorded as it goes: the one
     stepping loop that rollouts and the environment (``runner.env``) share."""
@@ -192,15 +206,7 @@ class Simulation:
         self.label = label or scene.name  # names the run in a divergence error
         self.model = model if model is not None else scene.spec.compile()
         self.data = data = mujoco.MjData(self.model)
-        rng = np.random.default_rng(seed)
-        # The seed perturbs the start by what a person placing the robot would: +-0.5 mm,
-        # +-0.5 deg.
-        adr = self.model.joint(names.ROOT_JOINT).qposadr[0]
-        data.qpos[adr : adr + 2] += rng.uniform(-5e-4, 5e-4, 2) * (seed != 0)
-        yaw = rng.uniform(-1, 1) * np.radians(0.5) * (seed != 0)
-        turn = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
-        quat = data.qpos[adr + 3 : adr + 7].copy()
-        mujoco.mju_mulQuat(data.qpos[adr + 3 : adr + 7], turn, quat)
+        data.qpos[:] = start_qpos(self.model, seed)
         mujoco.mj_forward(self.model, data)
         self.qpos0 = data.qpos.copy()
         self.plant = Plant(self.model, scene.params)
