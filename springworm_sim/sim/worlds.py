@@ -91,7 +91,8 @@ class Worlds:
     """``n`` worlds of ``scene`` on MuJoCo Warp, each started from its seed's pose and settled
     as a rollout starts (by ``reset``, which ``seeds`` calls at once); ``step`` runs one control
     period (5 ms) of every world under its command. Observations and states come back to the
-    host as numpy arrays."""
+    host as numpy arrays. ``graph=False`` launches each kernel instead of replaying a period's
+    CUDA graph (the same results; for debugging and the tests)."""
 
     def __init__(
         self,
@@ -101,6 +102,7 @@ class Worlds:
         device: str | None = None,
         nconmax: int = NCONMAX,
         njmax: int = NJMAX,
+        graph: bool = True,
     ) -> None:
         if n < 1:
             raise ParamError(f"worlds: must be an integer >= 1, got {n}")
@@ -151,6 +153,7 @@ class Worlds:
                 d.ctrl,
             )
         self._graph: Any = None
+        self._capture = graph  # on CUDA: a control period as one graph (False: kernel launches)
         self.steps = np.zeros(n, dtype=np.int64)  # physics steps since each world's start
         self.seeds = np.zeros(n, dtype=np.int64)
         if seeds is not None:
@@ -194,7 +197,7 @@ class Worlds:
 
     def _run_period(self) -> None:
         with wp.ScopedDevice(self.device):
-            if not wp.get_device().is_cuda:
+            if not (wp.get_device().is_cuda and self._capture):
                 self._period()
             elif self._graph is None:  # the first period compiles, then one is captured
                 self._period()

@@ -129,6 +129,23 @@ def _per_world(actions: np.ndarray) -> OpenLoop:
     return PerWorld(actions)
 
 
+def test_warp_cuda_graph_steps_as_plain_launches(params: Params) -> None:
+    """On a GPU, a control period replayed as a CUDA graph gives the states that launching its
+    kernels one by one gives, to float32 rounding: a GPU gathers contacts by atomic counters,
+    in an order that varies from run to run, so sums round differently (0.1 mm after 0.2 s)."""
+    import warp as wp
+
+    if wp.get_cuda_device_count() == 0:
+        pytest.skip("needs CUDA: the control period's CUDA graph (Warp's CPU device has none)")
+    commands, _ = gait_commands("flat", "forward", 40, params)
+    states = []
+    for graph in (True, False):
+        batch = Worlds(build_scene("flat", params), 8, range(8), device="cuda:0", graph=graph)
+        rollout_batch(batch, OpenLoop(commands), 40)
+        states.append(batch.qpos())
+    np.testing.assert_allclose(*states, atol=1e-4)
+
+
 def test_warp_reset_of_one_world_leaves_the_other(params: Params, worlds: Worlds) -> None:
     """Resetting world 1 alone leaves world 0's state as it was, bit for bit, and starts world 1
     as a fresh batch starts it (to float32 rounding: a batch's contacts are gathered in an
