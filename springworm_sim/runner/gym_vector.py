@@ -9,7 +9,10 @@ and the forward term measures each step's displacement along the surface's forwa
 direction at the step's start, which is ``Surface.advance`` to first order over a 5 ms step
 (at most 0.05 mm), computed for every world at once. Episodes reset automatically on the step
 after they end (Gymnasium's ``AutoresetMode.NEXT_STEP``): that step returns the new episode's
-first observation, a zero reward and neither flag.
+first observation, a zero reward and neither flag. An autoreset starts from one of the settled
+starts of the last ``reset`` (drawn by the environment's generator; its seed in
+``info["episode_seed"]``) in no time, where a fresh start would step every world through a
+0.5 s settle; ``reset(seed=...)`` settles fresh starts for all.
 """
 
 from __future__ import annotations
@@ -80,7 +83,6 @@ class SpringWormVectorEnv(VectorEnv[GymObservation, np.ndarray, np.ndarray]):
         self._targets = np.zeros((num_envs, REELS))
         self._steps = np.zeros(num_envs, dtype=np.int64)
         self._done = np.zeros(num_envs, bool)
-        self._seeds = np.zeros(num_envs, dtype=np.int64)
         self._obs: BatchObservation | None = None  # the last step's, once reset
         self._anchor_on = np.ones((num_envs, 2), bool)  # each claw's switch since it last switched
         self._anchor_at = np.zeros((num_envs, 2, 3))  # where each claw was then
@@ -102,8 +104,13 @@ class SpringWormVectorEnv(VectorEnv[GymObservation, np.ndarray, np.ndarray]):
         return self._observation(), self._info(dict.fromkeys(TERMS, zeros), zeros, zeros > 0)
 
     def _start(self, mask: np.ndarray, seeds: np.ndarray) -> None:
-        self.worlds.reset(np.where(mask, seeds, self._seeds), mask)
-        self._seeds = np.where(mask, seeds, self._seeds)
+        """Every world from its seed's settled start; the starts are kept for autoresets."""
+        self.worlds.reset(seeds)
+        self.worlds.keep_starts()
+        self._begin(mask)
+
+    def _begin(self, mask: np.ndarray) -> None:
+        """New episodes in the worlds of ``mask``, whose state the worlds have just set."""
         self._targets[mask], self._steps[mask], self._done[mask] = 0.0, 0, False
         self._obs = self.worlds.observe()
         self._anchor_on[mask] = True
@@ -139,9 +146,9 @@ class SpringWormVectorEnv(VectorEnv[GymObservation, np.ndarray, np.ndarray]):
         }
         truncated = (self._steps >= self._limit) & ~fell
         self._done = fell | truncated
-        if restart.any():
-            draws = self.np_random.integers(2**31, size=self.num_envs)
-            self._start(restart, draws)
+        if restart.any():  # from one of the last reset's settled starts, drawn
+            self.worlds.restart(restart, self.np_random.integers(self.num_envs, size=restart.sum()))
+            self._begin(restart)
             for term in (*terms.values(), advance):
                 term[restart] = 0.0
             fell[restart], truncated[restart] = False, False
@@ -196,7 +203,7 @@ class SpringWormVectorEnv(VectorEnv[GymObservation, np.ndarray, np.ndarray]):
             **{f"reward_{t}": terms[t] for t in TERMS},
             "advance_m": advance,
             "fell": fell,
-            "episode_seed": self._seeds.copy(),
+            "episode_seed": self.worlds.seeds.copy(),
         }
 
 

@@ -19,7 +19,7 @@ while and then drift apart as any two chaotic contact simulations do (the tests 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
 
 import mujoco_warp as mjw
@@ -120,44 +120,51 @@ class Worlds:
         self._tendons = np.array(
             [model.tendon(names.cable(i)).id for i in range(1, names.N_CABLES + 1)]
         )
-        low, high = model.actuator_ctrlrange[plant.reels].T
-        magnets = np.concatenate([plant.magnets[c] for c in names.CLAWS])
-        slots = np.concatenate(
-            [_magnet_slots(plant, claw, k) for k, claw in enumerate(names.CLAWS)]
-        )
-        law = plant.claws is not None
-        self._law = (int(law), float(scene.params.claws.air_gap_scale))
         with wp.ScopedDevice(self.device):
             self._m = mjw.put_model(model)
             self._d = mjw.make_data(model, nworld=n, nconmax=nconmax, njmax=njmax)
-            d = self._d
-            dev = self.device
-            self._slot = _device_array(plant._slot, int, dev)
-            self._face = _device_array(plant.face_gap, float, dev)
-            self._gap = wp.zeros((n, MAGNETS + 1), dtype=float, device=dev)
-            self._air = wp.zeros((n, MAGNETS + 1), dtype=float, device=dev)
-            self._target = wp.zeros((n, names.N_CABLES), dtype=float, device=dev)
-            self._last = wp.zeros((n, names.N_CABLES), dtype=float, device=dev)
-            self._on = wp.zeros((n, len(names.CLAWS)), dtype=float, device=dev)
-            self._reel_args = (
-                _device_array(low, float, dev),
-                _device_array(high, float, dev),
-                float(self.max_turn),
-                _device_array(plant.reels, int, dev),
-                d.ctrl,
-            )
-            self._magnet_args = (
-                _device_array(magnets, int, dev),
-                _device_array(slots, int, dev),
-                *self._law,
-                d.ctrl,
-            )
+            self._device_plant()
         self._graph: Any = None
+        self._starts: tuple[dict[str, np.ndarray], np.ndarray, np.ndarray, BatchObservation] | None
+        self._starts = None  # keep_starts's
+        # Restarted worlds' kept observations (but the clock), until the next period
+        self._pending: tuple[np.ndarray, dict[str, np.ndarray]] | None = None
         self._capture = graph  # on CUDA: a control period as one graph (False: kernel launches)
         self.steps = np.zeros(n, dtype=np.int64)  # physics steps since each world's start
         self.seeds = np.zeros(n, dtype=np.int64)
         if seeds is not None:
             self.reset(seeds)
+
+    def _device_plant(self) -> None:
+        """The plant's tables and state on the device: each geom's magnet slot and face gap,
+        each world's sensed gaps, commands and last reel targets, and the kernels' arguments."""
+        model, plant, n, dev, ctrl = self.model, self.plant, self.n, self.device, self._d.ctrl
+        low, high = model.actuator_ctrlrange[plant.reels].T
+        magnets = np.concatenate([plant.magnets[c] for c in names.CLAWS])
+        slots = np.concatenate(
+            [_magnet_slots(plant, claw, k) for k, claw in enumerate(names.CLAWS)]
+        )
+        law = (int(plant.claws is not None), float(self.scene.params.claws.air_gap_scale))
+        self._slot = _device_array(plant._slot, int, dev)
+        self._face = _device_array(plant.face_gap, float, dev)
+        self._gap = wp.zeros((n, MAGNETS + 1), dtype=float, device=dev)
+        self._air = wp.zeros((n, MAGNETS + 1), dtype=float, device=dev)
+        self._target = wp.zeros((n, names.N_CABLES), dtype=float, device=dev)
+        self._last = wp.zeros((n, names.N_CABLES), dtype=float, device=dev)
+        self._on = wp.zeros((n, len(names.CLAWS)), dtype=float, device=dev)
+        self._reel_args = (
+            _device_array(low, float, dev),
+            _device_array(high, float, dev),
+            float(self.max_turn),
+            _device_array(plant.reels, int, dev),
+            ctrl,
+        )
+        self._magnet_args = (
+            _device_array(magnets, int, dev),
+            _device_array(slots, int, dev),
+            *law,
+            ctrl,
+        )
 
     # -- one control period on the device -----------------------------------------------------
 
@@ -196,6 +203,7 @@ class Worlds:
         self._sense()
 
     def _run_period(self) -> None:
+        self._pending = None
         with wp.ScopedDevice(self.device):
             if not (wp.get_device().is_cuda and self._capture):
                 self._period()
@@ -229,8 +237,8 @@ class Worlds:
         kept = None if mask.all() else self._save()
         start = np.array([start_qpos(self.model, int(s)) for s in seeds[mask]])
         self._rows("qpos", mask, start)
-        for name in ("qvel", "qacc_warmstart", "act", "ctrl"):
-            self._rows(name, mask, 0.0)
+        for name in ("qvel", "qacc_warmstart", "act", "ctrl", "time", "overflow"):
+            self._rows(name, mask, 0)
         for array in (self._last, self._target):
             _assign_rows(array, mask, 0.0)
         self.seeds[mask], self.steps[mask] = seeds[mask], 0
@@ -244,10 +252,30 @@ class Worlds:
             self._restore(kept, ~mask)
         self.check()
 
+    def keep_starts(self) -> None:
+        """Keep every world's state and observation as they are now (after a reset: the settled
+        starts of its seeds), for ``restart``."""
+        self._starts = (self._save(), self.seeds.copy(), self.steps.copy(), self.observe())
+
+    def restart(self, mask: np.ndarray, pick: np.ndarray) -> None:
+        """Put the worlds in ``mask`` back in kept starts (``pick``: which kept world's, one for
+        each world in the mask) without stepping: a reset in no time, where ``reset`` steps the
+        whole batch through a settle. They observe their kept start until they next step."""
+        if self._starts is None:
+            raise RuntimeError("restart: no starts kept (call keep_starts after a reset)")
+        kept, seeds, steps, obs = self._starts
+        mask, pick = np.asarray(mask, bool), np.asarray(pick, np.int64)
+        arrays = self._arrays()
+        for k, values in kept.items():
+            _assign_rows(arrays[k], mask, values[pick])
+        self.seeds[mask], self.steps[mask] = seeds[pick], steps[pick]
+        rows = {f.name: getattr(obs, f.name)[pick] for f in fields(obs) if f.name != "time"}
+        self._pending = (mask, rows)
+
     def set_state(self, qpos: np.ndarray, qvel: np.ndarray | None = None) -> None:
         """Put every world in the state (n, nq) and (n, nv) (at rest if no ``qvel``) and sense
         there, as ``mj_forward`` and ``Plant.sense`` would: to start from a C MuJoCo state."""
-        mask = np.ones(self.n, bool)
+        mask, self._pending = np.ones(self.n, bool), None
         self._rows("qpos", mask, np.asarray(qpos, float))
         self._rows("qvel", mask, 0.0 if qvel is None else np.asarray(qvel, float))
         with wp.ScopedDevice(self.device):
@@ -265,7 +293,7 @@ class Worlds:
         return ctrl
 
     # The state of a world: what MJWarp carries from step to step, and the plant's.
-    _STATE = ("qpos", "qvel", "qacc_warmstart", "act", "ctrl", "time")
+    _STATE = ("qpos", "qvel", "qacc_warmstart", "act", "ctrl", "time", "overflow")
 
     def _arrays(self) -> dict[str, Any]:
         d = self._d
@@ -309,7 +337,7 @@ class Worlds:
         d, plant = self._d, self.plant
         xpos = d.xpos.numpy()
         actuator = d.actuator_length.numpy()[:, plant.reels]
-        return BatchObservation(
+        obs = BatchObservation(
             time=self.steps * self.dt,
             tail_axes=d.xmat.numpy()[:, plant.tail].astype(np.float64),
             gaps=self._gap.numpy()[:, :MAGNETS].reshape(self.n, 2, -1).astype(np.float64),
@@ -321,6 +349,11 @@ class Worlds:
             cable_tension=-d.actuator_force.numpy()[:, plant.reels].astype(np.float64)
             / self._radius,
         )
+        if self._pending is not None:  # restarted worlds see their kept start
+            mask, rows = self._pending
+            for name, values in rows.items():
+                getattr(obs, name)[mask] = values
+        return obs
 
 
 def _magnet_slots(plant: Plant, claw: str, k: int) -> np.ndarray:

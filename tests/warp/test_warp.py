@@ -172,6 +172,7 @@ def test_warp_vector_env(params: Params) -> None:
         device="cpu",
     )
     obs, info = env.reset(seed=3)
+    start = obs
     assert env.observation_space.contains(obs)
     assert info["episode_seed"].tolist() == [3, 4]
     actions = np.tile(np.r_[-0.5, -0.5, 0.0, 0.0, 1.0, 1.0], (2, 1)).astype(np.float32)
@@ -184,9 +185,14 @@ def test_warp_vector_env(params: Params) -> None:
         assert np.allclose(reward, sum(info[f"reward_{t}"] for t in ("forward", "ctrl", "fall")))
         np.testing.assert_allclose(info["reward_forward"], 100 * info["advance_m"] / 0.005)
     assert [t.all() for t in truncations] == [False, False, False, True, False]
-    np.testing.assert_array_equal(rewards[-1], 0.0)  # the reset step
+    np.testing.assert_array_equal(rewards[-1], 0.0)  # the reset step: a kept start
     np.testing.assert_allclose(obs["time"][:, 0], 0.5)
     np.testing.assert_allclose(info["reward_ctrl"], 0.0)
+    picked = info["episode_seed"] - 3  # which world's start each world got
+    for key in ("claw_positions", "cable_lengths", "magnets_seated", "tail_axes"):
+        np.testing.assert_array_equal(obs[key], start[key][picked])
+    obs, *_ = env.step(actions)  # and it steps on from there
+    assert np.all(obs["time"][:, 0] > 0.5)
     again, _ = env.reset(seed=3)
     first, _ = env.reset(seed=3)
     np.testing.assert_array_equal(again["claw_positions"], first["claw_positions"])
