@@ -22,7 +22,7 @@ from springworm_sim.runner.batched import OpenLoop, gait_commands, rollout_batch
 from springworm_sim.runner.env import SpringWormEnv
 from springworm_sim.runner.gym_env import GymGaitPolicy
 from springworm_sim.scenes import build_scene
-from springworm_sim.sim.simulation import Simulation
+from springworm_sim.sim.simulation import SEATED_GAP, Simulation
 from springworm_sim.sim.worlds import Worlds
 
 SEEDS = (0, 1)
@@ -87,6 +87,21 @@ def test_warp_plant_senses_and_pulls_as_c(params: Params, scene_name: str) -> No
     seated, lifted, far = pulls
     assert np.all(seated > 0.8) and np.all((lifted > 0.05) & (lifted < 0.9 * seated))
     assert np.all(far == 0)
+
+
+@pytest.mark.parametrize(("scene_name", "payload"), [("wall", 0.5), ("sphere", 0.0), ("step", 0.0)])
+def test_warp_settles_every_scene_as_c(params: Params, scene_name: str, payload: float) -> None:
+    """The Gym scenes other than the floor and the pipe (which the tests above run) settle on
+    the device with every magnet seated and the claws where C MuJoCo settles them."""
+    scene = build_scene(scene_name, params, payload)
+    batch = Worlds(scene, 1, [0], device="cpu")
+    sim = Simulation(scene)
+    sim.settle()
+    sim.sense()
+    obs = batch.observe()
+    assert obs.magnets_seated.all() and sim.plant.gap.max() <= SEATED_GAP
+    c_claws = np.array([sim.plant.claw_positions(sim.data)[c] for c in ("head", "tail")])
+    assert np.abs(obs.claw_positions[0] - c_claws).max() < TRACK_MM * 1e-3
 
 
 def test_warp_reel_limits_on_device(worlds: Worlds) -> None:
