@@ -13,7 +13,17 @@ GRAVITY = 9.81  # m/s^2, standard gravity used for every weight below
 
 
 class ParamError(ValueError):
-    """A parameter, override or parameter file is invalid; the message is one line."""
+    """A parameter, override or parameter file is invalid; the message is one line: the
+    user's text that it quotes has its line breaks and other control characters escaped
+    (``\\n``), so that a spec pasted with a newline still gets one clear line."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__(_one_line(message))
+
+
+def _one_line(text: str) -> str:
+    """``text`` with each unprintable character (a line break, a tab, NUL) as its escape."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 class SimulationError(RuntimeError):
