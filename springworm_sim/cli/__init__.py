@@ -12,7 +12,11 @@ usage error answers at once. Every error is one line, ``springworm: error: ...``
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 from springworm_sim.cli.bench import BenchmarkFailed, add_bench_command
 from springworm_sim.cli.common import EXIT_BAD_INPUT, PROG, Parser, error_line
@@ -72,8 +76,38 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Stopped(BaseException):
+    """SIGTERM, raised in the main thread as Ctrl-C raises ``KeyboardInterrupt``, so that every
+    output being written is removed on the way out (``outputs``) instead of left half-written."""
+
+
+@contextmanager
+def _sigterm_raises() -> Iterator[None]:
+    """SIGTERM raises ``Stopped`` while the command runs (in the main thread, where signals
+    arrive; a call from another thread keeps the handler it has)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def stop(signum: int, frame: object) -> None:
+        raise Stopped
+
+    previous = signal.signal(signal.SIGTERM, stop)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+# Exit statuses of a stopped command, as a shell gives a process killed by the signal.
+EXIT_INTERRUPTED = 128 + signal.SIGINT
+EXIT_TERMINATED = 128 + signal.SIGTERM
+STOPPED = "stopped by {}: no output written (a sweep keeps the rows it stored; --resume goes on)"
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; the exit status: 0, 1 (a failure or a regression), 2 (bad input)."""
+    """Run the command line; the exit status: 0, 1 (a failure or a regression), 2 (bad input),
+    130 or 143 (stopped by Ctrl-C or SIGTERM, with nothing half-written left behind)."""
     parser = build_parser()
     args = parser.parse_args(argv)
     import mujoco
@@ -82,7 +116,8 @@ def main(argv: list[str] | None = None) -> int:
     # and writing MUJOCO_LOG.TXT into the working folder.
     mujoco.set_mju_user_warning(lambda message: None)
     try:
-        args.func(args)
+        with _sigterm_raises():
+            args.func(args)
     except ParamError as exc:
         print(error_line(exc), file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -91,4 +126,10 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     except BenchmarkFailed:
         return 1
+    except KeyboardInterrupt:
+        print(error_line(STOPPED.format("Ctrl-C")), file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Stopped:
+        print(error_line(STOPPED.format("SIGTERM")), file=sys.stderr)
+        return EXIT_TERMINATED
     return 0
