@@ -1,12 +1,12 @@
 """The ``springworm`` command: parse, call, report. Bad input is one line and exit status 2.
 
 Each subcommand (a module here: ``model``, ``validate``, ``rollout``, ``mission``, ``render``,
-``bench``, ``optimize``, ``sweep``, ``params``, and the listings ``scenes`` and ``gaits``; what
-they share in ``common``) checks its options before any work, calls the library (``export``,
-``validate``, ``runner``, ``mission``, ``benchmarks``, ``optimize``, ``sweep``) and writes what
-comes back, every output file or none. The library is imported inside each command, so that a
-usage error answers at once. Every error is one line, ``springworm: error: ...``: exit status
-2 for bad input, 1 for a run that fails.
+``bench``, ``optimize``, ``sweep``, ``soak``, ``params``, and the listings ``scenes`` and
+``gaits``; what they share in ``common``) checks its options before any work, calls the library
+(``export``, ``validate``, ``runner``, ``mission``, ``benchmarks``, ``optimize``, ``sweep``)
+and writes what comes back, every output file or none. The library is imported inside each
+command, so that a usage error answers at once. Every error is one line, ``springworm: error:
+...``: exit status 2 for bad input, 1 for a run that fails.
 """
 
 from __future__ import annotations
@@ -28,6 +28,7 @@ from springworm_sim.cli.params import add_params_command, parameter_table
 from springworm_sim.cli.render import add_render_command
 from springworm_sim.cli.rollout import add_rollout_command
 from springworm_sim.cli.scenes import add_scenes_command
+from springworm_sim.cli.soak import SoakFailed, add_soak_command
 from springworm_sim.cli.sweep import add_sweep_command
 from springworm_sim.cli.validate import add_validate_command
 from springworm_sim.params import ParamError, SimulationError
@@ -43,6 +44,7 @@ COMMANDS = (
     add_bench_command,
     add_optimize_command,
     add_sweep_command,
+    add_soak_command,
     add_params_command,
     add_scenes_command,
     add_gaits_command,
@@ -110,11 +112,9 @@ def main(argv: list[str] | None = None) -> int:
     130 or 143 (stopped by Ctrl-C or SIGTERM, with nothing half-written left behind)."""
     parser = build_parser()
     args = parser.parse_args(argv)
-    import mujoco
+    from springworm_sim.sim.stability import quiet_warnings
 
-    # Divergence is reported as one line (SimulationError); keep MuJoCo from also printing it
-    # and writing MUJOCO_LOG.TXT into the working folder.
-    mujoco.set_mju_user_warning(lambda message: None)
+    quiet_warnings()
     try:
         with _sigterm_raises():
             args.func(args)
@@ -124,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     except (OSError, SimulationError) as exc:
         print(error_line(exc), file=sys.stderr)
         return 1
-    except BenchmarkFailed:
+    except (BenchmarkFailed, SoakFailed):
         return 1
     except KeyboardInterrupt:
         print(error_line(STOPPED.format("Ctrl-C")), file=sys.stderr)

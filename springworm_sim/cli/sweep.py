@@ -77,7 +77,7 @@ def add_sweep_command(sub: Subparsers) -> None:
         "sweep.toml --out sweep --resume",
         "sweep.toml --out sweep --scheduler tcp://127.0.0.1:8786",
     )
-    p.add_argument("spec", metavar="SPEC.toml", help="what to sweep (see docs/sweeps.md)")
+    p.add_argument("spec", metavar="SPEC.toml", help="what to sweep (see docs/scale.md)")
     p.add_argument(
         "--out", required=True, metavar="DIR", help="results.csv, summary.json, sweep.png"
     )

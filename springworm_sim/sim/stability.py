@@ -25,3 +25,10 @@ def check_stable(model: mujoco.MjModel, data: mujoco.MjData, what: str) -> None:
             f"{what}: the simulation diverged (integrator {integrator.name}, timestep "
             f"{model.opt.timestep:g} s); try {advice}"
         )
+
+
+def quiet_warnings() -> None:
+    """Keep MuJoCo from printing its warnings (and writing MUJOCO_LOG.TXT into the working
+    folder) in this process: a divergence is reported as one line, a ``SimulationError``. For
+    the command line's process and every worker that runs jobs for it."""
+    mujoco.set_mju_user_warning(lambda message: None)

@@ -22,6 +22,7 @@ from springworm_sim.outputs import write_json, write_together
 from springworm_sim.params import Params
 from springworm_sim.runner import engine
 from springworm_sim.runner.batch import default_workers
+from springworm_sim.sim.stability import quiet_warnings
 from springworm_sim.sweep.plot import plot_sweep
 from springworm_sim.sweep.spec import SweepJob, SweepSpec
 from springworm_sim.sweep.store import Row, Store, number
@@ -41,6 +42,7 @@ class Task:
 def run_task(task: Task) -> Row:
     """One job's row: its inputs, whether it passed, its failure (if it diverged or raised),
     its wall time and its scalar metrics."""
+    quiet_warnings()
     start = time.perf_counter()
     try:
         scenario, params = task.job.resolved(task.base)
@@ -53,11 +55,11 @@ def run_task(task: Task) -> Row:
         "passed": passed,
         "error": error,
         "wall_time_s": round(time.perf_counter() - start, 3),
-        **_scalars(metrics),
+        **scalars(metrics),
     }
 
 
-def _scalars(metrics: Mapping[str, Any]) -> dict[str, Any]:
+def scalars(metrics: Mapping[str, Any]) -> dict[str, Any]:
     """The metrics a table cell can hold (numbers, words, yes/no), less the row's own."""
     return {
         k: float(v) if isinstance(v, np.floating) else v

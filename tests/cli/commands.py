@@ -9,6 +9,7 @@ COMMANDS = (
     "bench",
     "optimize",
     "sweep",
+    "soak",
     "params",
     "scenes",
     "gaits",
