@@ -29,6 +29,8 @@ from springworm_sim.robot.worm import CAMERA_FOVY_DEG, LAMP_CUTOFF_DEG
 from springworm_sim.scenes.port import GUIDE_HEIGHT, guide_faces
 from springworm_sim.scenes.vessel import VesselLayout
 
+POSES_AT_ONCE = 4096  # camera poses checked together: (poses, welds, nozzles) arrays ~100 MB
+
 
 @dataclass(frozen=True)
 class Optics:
@@ -79,10 +81,27 @@ def seen(
 ) -> tuple[np.ndarray, np.ndarray]:
     """For camera positions (n, 3) and frames (n, 3, 3) (columns: the camera's x, y, z axes in
     the world, as ``data.cam_xmat`` gives them), which welds the camera sees (n, k) and how far
-    each is from the image centre (n, k; rad)."""
-    optics, params = optics or Optics(), params or InspectionParams()
+    each is from the image centre (n, k; rad). ``POSES_AT_ONCE`` poses at a time: at once, a
+    whole inspection's 1.7 million poses took over 5 GB (3.3 kB a pose) for the views alone."""
+    both = optics or Optics(), params or InspectionParams()
     positions = np.asarray(positions, float).reshape(-1, 3)
     frames = np.asarray(frames, float).reshape(-1, 3, 3)
+    batches = range(0, max(len(positions), 1), POSES_AT_ONCE)
+    parts = [
+        _seen(positions[i : i + POSES_AT_ONCE], frames[i : i + POSES_AT_ONCE], layout, *both)
+        for i in batches
+    ]
+    return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+
+
+def _seen(
+    positions: np.ndarray,
+    frames: np.ndarray,
+    layout: VesselLayout,
+    optics: Optics,
+    params: InspectionParams,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``seen`` for one batch of poses."""
     view = camera_view(positions, frames, layout.feet, layout.normals, optics)
     distance, off_axis = view.distance, view.off_axis
     ok = (
@@ -153,9 +172,11 @@ def inspect_welds(
     )
     dt = np.diff(np.asarray(times, float), append=times[-1])
     seen_s = dt @ visible
-    closest = np.min(
-        np.linalg.norm(layout.feet[None] - np.asarray(positions)[:, None], axis=2), axis=0
-    )
+    positions = np.asarray(positions, float).reshape(-1, 3)
+    closest = np.full(len(layout.feet), np.inf)
+    for i in range(0, len(positions), POSES_AT_ONCE):
+        near = np.linalg.norm(layout.feet[None] - positions[i : i + POSES_AT_ONCE, None], axis=2)
+        closest = np.minimum(closest, near.min(axis=0))
     return [
         WeldResult(name, bool(s >= params.min_time), float(s), float(c))
         for name, s, c in zip(layout.weld_names, seen_s, closest, strict=True)

@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from springworm_sim.mission import inspection
 from springworm_sim.mission.inspection import (
     InspectionParams,
     Optics,
@@ -117,3 +118,30 @@ def test_the_fixtures_guides_hide_what_lies_beyond_them_lower_than_their_top():
     assert fixture_hits(layout, cameras, targets).tolist() == [True, False]
     bare = vessel_layout(RpvGeometry())
     assert not fixture_hits(bare, cameras, targets).any()
+
+
+def test_a_long_path_is_checked_in_batches_with_the_same_result(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """30 000 poses looking at the welds: the batched check gives what one pass over all gives,
+    bit for bit, in a fraction of its memory (a whole inspection's 1.7 million poses in one
+    pass took over 5 GB)."""
+    import tracemalloc
+
+    layout = vessel_layout(RpvGeometry())
+    rng = np.random.default_rng(0)
+    k = rng.integers(len(layout.feet), size=30_000)
+    eyes = layout.feet[k] + 0.25 * layout.normals[k] + rng.normal(0, 0.02, (len(k), 3))
+    frames = np.array([look_at(e, layout.feet[j]) for e, j in zip(eyes, k, strict=True)])
+    peaks, results = [], []
+    for batch in (inspection.POSES_AT_ONCE, len(k)):
+        monkeypatch.setattr(inspection, "POSES_AT_ONCE", batch)
+        tracemalloc.start()
+        results.append(inspection.seen(eyes, frames, layout))
+        peaks.append(tracemalloc.get_traced_memory()[1])
+        tracemalloc.stop()
+    (visible, off_axis), (visible_1, off_axis_1) = results
+    assert visible.sum() > 5_000  # the welds are in view
+    np.testing.assert_array_equal(visible, visible_1)
+    np.testing.assert_array_equal(off_axis, off_axis_1)
+    assert peaks[0] < peaks[1] / 3
