@@ -42,13 +42,20 @@ def test_a_signal_while_an_output_is_written_leaves_none(
         raise AssertionError("the signal did not stop the write")
 
     monkeypatch.setattr(outputs, "write_json", half_then_signal)
+    # Ctrl-C raises KeyboardInterrupt, as in a terminal: a job started in the background (as
+    # CI starts this) inherits SIGINT ignored.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    sigterm = signal.getsignal(signal.SIGTERM)
     out = tmp_path / "out"
     argv = ["rollout", "--scene", "flat", "--gait", "hold", "--duration", "0.01", "--quiet"]
-    assert main([*argv, "--metrics", str(out / "m.json")]) == status
+    try:
+        assert main([*argv, "--metrics", str(out / "m.json")]) == status
+    finally:
+        signal.signal(signal.SIGINT, previous)
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1 and f"stopped by {name}: no output written" in lines[0], lines
     assert _tree(tmp_path) == []
-    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL  # the handler is put back
+    assert signal.getsignal(signal.SIGTERM) == sigterm  # the handler is put back
 
 
 def test_sigterm_stops_a_running_rollout_with_nothing_written(tmp_path: Path) -> None:
