@@ -99,7 +99,39 @@ def test_python_snippets_import_names_that_exist(path):
     for block in re.findall(r"^```python\n(.*?)^```", path.read_text(), re.M | re.S):
         for node in ast.parse(block).body:
             if isinstance(node, ast.Import | ast.ImportFrom):
-                exec(compile(ast.Module([node], []), str(path), "exec"), {})
+                try:
+                    exec(compile(ast.Module([node], []), str(path), "exec"), {})
+                except ModuleNotFoundError as err:  # a module of an extra not installed here
+                    assert err.name in OPTIONAL and isinstance(node, ast.ImportFrom), err
+                    defined = _source_names(node.module or "") or set()
+                    assert {a.name for a in node.names} <= defined, (node.module, defined)
+
+
+# The packages of the optional extras (warp): a document may name a module that needs them,
+# which is then checked from its source instead of imported.
+OPTIONAL = {"mujoco_warp", "warp"}
+
+
+def _source_names(module: str) -> set[str] | None:
+    """The top-level names a module of the package defines or imports, read from its source
+    without running it; None if there is no such module."""
+    try:
+        spec = importlib.util.find_spec(module)
+    except ModuleNotFoundError:  # its parent is a module that needs the extra
+        return None
+    if spec is None or spec.origin is None:
+        return None
+    names: set[str] = set()
+    for node in ast.parse(Path(spec.origin).read_text()).body:
+        if isinstance(node, ast.FunctionDef | ast.ClassDef):
+            names.add(node.name)
+        elif isinstance(node, ast.Assign):
+            names |= {t.id for t in node.targets if isinstance(t, ast.Name)}
+        elif isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+            names.add(node.target.id)
+        elif isinstance(node, ast.Import | ast.ImportFrom):
+            names |= {(a.asname or a.name).split(".")[0] for a in node.names}
+    return names
 
 
 def _exists(dotted: str) -> bool:
@@ -108,7 +140,10 @@ def _exists(dotted: str) -> bool:
     for k in range(len(parts), 0, -1):
         try:
             obj = importlib.import_module(".".join(parts[:k]))
-        except ModuleNotFoundError:
+        except ModuleNotFoundError as err:
+            names = _source_names(".".join(parts[:k])) if err.name in OPTIONAL else None
+            if names is not None:  # the module is there, but needs an extra
+                return k == len(parts) or parts[k] in names
             continue
         for name in parts[k:]:
             if not hasattr(obj, name):
