@@ -13,7 +13,8 @@ from springworm_sim.cli.common import (
     add_param_options,
     add_quiet_option,
     add_scheduler_option,
-    check_scheduler,
+    add_workers_option,
+    check_engine,
     optional_output,
     output,
     params_from,
@@ -34,9 +35,7 @@ def cmd_bench(args: argparse.Namespace) -> None:
     """The benchmark suite (its JSON, table and, with ``--report``, Markdown and plot), or with
     ``--perf`` the speed figures; exit status 1 on a regression."""
     params = params_from(args)
-    check_scheduler(args.scheduler)
-    if args.workers is not None and args.workers < 1:
-        raise ParamError(f"--workers {args.workers}: must be >= 1")
+    check_engine(args)
     if args.perf and (args.only is not None or args.report or args.seeds != 1):
         raise ParamError(
             "--perf: measures the flat crawl; --only, --report and --seeds do not apply"
@@ -185,9 +184,7 @@ def add_bench_command(sub: Subparsers) -> None:
     p.add_argument(
         "--device", metavar="NAME", help="with --backend warp: a Warp device (cpu, cuda:0)"
     )
-    p.add_argument(
-        "--workers", type=int, metavar="N", help="parallel processes (default: every core)"
-    )
+    add_workers_option(p)
     add_scheduler_option(p)
     add_quiet_option(p)
     add_param_options(p)

@@ -244,6 +244,24 @@ def add_scheduler_option(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def add_workers_option(parser: argparse.ArgumentParser) -> None:
+    """--workers: the local cluster's size (``check_engine`` checks it)."""
+    parser.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="local cluster's worker processes (default: every core)",
+    )
+
+
+def check_engine(args: argparse.Namespace) -> None:
+    """--scheduler and --workers, as ``add_scheduler_option`` and ``add_workers_option`` add
+    them."""
+    check_scheduler(args.scheduler)
+    if args.workers is not None and args.workers < 1:
+        raise ParamError(f"--workers {args.workers}: must be >= 1")
+
+
 def check_scheduler(address: str | None) -> None:
     """A scheduler's address names a protocol, a host and a port."""
     if address is None:

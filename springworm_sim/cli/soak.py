@@ -11,7 +11,8 @@ from springworm_sim.cli.common import (
     add_command,
     add_quiet_option,
     add_scheduler_option,
-    check_scheduler,
+    add_workers_option,
+    check_engine,
     output,
 )
 from springworm_sim.params import ParamError
@@ -30,7 +31,7 @@ def cmd_soak(args: argparse.Namespace) -> None:
     from springworm_sim.runner.batch import default_workers
     from springworm_sim.sweep.soak import soak
 
-    check_scheduler(args.scheduler)
+    check_engine(args)
     for name, value, low in (("--runs", args.runs, 1), ("--resets", args.resets, 0)):
         if value < low:
             raise ParamError(f"{name} {value}: must be an integer >= {low}")
@@ -38,8 +39,6 @@ def cmd_soak(args: argparse.Namespace) -> None:
         raise ParamError(f"--duration {args.duration}: must be > 0 and <= 60 s")
     if args.seed < 0:
         raise ParamError(f"--seed {args.seed}: must be an integer >= 0")
-    if args.workers is not None and args.workers < 1:
-        raise ParamError(f"--workers {args.workers}: must be >= 1")
     path = output(args.json, "--json", (".json",))
     workers = args.workers or default_workers()
     result = soak(
@@ -81,12 +80,7 @@ def add_soak_command(sub: Subparsers) -> None:
         metavar="N",
         help="environment resets while the memory is read",
     )
-    p.add_argument(
-        "--workers",
-        type=int,
-        metavar="N",
-        help="local cluster's worker processes (default: every core)",
-    )
+    add_workers_option(p)
     add_scheduler_option(p)
     add_quiet_option(p)
     p.set_defaults(func=cmd_soak)

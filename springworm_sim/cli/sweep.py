@@ -13,7 +13,8 @@ from springworm_sim.cli.common import (
     add_param_options,
     add_quiet_option,
     add_scheduler_option,
-    check_scheduler,
+    add_workers_option,
+    check_engine,
     out_dir,
     params_from,
 )
@@ -32,9 +33,7 @@ def cmd_sweep(args: argparse.Namespace) -> None:
     from springworm_sim.sweep.store import RESULTS
 
     params = params_from(args)
-    check_scheduler(args.scheduler)
-    if args.workers is not None and args.workers < 1:
-        raise ParamError(f"--workers {args.workers}: must be >= 1")
+    check_engine(args)
     spec = load_spec(args.spec, params)
     out = out_dir(args.out)
     _claim(out, Path(args.spec), params, args.resume, RESULTS)
@@ -86,12 +85,7 @@ def add_sweep_command(sub: Subparsers) -> None:
         action="store_true",
         help="go on with the sweep in --out: run only what it lacks",
     )
-    p.add_argument(
-        "--workers",
-        type=int,
-        metavar="N",
-        help="local cluster's worker processes (default: every core)",
-    )
+    add_workers_option(p)
     add_scheduler_option(p)
     add_quiet_option(p)
     add_param_options(p)

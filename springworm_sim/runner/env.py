@@ -47,6 +47,14 @@ class EnvObservation(TypedDict):
 REELS = names.N_CABLES  # action[:4]: reel angles; action[4], action[5]: head, tail magnets
 
 
+def check_episode(direction: str, time_limit: float) -> None:
+    """An episode's direction and time limit, as every environment takes them."""
+    if direction not in DIRECTIONS:
+        raise ParamError(f"direction: {direction!r} is not one of {', '.join(DIRECTIONS)}")
+    if not time_limit > 0:
+        raise ParamError(f"time_limit: must be > 0 s, got {time_limit}")
+
+
 class SpringWormEnv(dm_env.Environment):
     """A scene (``NAME[:key=value,...]`` as on the command line) with the worm in it.
 
@@ -67,10 +75,7 @@ class SpringWormEnv(dm_env.Environment):
         time_limit: float = 60.0,
         seed: int = 0,
     ) -> None:
-        if direction not in DIRECTIONS:
-            raise ParamError(f"direction: {direction!r} is not one of {', '.join(DIRECTIONS)}")
-        if not time_limit > 0:
-            raise ParamError(f"time_limit: must be > 0 s, got {time_limit}")
+        check_episode(direction, time_limit)
         _check_seed(seed)
         self.params = params or Params()
         self.scene = build_scene(scene, self.params, payload)
@@ -275,4 +280,4 @@ class GaitPolicy:
         return action(self.controller(float(obs["time"]), self.period, gait_observation(obs)))
 
 
-__all__ = ["GaitPolicy", "SpringWormEnv", "action", "gait_observation"]
+__all__ = ["GaitPolicy", "SpringWormEnv", "action", "check_episode", "gait_observation"]

@@ -24,8 +24,8 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from springworm_sim.params import ParamError, Params
-from springworm_sim.runner.env import DIRECTIONS, REELS
+from springworm_sim.params import Params
+from springworm_sim.runner.env import REELS, check_episode
 from springworm_sim.runner.gym_env import TERMS, GymObservation, observation_space
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim.metrics import FALL_HEIGHT, FALL_SLIP
@@ -63,10 +63,7 @@ class SpringWormVectorEnv(VectorEnv[GymObservation, np.ndarray, np.ndarray]):
         nconmax: int = NCONMAX,
         njmax: int = NJMAX,
     ) -> None:
-        if direction not in DIRECTIONS:
-            raise ParamError(f"direction: {direction!r} is not one of {', '.join(DIRECTIONS)}")
-        if not time_limit > 0:
-            raise ParamError(f"time_limit: must be > 0 s, got {time_limit}")
+        check_episode(direction, time_limit)
         self.params = params or Params()
         self.scene = build_scene(scene, self.params, payload)
         self.worlds = Worlds(self.scene, num_envs, device=device, nconmax=nconmax, njmax=njmax)

@@ -222,8 +222,7 @@ class Worlds:
         """One control period of every world: ``reel_targets`` (n, 4) rad paid out from rest,
         held to the reels' travel and 85 rpm on the device, and ``magnets_on`` (n, 2) head and
         tail claw switches."""
-        self._target.assign(np.broadcast_to(np.asarray(reel_targets, float), (self.n, 4)))
-        self._on.assign(np.broadcast_to(np.asarray(magnets_on, float), (self.n, 2)))
+        self._commands(reel_targets, magnets_on)
         self._run_period()
 
     def reset(self, seeds: Sequence[int] | np.ndarray, mask: np.ndarray | None = None) -> None:
@@ -272,6 +271,11 @@ class Worlds:
         rows = {f.name: getattr(obs, f.name)[pick] for f in fields(obs) if f.name != "time"}
         self._pending = (mask, rows)
 
+    def _commands(self, reel_targets: np.ndarray, magnets_on: np.ndarray) -> None:
+        """Every world's commands to the device, for the next command kernels."""
+        self._target.assign(np.broadcast_to(np.asarray(reel_targets, float), (self.n, 4)))
+        self._on.assign(np.broadcast_to(np.asarray(magnets_on, float), (self.n, 2)))
+
     def set_state(self, qpos: np.ndarray, qvel: np.ndarray | None = None) -> None:
         """Put every world in the state (n, nq) and (n, nv) (at rest if no ``qvel``) and sense
         there, as ``mj_forward`` and ``Plant.sense`` would: to start from a C MuJoCo state."""
@@ -285,8 +289,7 @@ class Worlds:
     def controls(self, reel_targets: np.ndarray, magnets_on: np.ndarray) -> np.ndarray:
         """The (n, nu) controls the device's plant sets for these commands from the last sense
         (the reel limits included), without stepping: what ``step`` applies."""
-        self._target.assign(np.broadcast_to(np.asarray(reel_targets, float), (self.n, 4)))
-        self._on.assign(np.broadcast_to(np.asarray(magnets_on, float), (self.n, 2)))
+        self._commands(reel_targets, magnets_on)
         with wp.ScopedDevice(self.device):
             self._command()
         ctrl: np.ndarray = self._d.ctrl.numpy().astype(np.float64)
