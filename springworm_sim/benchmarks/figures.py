@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -67,3 +69,26 @@ def _bounds(threshold: str) -> list[float]:
         return [float(parts[-1])]
     except ValueError:
         return []
+
+
+def fault_figure(rows: Sequence[dict[str, Any]], path: Path) -> None:
+    """The robustness table as a grid, scenario by fault: green survived, red fell, each cell
+    with the distance (mm) and a mark where the run disagrees with what physics expects."""
+    scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
+    faults = list(dict.fromkeys(r["fault"] for r in rows))
+    grid = np.full((len(scenarios), len(faults)), np.nan)
+    fig, ax = plt.subplots(figsize=(1.1 * len(faults) + 2.5, 0.8 * len(scenarios) + 2.2))
+    for r in rows:
+        i, j = scenarios.index(r["scenario"]), faults.index(r["fault"])
+        grid[i, j] = 1.0 if r["survived"] else 0.0
+        mark = {None: "", True: "", False: "\n(not as expected)"}[r["agrees"]]
+        ax.text(j, i, f"{r['distance_mm']:.0f}{mark}", ha="center", va="center", fontsize=7)
+    ax.imshow(grid, cmap="RdYlGn", vmin=-0.3, vmax=1.3, aspect="auto")
+    ax.set_xticks(
+        range(len(faults)), [f.replace(":", "\n").replace(",", "\n") for f in faults], fontsize=6
+    )
+    ax.set_yticks(range(len(scenarios)), scenarios, fontsize=8)
+    ax.set_title("survived (green) or fell (red) under each fault; distance in mm")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

@@ -12,6 +12,7 @@ import os
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from springworm_sim.benchmarks.registry import Scenario
 from springworm_sim.benchmarks.results import (
@@ -24,8 +25,13 @@ from springworm_sim.params import ParamError, Params, SimulationError
 from springworm_sim.runner.batch import Metrics, run_batch, run_job
 from springworm_sim.validate import suite_checks
 
+if TYPE_CHECKING:
+    from springworm_sim.mission.run import MissionParams
 
-def mission_metrics(scene_spec: str, params: Params, seed: int = 0) -> Metrics:
+
+def mission_metrics(
+    scene_spec: str, params: Params, seed: int = 0, mission: MissionParams | None = None
+) -> Metrics:
     """Plan the route on the scene, drive it and grade it (the ``springworm mission --scope
     sortie`` JSON)."""
     from springworm_sim.mission.route import plan_route
@@ -33,7 +39,7 @@ def mission_metrics(scene_spec: str, params: Params, seed: int = 0) -> Metrics:
     from springworm_sim.scenes import build_scene
 
     scene = reactor_scene(build_scene(scene_spec, params))
-    run = fly(scene, plan_route(scene.vessel), progress=False, seed=seed)
+    run = fly(scene, plan_route(scene.vessel), mission, progress=False, seed=seed)
     return {**run.metrics, "sorties": 1, "commands": run.traj.info["commands"]}
 
 

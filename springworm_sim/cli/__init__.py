@@ -20,6 +20,7 @@ from contextlib import contextmanager
 
 from springworm_sim.cli.bench import BenchmarkFailed, add_bench_command
 from springworm_sim.cli.common import EXIT_BAD_INPUT, PROG, Parser, error_line
+from springworm_sim.cli.faults import add_faults_command
 from springworm_sim.cli.gaits import add_gaits_command
 from springworm_sim.cli.mission import add_mission_command
 from springworm_sim.cli.model import add_model_command
@@ -48,6 +49,7 @@ COMMANDS = (
     add_params_command,
     add_scenes_command,
     add_gaits_command,
+    add_faults_command,
 )
 """Each subcommand's options, in the order ``springworm --help`` lists them."""
 

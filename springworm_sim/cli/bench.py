@@ -41,9 +41,15 @@ def cmd_bench(args: argparse.Namespace) -> None:
             "--perf: measures the flat crawl; --only, --report and --seeds do not apply"
         )
     worlds = _check_backend(args)
+    if args.faults and (args.perf or args.only is not None or args.seeds != 1):
+        raise ParamError(
+            "--faults: runs the robustness table; --perf, --only and --seeds do not apply"
+        )
     json_path = output(args.json, "--json", (".json",))
     report = optional_output(args.report, "--report", (".md",))
-    if worlds:
+    if args.faults:
+        _bench_faults(params, args, json_path, report)
+    elif worlds:
         _bench_warp(params, worlds, args, json_path)
     elif args.perf:
         _bench_perf(params, args.quick, json_path)
@@ -59,6 +65,48 @@ def _bench_perf(params: Params, quick: bool, json_path: Path) -> None:
     result = {"perf": perf.measure(params, 25.0 if quick else 45.0)}
     write_together([(json_path, lambda tmp: write_json(tmp, result))])
     print(perf_table(result["perf"]))
+
+
+def _bench_faults(
+    params: Params, args: argparse.Namespace, json_path: Path, report: Path | None
+) -> None:
+    """The robustness table: the main scenarios under each fault; its JSON (and report)."""
+    import time
+
+    import mujoco
+
+    from springworm_sim.benchmarks import faults
+    from springworm_sim.benchmarks.figures import fault_figure
+    from springworm_sim.outputs import write_json, write_together
+
+    start = time.perf_counter()
+    rows = faults.run_table(params, args.workers, not args.quiet, args.scheduler)
+    table = faults.table_markdown(rows)
+    result = {
+        "rows": rows,
+        "wall_time_s": round(time.perf_counter() - start, 1),
+        "mujoco_version": mujoco.__version__,
+    }
+    outputs: list[tuple[Path, Writer]] = [(json_path, lambda tmp: write_json(tmp, result))]
+    if report:
+        plot = report.with_suffix(".png")
+        text = (
+            "# Robustness: the main scenarios under each fault\n\n"
+            f"![the table]({plot.name})\n\n{table}\n"
+        )
+        outputs += [
+            (plot, lambda tmp: fault_figure(rows, tmp)),
+            (report, lambda tmp: _write_text(tmp, text)),
+        ]
+    write_together(outputs)
+    print(table)
+    survived = sum(r["survived"] for r in rows)
+    wrong = [f"{r['scenario']} / {r['fault']}" for r in rows if r["agrees"] is False]
+    print(f"{survived}/{len(rows)} survived; not as expected: {', '.join(wrong) or 'none'}")
+
+
+def _write_text(path: Path, text: str) -> None:
+    path.write_text(text)
 
 
 def _check_backend(args: argparse.Namespace) -> list[int]:
@@ -150,6 +198,7 @@ def add_bench_command(sub: Subparsers) -> None:
         "--quick --json bench.json --report bench.md",
         "--only flat_forward,wall_lateral --seeds 12 --json b.json",
         "--perf --json perf.json",
+        "--faults --json faults.json --report faults.md",
         "--perf --backend warp --worlds 1,64,4096 --json warp.json",
     )
     p.add_argument(
@@ -164,6 +213,11 @@ def add_bench_command(sub: Subparsers) -> None:
         default=1,
         metavar="N",
         help="run each scenario under seeds 0..N-1; it passes only under all",
+    )
+    p.add_argument(
+        "--faults",
+        action="store_true",
+        help="the robustness table instead: the main scenarios under each robot fault",
     )
     p.add_argument(
         "--perf",

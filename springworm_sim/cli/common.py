@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, TypeAlias
 from springworm_sim.params import ParamError, Params, load_params, with_overrides
 
 if TYPE_CHECKING:
+    from springworm_sim.faults import Fault
     from springworm_sim.runner.batch import Metrics
 
 PROG = "springworm"
@@ -220,6 +221,25 @@ def add_payload_option(parser: argparse.ArgumentParser) -> None:
         metavar="KG",
         help="a steel block of this mass strapped on top of the middle of the spring",
     )
+
+
+def add_fault_option(parser: argparse.ArgumentParser) -> None:
+    """--fault: a robot fault the run flies with (repeatable)."""
+    parser.add_argument(
+        "--fault",
+        action="append",
+        default=[],
+        metavar="KIND[:key=value,...]",
+        help="a robot fault, e.g. dead-magnet:claw=head,index=2 (repeatable; the faults and "
+        "their options: 'springworm faults'); the fault supervisor then watches the run",
+    )
+
+
+def faults_from(args: argparse.Namespace) -> tuple[Fault, ...]:
+    """The ``--fault`` options, parsed and checked (one clear error otherwise)."""
+    from springworm_sim.faults import parse_faults
+
+    return parse_faults(args.fault)
 
 
 def add_seed_option(parser: argparse.ArgumentParser) -> None:

@@ -10,12 +10,14 @@ from typing import TYPE_CHECKING
 
 from springworm_sim.cli.common import (
     add_command,
+    add_fault_option,
     add_param_options,
     add_quiet_option,
     add_seed_option,
     add_trajectory_outputs,
     check_choice,
     check_run,
+    faults_from,
     optional_output,
     params_from,
     read_lines,
@@ -29,13 +31,14 @@ if TYPE_CHECKING:
 
     from springworm_sim.cli.common import Subparsers, Writer
     from springworm_sim.mission.route import Route
-    from springworm_sim.mission.run import MissionRun
+    from springworm_sim.mission.run import MissionParams, MissionRun
     from springworm_sim.runner.batch import Metrics
     from springworm_sim.scenes.rpv import RpvScene
 
 
 def cmd_mission(args: argparse.Namespace) -> None:
     """Fly the weld inspection on the reactor head; write its metrics, video and phase table."""
+    from springworm_sim.mission.run import MissionParams
     from springworm_sim.sim import metrics
 
     params = params_from(args)
@@ -52,10 +55,12 @@ def cmd_mission(args: argparse.Namespace) -> None:
     report = optional_output(args.report, "--report", (".md",))
     if args.cracks < 0:
         raise ParamError(f"--cracks {args.cracks}: must be >= 0")
+    faults = faults_from(args)
     spec = args.scene
     if args.cracks:  # placed by the mission's seed
         spec = _with_option(spec, f"cracks={args.cracks},crack_seed={args.seed}")
-    scene, plan, run = (_full if args.scope == "full" else _sortie)(args, spec, params)
+    mission = MissionParams(faults=faults)
+    scene, plan, run = (_full if args.scope == "full" else _sortie)(args, spec, params, mission)
     result = _mission_result(args, params, plan, run)
     write_trajectory_outputs(
         outputs,
@@ -81,7 +86,7 @@ def _with_option(spec: str, options: str) -> str:
 
 
 def _sortie(
-    args: argparse.Namespace, spec: str, params: Params
+    args: argparse.Namespace, spec: str, params: Params, mission: MissionParams
 ) -> tuple[RpvScene, Metrics, MissionRun]:
     """One sortie from the scene's start (``--scope sortie``): the planned route or
     ``--route``; the plan's part of the metrics, and the flown run."""
@@ -90,14 +95,14 @@ def _sortie(
 
     scene = reactor_scene(build_scene(spec, params))
     route = _route(args.route, scene)
-    run = fly(scene, route, progress=not args.quiet, seed=args.seed)
+    run = fly(scene, route, mission, not args.quiet, args.seed)
     run.metrics["sorties"] = 1
     plan = {"route": args.route or "planned", "waypoints_mm": _mm(route.waypoints)}
     return scene, plan, run
 
 
 def _full(
-    args: argparse.Namespace, spec: str, params: Params
+    args: argparse.Namespace, spec: str, params: Params, mission: MissionParams
 ) -> tuple[RpvScene, Metrics, MissionRun]:
     """The whole inspection (``--scope full``): in through the hole, every sortie the survey
     plans, and out; the plan's part of the metrics, and the sorties joined as one run."""
@@ -110,7 +115,7 @@ def _full(
     workers = args.workers or os.cpu_count() or 1
     rounds = {} if args.revisits is None else {"revisits": args.revisits}
     done = inspect_head(
-        spec, params, progress=not args.quiet, seed=args.seed, workers=workers, **rounds
+        spec, params, mission, progress=not args.quiet, seed=args.seed, workers=workers, **rounds
     )
     tours = [(p.port, tour) for p in done.plans for tour in p.tours]
     predicted = np.any([p.survey.predicted for p in done.plans], axis=0)
@@ -268,6 +273,7 @@ def add_mission_command(sub: Subparsers) -> None:
         help="sorties flown at once, each in a process of its own (default: every core)",
     )
     add_seed_option(p)
+    add_fault_option(p)
     add_quiet_option(p)
     add_param_options(p)
     p.set_defaults(func=cmd_mission)

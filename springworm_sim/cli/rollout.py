@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 from springworm_sim.cli.common import (
     add_command,
+    add_fault_option,
     add_param_options,
     add_payload_option,
     add_quiet_option,
@@ -17,6 +18,7 @@ from springworm_sim.cli.common import (
     add_trajectory_outputs,
     check_choice,
     check_run,
+    faults_from,
     params_from,
     read_lines,
     trajectory_outputs,
@@ -42,10 +44,13 @@ def cmd_rollout(args: argparse.Namespace) -> None:
     params = params_from(args)
     check_run(args)
     check_choice("--camera", args.camera, ("track", "head"))
+    faults = faults_from(args)
     outputs = trajectory_outputs(args)
     scene = build_scene(args.scene, params, args.payload)
     controller, gait = _controller(args, params)
-    job = RolloutJob(args.scene, gait, args.duration, args.payload, args.seed, params=params)
+    job = RolloutJob(
+        args.scene, gait, args.duration, args.payload, args.seed, params=params, faults=faults
+    )
     run = run_rollout(job, scene, controller, progress=not args.quiet)
     traj, result = run.trajectory, run.metrics
     write_trajectory_outputs(
@@ -122,6 +127,7 @@ def add_rollout_command(sub: Subparsers) -> None:
     )
     p.add_argument("--duration", type=float, default=45.0, metavar="SECONDS", help="simulated time")
     add_seed_option(p)
+    add_fault_option(p)
     p.add_argument("--metrics", required=True, metavar="FILE.json", help="the run's metrics")
     add_trajectory_outputs(p)
     p.add_argument(

@@ -33,7 +33,7 @@ from springworm_sim.control.phases import (
     turn_phases,
 )
 from springworm_sim.control.seek import DRAW_IN, OTHER_CLAW
-from springworm_sim.params import ParamError, Params, parse_spec
+from springworm_sim.params import Option, OptionValue, ParamError, Params, parse_spec
 
 __all__ = [
     "ANGLE_RESOLUTION",
@@ -63,50 +63,7 @@ __all__ = [
     "yaw_about",
 ]
 
-Value = float | str
-GaitFactory = Callable[[Params, dict[str, Value]], "GaitController | Program"]
-
-
-@dataclass(frozen=True)
-class Option:
-    """A gait option: its default and what it may be, a number in [lo, hi] (a whole one if
-    ``whole``) or one of ``choices``. ``goal`` marks an option that says what to do (how far to
-    turn, which way) rather than how: an optimiser leaves those as the task sets them."""
-
-    default: Value
-    lo: float = 0.0
-    hi: float = 0.0
-    choices: tuple[str, ...] = ()
-    whole: bool = False
-    goal: bool = False
-
-    def read(self, spec: str, key: str, options: dict[str, str]) -> Value:
-        """The option's value in ``options`` (its default when not given), checked."""
-        if key not in options:
-            return self.default
-        text = options[key]
-        if self.choices:
-            if text not in self.choices:
-                allowed = " or ".join(self.choices)
-                raise ParamError(f"--gait {spec}: {key} must be {allowed}, got {text!r}")
-            return text
-        try:
-            value = float(text)
-        except ValueError:
-            raise ParamError(f"--gait {spec}: {key} must be a number, got {text!r}") from None
-        if not (self.lo <= value <= self.hi):
-            raise ParamError(
-                f"--gait {spec}: {key} must be in [{self.lo:g}, {self.hi:g}], got {value:g}"
-            )
-        if self.whole and value != int(value):
-            raise ParamError(f"--gait {spec}: {key} must be a whole number, got {value:g}")
-        return value
-
-    def describe(self) -> str:
-        """``default`` and what the option may be, for a listing."""
-        if self.choices:
-            return f"{self.default} ({' or '.join(self.choices)})"
-        return f"{self.default:g} [{self.lo:g}, {self.hi:g}]"
+GaitFactory = Callable[[Params, dict[str, OptionValue]], "GaitController | Program"]
 
 
 STRIDE_OPTION = Option(STRIDE, 0.002, 0.05)  # m
@@ -116,13 +73,13 @@ TURN_OPTIONS = {
 }
 
 
-def _number(values: dict[str, Value], key: str) -> float:
+def _number(values: dict[str, OptionValue], key: str) -> float:
     """A numeric option's value (``Option.read`` has checked it)."""
     return float(values[key])
 
 
 def _crawl_gait(
-    params: Params, values: dict[str, Value], direction: str = "forward"
+    params: Params, values: dict[str, OptionValue], direction: str = "forward"
 ) -> GaitController:
     """The inchworm crawl, forward or backward, holding its start heading; it first presses
     both claws flat (``SEAT``), once."""
@@ -138,7 +95,7 @@ def _crawl_gait(
 
 
 def _closed_loop_turn(
-    params: Params, values: dict[str, Value], angle: float, name: str
+    params: Params, values: dict[str, OptionValue], angle: float, name: str
 ) -> GaitController:
     """A closed-loop turn by ``angle`` rad, with the turn's options from ``values``."""
     return GaitController(
@@ -152,16 +109,16 @@ def _closed_loop_turn(
     )
 
 
-def _turn(params: Params, values: dict[str, Value]) -> GaitController:
+def _turn(params: Params, values: dict[str, OptionValue]) -> GaitController:
     angle = math.radians(_number(values, "angle_deg"))
     return _closed_loop_turn(params, values, angle, "turn")
 
 
-def _spin(params: Params, values: dict[str, Value]) -> GaitController:
+def _spin(params: Params, values: dict[str, OptionValue]) -> GaitController:
     return _closed_loop_turn(params, values, 2 * math.pi, "spin")
 
 
-def _lateral(params: Params, values: dict[str, Value]) -> GaitController | Program:
+def _lateral(params: Params, values: dict[str, OptionValue]) -> GaitController | Program:
     side = str(values["direction"])
     quarter = math.pi / 2 if side == "left" else -math.pi / 2
     turn_defaults = {k: option.default for k, option in TURN_OPTIONS.items()}
@@ -174,18 +131,18 @@ def _lateral(params: Params, values: dict[str, Value]) -> GaitController | Progr
     )
 
 
-def _lifted_crawl(params: Params, values: dict[str, Value], name: str) -> GaitController:
+def _lifted_crawl(params: Params, values: dict[str, OptionValue], name: str) -> GaitController:
     """The crawl with its moving claw lifted over an obstacle (``crawl``'s ``lift``)."""
     lift = math.radians(_number(values, "lift_deg"))
     return GaitController(params, crawl(_number(values, "stride"), lift=lift), name=name)
 
 
-def _pitch(params: Params, values: dict[str, Value]) -> GaitController:
+def _pitch(params: Params, values: dict[str, OptionValue]) -> GaitController:
     angle = math.radians(_number(values, "angle_deg"))
     return GaitController(params, pitch_phases(angle), name="pitch")
 
 
-def _hold(params: Params, values: dict[str, Value]) -> GaitController:
+def _hold(params: Params, values: dict[str, OptionValue]) -> GaitController:
     del values
     return GaitController(params, [Phase("both", 0.0)], repeat=False, name="hold")
 

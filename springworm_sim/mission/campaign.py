@@ -382,5 +382,18 @@ def _joined_trajectory(trajs: Sequence[Trajectory]) -> Trajectory:
         info={
             "commands": [c for t in trajs for c in t.info.get("commands", [])],
             "sortie_starts": np.cumsum([0, *(len(t.time) for t in trajs[:-1])]).tolist(),
+            "faults": trajs[0].info.get("faults", []),
+            "faults_detected": _detected(trajs),
         },
     )
+
+
+def _detected(trajs: Sequence[Trajectory]) -> list[dict[str, object]] | None:
+    """What the fault supervisor noticed in each sortie, numbered from 1 (None unwatched)."""
+    if all(t.info.get("faults_detected") is None for t in trajs):
+        return None
+    return [
+        {"sortie": k, **found}
+        for k, t in enumerate(trajs, start=1)
+        for found in t.info.get("faults_detected") or []
+    ]

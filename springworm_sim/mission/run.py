@@ -21,6 +21,7 @@ import numpy as np
 
 from springworm_sim import names
 from springworm_sim.control.phases import TURN_CONTRACTION, TURN_STEP
+from springworm_sim.faults import Fault
 from springworm_sim.mission.coverage import cracks_found, ring_coverage
 from springworm_sim.mission.geodesic import rotate
 from springworm_sim.mission.inspection import WeldResult, inspect_welds, looked_at, spans
@@ -56,6 +57,8 @@ class MissionParams:
     return_tolerance: float = 0.05  # issue: back within 50 mm of the start
     top_tolerance: float = 0.05  # assumed: within 50 mm of the route's top, as for the return
     max_duration: float = 1200.0  # s of simulated time before the mission is called off
+    faults: tuple[Fault, ...] = ()  # robot faults every sortie flies with (``--fault``)
+    supervise: bool | None = None  # the fault supervisor on (by default, with faults)
 
 
 @dataclass(frozen=True)
@@ -90,7 +93,16 @@ def run_mission(
     params = params or MissionParams()
     turn_clear = partial(_turn_clear, scene.vessel, RouteParams(margin=LOOK_MARGIN))
     pilot = Pilot(scene.params, route, approach(scene.vessel), scene.surface, turn_clear)
-    traj = rollout(scene, pilot, params.max_duration, progress, seed, until_finished=True)
+    traj = rollout(
+        scene,
+        pilot,
+        params.max_duration,
+        progress,
+        seed,
+        until_finished=True,
+        faults=params.faults,
+        supervise=params.supervise,
+    )
     traj.info.update(
         finished=pilot.finished,
         commands=list(pilot.sent),
@@ -270,6 +282,8 @@ def grade(
         "looks_skipped": int(traj.info.get("looks_skipped", 0)),
         "looks_shortened": int(traj.info.get("looks_shortened", 0)),
         "max_slip_mm": metrics.max_slip(traj, scene.surface) * 1e3,
+        "faults": traj.info.get("faults", []),
+        "faults_detected": traj.info.get("faults_detected"),
     }
     return result, welds
 

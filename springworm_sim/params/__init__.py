@@ -32,6 +32,7 @@ from springworm_sim.params.io import (
     to_dict,
     with_overrides,
 )
+from springworm_sim.params.options import Option, OptionValue
 from springworm_sim.params.physics import Contact, Sim
 
 __all__ = [
@@ -42,6 +43,8 @@ __all__ = [
     "Claws",
     "Contact",
     "Masses",
+    "Option",
+    "OptionValue",
     "ParamError",
     "Params",
     "Sim",

@@ -18,6 +18,7 @@ import mujoco
 
 from springworm_sim.control.gaits import build_gait
 from springworm_sim.control.remote import parse_commands
+from springworm_sim.faults import Fault
 from springworm_sim.interfaces import Controller
 from springworm_sim.params import Params, to_dict, with_overrides
 from springworm_sim.runner import engine
@@ -42,6 +43,8 @@ class RolloutJob:
     overrides: tuple[str, ...] = ()  # GROUP.FIELD=VALUE, applied over ``params``
     params: Params = field(default_factory=Params)
     commands: tuple[str, ...] = ()  # remote-control lines; replaces ``gait`` when given
+    faults: tuple[Fault, ...] = ()  # robot faults (``--fault``), watched by the supervisor
+    supervise: bool | None = None  # the fault supervisor on (by default, with faults)
 
 
 @dataclass(frozen=True)
@@ -71,7 +74,15 @@ def run_rollout(
     """Drive ``scene`` with ``controller`` (both built from ``job``: ``run_job`` builds them,
     ``springworm rollout`` too, to name its options in errors) for the job's duration and seed;
     the metrics name the job's scene, gait and payload, and the scene's parameters."""
-    traj = rollout(scene, controller, job.duration, progress=progress, seed=job.seed)
+    traj = rollout(
+        scene,
+        controller,
+        job.duration,
+        progress=progress,
+        seed=job.seed,
+        faults=job.faults,
+        supervise=job.supervise,
+    )
     return RolloutRun(
         scene,
         controller,

@@ -16,6 +16,8 @@ rollout's does.
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
+from pathlib import Path
 from typing import TypedDict
 
 import dm_env
@@ -24,8 +26,10 @@ from dm_env import specs
 
 from springworm_sim import names
 from springworm_sim.control.gaits import build_gait
+from springworm_sim.faults import Fault, parse_fault
 from springworm_sim.interfaces import Command, Controller, Observation
 from springworm_sim.params import ParamError, Params
+from springworm_sim.runner.randomize import Ranges, ranges_from
 from springworm_sim.scenes import build_scene
 from springworm_sim.sim.metrics import FALL_SLIP, both_off, drift_along, holding
 from springworm_sim.sim.simulation import Simulation, Trajectory
@@ -64,6 +68,11 @@ class SpringWormEnv(dm_env.Environment):
     environments with different seeds do not replay each other's starts. ``time_limit`` counts
     from the end of the settle, in whole 5 ms control steps; the ``time`` observation is the
     simulation's clock, the settle included.
+
+    ``faults`` (specs as ``--fault`` takes them, or ``faults.Fault``) are in every episode;
+    with ``randomize`` (True for the default ranges, a ranges file, or ``Ranges``) each episode
+    also draws its friction, magnet pull, cable slack, masses and IMU noise from the episode's
+    seed (``runner.randomize``); ``episode_faults`` says what it drew.
     """
 
     def __init__(
@@ -74,9 +83,14 @@ class SpringWormEnv(dm_env.Environment):
         direction: str = "forward",
         time_limit: float = 60.0,
         seed: int = 0,
+        faults: Sequence[str | Fault] = (),
+        randomize: bool | str | Path | Ranges = False,
     ) -> None:
         check_episode(direction, time_limit)
         _check_seed(seed)
+        self.faults = tuple(parse_fault(f) if isinstance(f, str) else f for f in faults)
+        self.ranges = ranges_from(randomize)
+        self.episode_faults: tuple[Fault, ...] = self.faults
         self.params = params or Params()
         self.scene = build_scene(scene, self.params, payload)
         self.model = self.scene.spec.compile()
@@ -114,8 +128,16 @@ class SpringWormEnv(dm_env.Environment):
             if k == 0
             else int(np.random.SeedSequence([self.seed, k]).generate_state(1)[0])
         )
+        drawn: tuple[Fault, ...] = ()
+        if self.ranges is not None:
+            drawn = self.ranges.draw(np.random.default_rng([self.episode_seed, 11]))
+        self.episode_faults = self.faults + drawn
         self._sim = sim = Simulation(
-            self.scene, self.episode_seed, model=self.model, label=f"{self.scene.name} environment"
+            self.scene,
+            self.episode_seed,
+            model=self.model,
+            label=f"{self.scene.name} environment",
+            faults=self.episode_faults,
         )
         self._episodes += 1
         sim.settle()

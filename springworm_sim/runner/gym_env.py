@@ -5,6 +5,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -13,9 +15,11 @@ from gymnasium import spaces
 
 from springworm_sim import names
 from springworm_sim.control.gaits import build_gait
+from springworm_sim.faults import Fault
 from springworm_sim.interfaces import Controller, Observation
 from springworm_sim.params import ParamError, Params
 from springworm_sim.runner.env import REELS, SpringWormEnv
+from springworm_sim.runner.randomize import Ranges
 from springworm_sim.sim.render import Image, render_frame
 from springworm_sim.sim.simulation import SEATED_GAP, SENSE_RANGE
 
@@ -84,7 +88,9 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
     0 not at all), then 0.5 s settled with both claws on and the reels at rest. ``reset(seed=s)``
     starts as ``rollout`` with seed ``s`` does; a reset without a seed draws the start's seed from
     the environment's generator (``info["episode_seed"]``), so a seeded sequence of episodes
-    replays exactly.
+    replays exactly. With ``randomize``, each episode also draws its friction, magnet pull,
+    cable slack, masses and IMU noise from its seed (``runner.randomize``); ``info["faults"]``
+    lists the episode's faults and variations as specs.
 
     ## Episode End
     - Termination: a fall, as the metrics define it: both claws 30 mm off the surface, or a claw
@@ -107,6 +113,8 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
     | fall_penalty          | 10.0      | cost of a fall                                         |
     | render_mode           | None      | None or "rgb_array" (offscreen, EGL)                   |
     | width, height         | 640, 480  | pixels of a rendered frame                             |
+    | faults                | []        | ``--fault`` specs, in every episode                    |
+    | randomize             | False     | True, a ranges file or ``Ranges``: each episode drawn  |
 
     ## Version History
     - v0: the first version: reel steps and magnet switches; the Dict observation above;
@@ -128,10 +136,14 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
         render_mode: str | None = None,
         width: int = 640,
         height: int = 480,
+        faults: Sequence[str | Fault] = (),
+        randomize: bool | str | Path | Ranges = False,
     ) -> None:
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ParamError(f"render_mode: {render_mode!r} is not None or 'rgb_array'")
-        self.env = SpringWormEnv(scene, params, payload, direction, time_limit)
+        self.env = SpringWormEnv(
+            scene, params, payload, direction, time_limit, faults=faults, randomize=randomize
+        )
         self.weights = {"forward": forward_reward_weight, "ctrl": ctrl_cost_weight}
         self.fall_penalty = fall_penalty
         self.render_mode, self.width, self.height = render_mode, width, height
@@ -141,6 +153,7 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
         self._low, self._high = spec.minimum[:REELS], spec.maximum[:REELS]
         self._tendons = np.array([model.tendon(names.cable(i)).id for i in range(1, REELS + 1)])
         self._targets = np.zeros(REELS)
+        self._faults: list[str] = []  # the episode's faults and variations, as specs
         self.action_space = spaces.Box(-1.0, 1.0, (REELS + 2,), np.float32)
         self.observation_space = observation_space(self._low, self._high)
 
@@ -151,6 +164,7 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
         super().reset(seed=seed)
         episode_seed = seed if seed is not None else int(self.np_random.integers(2**31))
         timestep = self.env.reset(episode_seed)
+        self._faults = [fault.spec for fault in self.env.episode_faults]
         self._targets = np.zeros(REELS)
         terms = dict.fromkeys(TERMS, 0.0)
         return self._observation(timestep.observation), self._info(terms)
@@ -187,6 +201,7 @@ class SpringWormGymEnv(gym.Env[GymObservation, np.ndarray]):
             "advance_m": float(self.env.info["advance_m"]),
             "fell": bool(self.env.info["fell"]),
             "episode_seed": self.env.episode_seed,
+            "faults": self._faults,
         }
 
     def _observation(self, observation: dict[str, Any]) -> GymObservation:

@@ -6,9 +6,12 @@ Rendering never happens here: ``sim.render.render_video`` replays a recorded tra
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 
 from tqdm import tqdm
 
+from springworm_sim.control.supervisor import Supervisor
+from springworm_sim.faults import Fault
 from springworm_sim.interfaces import Controller
 from springworm_sim.scenes import Scene
 from springworm_sim.sim.simulation import SETTLE_S, Simulation, Trajectory
@@ -21,11 +24,20 @@ def rollout(
     progress: bool = True,
     seed: int = 0,
     until_finished: bool = False,
+    faults: Sequence[Fault] = (),
+    supervise: bool | None = None,
 ) -> Trajectory:
     """Simulate ``duration`` seconds of gait (after a settle with both claws on), in whole
     control periods, as the environment does; with ``until_finished``, stop ``SETTLE_S`` after
-    a finite controller (a command stream) ends, ``duration`` being then the most it may take."""
-    sim = Simulation(scene, seed, label=f"{scene.name} {controller.name}")
+    a finite controller (a command stream) ends, ``duration`` being then the most it may take.
+
+    ``faults`` are put into the physics (``sim.faults``); with ``supervise`` (by default, when
+    there are faults) the controller runs under the fault supervisor, which reports what it
+    notices in the trajectory's ``info["faults_detected"]`` and adapts."""
+    sim = Simulation(scene, seed, label=f"{scene.name} {controller.name}", faults=faults)
+    supervisor = None
+    if supervise or (supervise is None and faults):
+        controller = supervisor = Supervisor(controller, scene.params)
     data, every = sim.data, sim.control_every
     period = every * sim.model.opt.timestep
     start = time.perf_counter()
@@ -52,4 +64,7 @@ def rollout(
     bar.close()
     sim.sense()
     sim.record()  # the final state, which comes after the last sample
-    return sim.trajectory(time.perf_counter() - start, controller)
+    traj = sim.trajectory(time.perf_counter() - start, controller)
+    if supervisor is not None:
+        traj.info["faults_detected"] = supervisor.detected
+    return traj

@@ -197,4 +197,7 @@ def summarise(
         "fell": fell(traj, surface),
         "crossed": crossed(traj, surface, crossing),
         "max_slip_mm": max_slip(traj, surface) * 1e3,
+        "faults": traj.info.get("faults", []),
+        # what the fault supervisor noticed (control.supervisor); None where none watched
+        "faults_detected": traj.info.get("faults_detected"),
     }

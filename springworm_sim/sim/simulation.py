@@ -7,7 +7,7 @@ and record a trajectory.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -15,9 +15,12 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
+from springworm_sim.faults import Fault
 from springworm_sim.interfaces import Controller, Observation
 from springworm_sim.params import ParamError, Params
+from springworm_sim.robot.cables import cable_tensions
 from springworm_sim.scenes import Scene
+from springworm_sim.sim.faults import FaultRig, faulted_model
 from springworm_sim.sim.stability import check_stable
 
 RECORD_S = 0.01  # s between recorded samples (100 Hz)
@@ -79,18 +82,22 @@ def _pad_slots(model: mujoco.MjModel, magnet_bodies: dict[str, np.ndarray]) -> n
     return pad_slot
 
 
-def _magnet_actuators(model: mujoco.MjModel, claw: str, params: Params) -> np.ndarray:
-    """Ids of every actuator of a claw's magnets: each magnet's own and its inner gap bands'
-    at each pad, which the plant switches together."""
+def _magnet_actuators(
+    model: mujoco.MjModel, claw: str, params: Params
+) -> tuple[np.ndarray, np.ndarray]:
+    """Ids of every actuator of a claw's magnets, each magnet's own and its inner gap bands'
+    at each pad, which the plant switches together; and which magnet (0-4) each drives."""
     c = params.claws
-    band_ids = [
-        model.actuator(names.magnet_band(claw, j, k, p)).id
+    bands = [
+        (model.actuator(names.magnet_band(claw, j, k, p)).id, j)
         for j in range(names.MAGNETS_PER_CLAW)
         for k in range(c.gap_levels - 1)
         for p in range(c.pads_per_magnet)
     ]
     own = _claw_ids(model.actuator, names.magnet_actuator, claw)
-    return np.concatenate([own, np.array(band_ids, dtype=own.dtype)])
+    band_ids = np.array([b for b, _ in bands], dtype=own.dtype)
+    of = np.array([j for _, j in bands], dtype=int)
+    return np.concatenate([own, band_ids]), np.concatenate([np.arange(len(own)), of])
 
 
 def _curvature(model: mujoco.MjModel) -> np.ndarray:
@@ -107,13 +114,24 @@ class Plant:
     Where the model carries the magnets' force-gap law (``claws.gap_levels`` > 1: each magnet's
     nested gap bands, ``robot.claws``) the plant only switches a claw's magnets on or off, as a
     relay does; with one band (the default) it sets each magnet's pull from its gap every
-    control period, the law in Python."""
+    control period, the law in Python. ``rig`` puts the run's faults into the commands and
+    readings (``sim.faults``)."""
 
-    def __init__(self, model: mujoco.MjModel, params: Params) -> None:
+    def __init__(self, model: mujoco.MjModel, params: Params, rig: FaultRig | None = None) -> None:
+        self.rig = rig
         self.reels = np.array(
             [model.actuator(names.reel(i)).id for i in range(1, names.N_CABLES + 1)]
         )
-        self.magnets = {c: _magnet_actuators(model, c, params) for c in names.CLAWS}
+        actuators = {c: _magnet_actuators(model, c, params) for c in names.CLAWS}
+        self.magnets = {c: ids for c, (ids, _) in actuators.items()}
+        self.magnet_of = {c: of for c, (_, of) in actuators.items()}  # each one's magnet, 0-4
+        shape = (len(names.CLAWS), names.MAGNETS_PER_CLAW)
+        gain = rig.gain if rig is not None else np.ones(shape)
+        self.gain = {c: gain[k][self.magnet_of[c]] for k, c in enumerate(names.CLAWS)}
+        # a dead magnet's coil is open: it draws no current (a weak one draws its rated current)
+        open_coil = rig.open_coil if rig is not None else np.zeros(shape, dtype=bool)
+        self.coil = (~open_coil).astype(float).ravel()
+        self.tensions = cable_tensions(model)
         self.magnet_bodies = {c: _claw_ids(model.body, names.magnet, c) for c in names.CLAWS}
         self.magnet_ids = np.concatenate([self.magnet_bodies[c] for c in names.CLAWS])
         self.tail = model.body(names.TAIL).id
@@ -127,8 +145,12 @@ class Plant:
         self.claws = params.claws if params.claws.gap_levels == 1 else None
         # The air gap (m) a flat magnet face adds on each geom, from its curvature (see
         # Claws.pull_fraction); none on a pad, so that a contact's sum over its two geoms gives it.
-        self.face_gap = np.where(pad_slot >= 0, 0.0, params.claws.face_gap(_curvature(model)))
-        self.on = {claw: True for claw in names.CLAWS}
+        # Paint on the steel adds its thickness to every geom's air gap but the pads'.
+        paint = rig.paint if rig is not None else 0.0
+        steel_gap = params.claws.face_gap(_curvature(model)) + paint
+        self.face_gap = np.where(pad_slot >= 0, 0.0, steel_gap)
+        self.on = {claw: True for claw in names.CLAWS}  # as commanded
+        self.closed = dict(self.on)  # each claw's relay as it is
         self.sites = np.array([model.site(s).id for s in (names.TAIL_ORIGIN, names.HEAD_ORIGIN)])
 
     def sense(self, data: mujoco.MjData) -> Observation:
@@ -150,11 +172,15 @@ class Plant:
         touching, seated = ([g <= limit for g in gaps] for limit in SENSED)
         m = names.MAGNETS_PER_CLAW
         head, tail = names.CLAWS
+        axes = data.xmat[self.tail].reshape(3, 3).copy()
+        relays = np.repeat([float(self.closed[c]) for c in names.CLAWS], m)
         return Observation(
-            data.xmat[self.tail].reshape(3, 3).copy(),
+            axes if self.rig is None else self.rig.imu(axes),
             {head: sum(touching[:m]), tail: sum(touching[m:])},
             data.site_xpos[self.sites],  # a copy, as fancy indexing makes
             {head: sum(seated[:m]), tail: sum(seated[m:])},
+            relays * self.coil,
+            self.tensions(data),
         )
 
     def claw_positions(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
@@ -172,12 +198,18 @@ class Plant:
         self, data: mujoco.MjData, reel_angles: np.ndarray, head_on: bool, tail_on: bool
     ) -> None:
         self.on = {"head": head_on, "tail": tail_on}
+        rig = self.rig
+        if rig is not None:
+            self.closed = {c: rig.relay(c, data.time, on) for c, on in self.on.items()}
+            reel_angles = rig.reels(reel_angles)
+            rig.act(data)
+        else:
+            self.closed = self.on
         data.ctrl[self.reels] = reel_angles
-        for k, (claw, on) in enumerate(zip(names.CLAWS, (head_on, tail_on), strict=True)):
+        for k, claw in enumerate(names.CLAWS):
             # every band of every magnet of the claw, or each magnet at its pull (one band)
-            data.ctrl[self.magnets[claw]] = float(on) * (
-                1.0 if self.claws is None else self.pull[k]
-            )
+            pull = 1.0 if self.claws is None else self.pull[k][self.magnet_of[claw]]
+            data.ctrl[self.magnets[claw]] = float(self.closed[claw]) * pull * self.gain[claw]
 
 
 def start_qpos(model: mujoco.MjModel, seed: int) -> np.ndarray:
@@ -199,17 +231,27 @@ class Simulation:
     stepping loop that rollouts and the environment (``runner.env``) share."""
 
     def __init__(
-        self, scene: Scene, seed: int = 0, model: mujoco.MjModel | None = None, label: str = ""
+        self,
+        scene: Scene,
+        seed: int = 0,
+        model: mujoco.MjModel | None = None,
+        label: str = "",
+        faults: Sequence[Fault] = (),
     ) -> None:
         if seed < 0:
             raise ParamError(f"seed: must be an integer >= 0, got {seed}")
         self.label = label or scene.name  # names the run in a divergence error
         self.model = model if model is not None else scene.spec.compile()
+        rig = None
+        if faults:  # on a copy: a model given may be shared with other runs
+            self.model = faulted_model(self.model, faults)
+            rig = FaultRig(self.model, scene.params, faults, seed)
+        self.faults = tuple(faults)
         self.data = data = mujoco.MjData(self.model)
         data.qpos[:] = start_qpos(self.model, seed)
         mujoco.mj_forward(self.model, data)
         self.qpos0 = data.qpos.copy()
-        self.plant = Plant(self.model, scene.params)
+        self.plant = Plant(self.model, scene.params, rig)
         dt = self.model.opt.timestep
         self.record_every = max(1, round(RECORD_S / dt))
         self.control_every = max(1, round(CONTROL_S / dt))
@@ -295,5 +337,9 @@ class Simulation:
             qpos_final=data.qpos.copy(),
             controls=np.array(self.controls),
             control_every=self.control_every,
-            info={"warnings": warnings, "timestep": self.model.opt.timestep},
+            info={
+                "warnings": warnings,
+                "timestep": self.model.opt.timestep,
+                "faults": [fault.spec for fault in self.faults],
+            },
         )

@@ -13,4 +13,5 @@ COMMANDS = (
     "params",
     "scenes",
     "gaits",
+    "faults",
 )

@@ -74,6 +74,22 @@ def run(*args: str) -> subprocess.CompletedProcess:
         (["render", "--out", "x.png", "--settle", "inf", "NO_OUT"], "--settle inf: must be in"),
         (["bench", "--json", "b.json", "--only", ",", "NO_OUT"], "names no scenario"),
         (
+            ["rollout", "--metrics", "m.json", "--fault", "no-such-fault", "NO_OUT"],
+            "--fault no-such-fault: unknown fault 'no-such-fault'; allowed: dead-magnet,",
+        ),
+        (
+            ["rollout", "--metrics", "m.json", "--fault", "dead-magnet:index=5", "NO_OUT"],
+            "--fault dead-magnet:index=5: index must be in [0, 4], got 5",
+        ),
+        (
+            ["mission", "--metrics", "m.json", "--fault", "slack-cable:cable=x", "NO_OUT"],
+            "--fault slack-cable:cable=x: cable must be a number, got 'x'",
+        ),
+        (
+            ["bench", "--json", "b.json", "--faults", "--only", "flat_forward", "NO_OUT"],
+            "--faults: runs the robustness table; --perf, --only and --seeds do not apply",
+        ),
+        (
             ["params", "--markdown", "--set", "backbone.segments=5", "NO_OUT"],
             "--markdown: the table of the defaults",
         ),

@@ -1,6 +1,7 @@
 """Every parser of user input, under inputs drawn by hypothesis: a result or one clear error
 (``ParamError``, one line), never a traceback. The parsers: the ``--scene`` and ``--gait``
-specs, ``--set``, a params TOML's tables, a sweep spec's table and the remote command stream."""
+specs, ``--fault``, ``--set``, a params TOML's tables, a sweep spec's table and the remote
+command stream."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ from hypothesis import strategies as st
 
 from springworm_sim.control.gaits import GAITS, build_gait
 from springworm_sim.control.remote import COMMANDS, parse_commands
+from springworm_sim.faults import FAULTS, parse_fault
 from springworm_sim.params import GROUPS, ParamError, Params, from_dict, with_overrides
 from springworm_sim.scenes import SCENES, scene_options
 from springworm_sim.sweep.spec import parse_spec_table
@@ -60,6 +62,12 @@ def _spec(names: list[str], keys: Callable[[str], list[str]]) -> st.SearchStrate
 @given(_spec(list(GAITS), lambda name: list(GAITS[name].options)))
 def test_any_gait_spec_builds_or_is_refused_in_one_line(spec: str) -> None:
     _one_clear_line(lambda: build_gait(spec, PARAMS))
+
+
+@FAST
+@given(_spec(list(FAULTS), lambda name: list(FAULTS[name].options)))
+def test_any_fault_spec_parses_or_is_refused_in_one_line(spec: str) -> None:
+    _one_clear_line(lambda: parse_fault(spec))
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
