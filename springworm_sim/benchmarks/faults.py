@@ -4,30 +4,39 @@ fault, run under the fault supervisor, each row beside what physics says should 
 What is expected comes from the model's own figures, not from a run:
 
 - **Holding against tipping.** A claw on a climb comes off by tipping about its lower
-  magnets (docs/claw.md). The wall climb with 0.5 kg (weight W = 11.5 N) holds with 5 magnets
-  of 12.8 N (64 N, 5.58 W) and falls with 5 of 11.8 N (59 N, 5.14 W): the calibration. On a
-  slope of angle a, a claw pulling P carries the tipping load W sin a with P + W cos a
-  pressing it on, so the ratio (P + W cos a) / (W sin a) is set against that bracket, P being
-  the weaker claw's seated pull under the fault (each magnet's force, its gain, and the law at
-  the surface's and the paint's air gap).
+  magnets, levered off by the weight's moment about it (docs/claw.md). The wall climb with
+  0.5 kg holds with 5 magnets of 12.8 N (64 N) and falls with 5 of 11.8 N (59 N) under its
+  moment W h (W its weight, h the centre of mass's height above the claw, read off the
+  compiled scene): the calibration. A case whose moment is M needs 64 N x M / (W h) to hold
+  as surely; its moment is the weight's along the surface times its centre of mass's height,
+  plus a push's along the surface times the push's height and a push off the surface times
+  its reach from the claw. The weaker claw's seated pull under the fault (each magnet's
+  force, its gain, and the law at the surface's and the paint's air gap), plus the weight's
+  share pressing it on and less a push pulling it off, is set against that.
 - **Holding against sliding.** Friction must carry the load along the surface and a push:
-  mu (P + W cos a) against W sin a + F.
-  A fault that leaves the claws' pull as built holds where the robot as built holds (every
-  case of the table does: the benchmark suite), if friction still clearly carries the load.
-- **What the supervisor does.** A stuck relay or a broken cable stops the worm with both
-  claws told on: it survives, as one claw carries the worm in every stride.
+  mu (P + W cos a - pull-off) against W sin a + the push along it.
+- **What the supervisor does.** A stuck relay is noticed within a control period of its
+  switch, before the other claw lets go: the worm stops held. A broken cable is noticed only
+  once it reads slack with its reel wound in and winding in finds no load; until then the
+  gait goes on with three cables, so on a climb the outcome is open, on level ground gravity
+  holds the worm.
 
-A case is clear when it is beyond the bracket by ``CLEAR_MARGIN`` either way; the tests
-assert the clear cases, and the table says where physics leaves the outcome open.
+A case is clear when it is beyond the calibration's bracket by ``CLEAR_MARGIN`` either way;
+the tests assert the clear cases, and the table says where physics leaves the outcome open.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+import mujoco
+import numpy as np
+
+from springworm_sim import names
 from springworm_sim.faults import Fault, parse_fault
 from springworm_sim.params import GRAVITY, Params
 from springworm_sim.runner.batch import RolloutJob, run_batch, run_job
@@ -106,38 +115,100 @@ def claw_pull(params: Params, faults: Sequence[Fault], curvature: float) -> floa
     return supply * min(pulls.values())
 
 
+@dataclass(frozen=True)
+class Geometry:
+    """Where a case's worm stands at the start, from its compiled scene: the surface's normal
+    (world), its mass, its centre of mass's height above the claws, and the push's point's
+    height and reach (m) from the claw holding it."""
+
+    normal: np.ndarray
+    mass: float
+    com_height: float
+    push_height: float
+    push_reach: float
+
+
+@functools.cache
+def geometry(scene: str, payload: float, params: Params) -> Geometry:
+    """The case's ``Geometry``, read off its scene compiled at the start."""
+    from springworm_sim.scenes import build_scene
+
+    model = build_scene(scene, params, payload).spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    tail = model.body(names.TAIL).id
+    root = model.body_rootid[tail]
+    normal = data.xmat[tail].reshape(3, 3)[:, 1].copy()  # y0: the surface's normal
+    magnets = [model.body(names.magnet(c, j)).id for c in ("tail",) for j in range(5)]
+    claw = data.xpos[magnets].mean(axis=0)
+    middle = data.xpos[model.body(names.segment(max(1, params.backbone.segments // 2))).id]
+    push = middle - claw
+    height = float(push @ normal)
+    return Geometry(
+        normal,
+        float(model.body_subtreemass[root]),
+        float((data.subtree_com[root] - claw) @ normal),
+        height,
+        float(np.linalg.norm(push - height * normal)),
+    )
+
+
+def _push(faults: Sequence[Fault], normal: np.ndarray) -> tuple[float, float]:
+    """The pushes' force off the surface and along it (N)."""
+    force = np.zeros(3)
+    for f in faults:
+        if f.kind == "push":
+            axis = str(f["direction"])
+            force["xyz".index(axis[-1])] += (
+                -f.number("force") if axis[0] == "-" else f.number("force")
+            )
+    off = float(force @ normal)
+    return off, float(np.linalg.norm(force - off * normal))
+
+
 def expect(case: Case, faults: Sequence[Fault], params: Params) -> Expectation:
     """What the model's figures say ``case`` does under ``faults`` (the module's docstring)."""
     kinds = {f.kind for f in faults}
-    if kinds & {"stuck-relay", "broken-cable"}:
-        return Expectation(True, "stops safely: the supervisor holds with both claws told on")
+    if "stuck-relay" in kinds:
+        return Expectation(True, "stops held: the supervisor notices before the other claw lets go")
+    geo, cal = (
+        geometry(case.scene, case.payload, params),
+        geometry("wall", CALIBRATION_PAYLOAD, params),
+    )
     heavier = math.prod(f.number("scale") for f in faults if f.kind == "mass")
-    weight = (params.masses.total * heavier + case.payload) * GRAVITY
+    weight = geo.mass * heavier * GRAVITY
     slope = math.radians(case.slope_deg)
     along, normal = weight * math.sin(slope), weight * math.cos(slope)
+    off, sideways = _push(faults, geo.normal)
     pull = claw_pull(params, faults, case.curvature)
     mu = params.contact.friction * math.prod(
         f.number("scale") for f in faults if f.kind == "friction"
     )
-    push = sum(f.number("force") for f in faults if f.kind == "push")
-    slide = mu * (pull + normal) / (along + push) if along + push > 0 else math.inf
-    figures = f"weaker claw {pull:.1f} N, W {weight:.1f} N, mu {mu:.2f}"
-    if along < 1e-9:
+    pressing = pull + normal - max(off, 0.0)
+    slide = mu * pressing / (along + sideways) if along + sideways > 0 else math.inf
+    moment = along * geo.com_height + sideways * geo.push_height + max(off, 0.0) * geo.push_reach
+    needed = 5 * HOLDS_AT * moment / (cal.mass * GRAVITY * cal.com_height)
+    figures = (
+        f"weaker claw {pull:.1f} N, W {weight:.1f} N, mu {mu:.2f}, push {off:+.1f} N off and "
+        f"{sideways:.1f} N along; to hold as the wall climb does: {needed:.1f} N; friction "
+        f"{slide:.1f}x the load"
+    )
+    if "broken-cable" in kinds:
+        level = along + sideways < 1e-9
+        why = "until the supervisor notices, the gait goes on with three cables"
+        return Expectation(
+            True if level else None, f"{'level: gravity holds it' if level else 'open'}: {why}"
+        )
+    if moment < 1e-9:
         held = slide >= SLIDE_MARGIN
         return Expectation(True if held else None, f"level: gravity holds it ({figures})")
-    ratio = (pull + normal) / along
-    w_cal = (params.masses.total + CALIBRATION_PAYLOAD) * GRAVITY
-    hold, fall = 5 * HOLDS_AT / w_cal, 5 * FALLS_AT / w_cal
-    shown = (
-        f"{figures}; (P + W cos a) / W sin a = {ratio:.2f}, the wall climb holds at "
-        f"{hold:.2f}, falls at {fall:.2f}; friction {slide:.1f}x the load"
-    )
-    if ratio <= fall * (1 - CLEAR_MARGIN) or slide < 1 / SLIDE_MARGIN:
-        return Expectation(False, f"falls: {shown}")
-    built = (claw_pull(params, (), case.curvature) + normal) / along
-    if ratio >= min(hold * (1 + CLEAR_MARGIN), built) and slide >= SLIDE_MARGIN:
-        return Expectation(True, f"holds: {shown}")
-    return Expectation(None, f"open: {shown}")
+    ratio = pressing / needed
+    if ratio <= FALLS_AT / HOLDS_AT * (1 - CLEAR_MARGIN) or slide < 1 / SLIDE_MARGIN:
+        return Expectation(False, f"falls: {figures}")
+    built = (claw_pull(params, (), case.curvature) + normal) / needed
+    if ratio >= min(1 + CLEAR_MARGIN, built) and slide >= SLIDE_MARGIN:
+        return Expectation(True, f"holds: {figures}")
+    return Expectation(None, f"open: {figures}")
 
 
 @dataclass(frozen=True)

@@ -10,8 +10,9 @@ its own commands, never which fault a run injected:
   told on (stuck open: the claw cannot hold) or all when told off (welded: it cannot let go).
   The worm stops safely: both claws told on, the reels held where they are.
 - **a slack cable**: a cable wound in feels no load while the others are loaded, with one
-  claw free (so the spring takes the cables' arc). The supervisor winds that reel in further,
-  slowly, until the cable takes load again, and keeps the extra from then on.
+  claw free (so the spring takes the cables' arc). The supervisor pauses the gait (its last
+  command held), winds that reel in at the motor's speed until the cable takes load again,
+  keeps the extra from then on and lets the gait go on. One cable is felt for at a time.
 - **a broken cable**: the same, but winding in ``MAX_TAKE_UP`` brings no load: stop safely.
 """
 
@@ -31,9 +32,8 @@ WOUND = 0.001  # m: a reel wound in further than this from rest should have its 
 SLACK_N = 0.1  # N: a cable reading less is slack ...
 LOADED_N = 1.0  # N: ... when the other cables' mean is over this
 SLACK_S = 0.2  # s the reading must last before the supervisor acts on it
-TAKE_UP_SPEED = 0.01  # m/s: winding in a slack cable, slowly, to feel for its load
 MAX_TAKE_UP = 0.015  # m: the most a cable is wound in to find its load; beyond, it is broken
-MIN_TAKE_UP = 0.0005  # m: a load back within this was a passing slack, not a long cable
+MIN_TAKE_UP = 0.0005  # m: a load found within this is the cable's tolerance: not reported
 
 
 @dataclass
@@ -66,6 +66,8 @@ class Supervisor:
     _dead: set[tuple[str, int]] = field(default_factory=set)
     _relay: dict[str, Watch] = field(default_factory=dict)
     _slack: list[Watch] = field(default_factory=lambda: [Watch() for _ in range(names.N_CABLES)])
+    _feeling: int | None = None  # the cable being wound in to find its load (the gait paused)
+    _inner_last: Command | None = None  # the inner controller's last command, held meanwhile
 
     @property
     def name(self) -> str:
@@ -100,7 +102,11 @@ class Supervisor:
         if self.stopped and self.last is not None:
             command = Command(self.last.reel_angles, True, True)
         else:
-            command = self.inner(t, dt, obs)
+            if self._feeling is not None and self._inner_last is not None:
+                command = self._inner_last  # the gait paused while a cable is felt for
+            else:
+                command = self.inner(t, dt, obs)
+            self._inner_last = command
             r = self.params.cables.reel_radius
             command = Command(
                 command.reel_angles - self.take_up / r, command.head_on, command.tail_on
@@ -142,30 +148,37 @@ class Supervisor:
 
     def _check_cables(self, t: float, dt: float, tension: np.ndarray, last: Command) -> None:
         """Slack and broken cables, while exactly one claw holds: a cable wound in that feels
-        no load beside loaded ones is wound in further until it does, or found broken."""
+        no load beside loaded ones is wound in, the gait paused, until it does, or found
+        broken."""
+        if self._feeling is not None:
+            self._feel(t, dt, self._feeling, tension)
+            return
         r = self.params.cables.reel_radius
-        one_free = (
-            last.head_on != last.tail_on and self.since_switch > 2 * self.params.claws.relay_delay
-        )
+        settled = self.since_switch > 2 * self.params.claws.relay_delay
+        one_free = last.head_on != last.tail_on and settled
         wound = -last.reel_angles * r > WOUND
         for i in range(names.N_CABLES):
             others = np.delete(tension, i).mean()
             slack = one_free and wound[i] and tension[i] < SLACK_N and others > LOADED_N
-            if not self._slack[i].held(t, slack, SLACK_S):
-                if self.take_up[i] and self._slack[i].since is None and tension[i] >= SLACK_N:
-                    self._settled(t, i)
-                continue
-            self.take_up[i] += TAKE_UP_SPEED * dt
-            if self.take_up[i] > MAX_TAKE_UP:
-                self._report(t, "broken-cable", cable=i + 1)
-                self._stop(t, f"cable {i + 1} takes no load")
+            if self._slack[i].held(t, slack, SLACK_S):
+                self._feeling = i
+                return
 
-    def _settled(self, t: float, i: int) -> None:
-        """Cable ``i`` has taken load again after a take-up: report it once, or undo a take-up
-        too small to be a long cable (a slack that passed as the spring moved)."""
-        cable = i + 1
-        if self.take_up[i] < MIN_TAKE_UP:
-            self.take_up[i] = 0.0
-        elif not any(d["kind"] == "slack-cable" and d["cable"] == cable for d in self.detected):
-            mm = round(float(self.take_up[i]) * 1e3, 2)
-            self._report(t, "slack-cable", cable=cable, take_up_mm=mm)
+    def _feel(self, t: float, dt: float, i: int, tension: np.ndarray) -> None:
+        """Wind cable ``i`` in at the motor's speed until it takes load (report it, once it
+        took more than the cable's tolerance) or ``MAX_TAKE_UP`` brings none (broken)."""
+        if tension[i] >= SLACK_N:
+            self._feeling = None
+            self._slack[i] = Watch()
+            cable = i + 1
+            reported = any(
+                d["kind"] == "slack-cable" and d["cable"] == cable for d in self.detected
+            )
+            if self.take_up[i] >= MIN_TAKE_UP and not reported:
+                mm = round(float(self.take_up[i]) * 1e3, 2)
+                self._report(t, "slack-cable", cable=cable, take_up_mm=mm)
+            return
+        self.take_up[i] += self.params.cables.max_cable_speed * dt
+        if self.take_up[i] > MAX_TAKE_UP:
+            self._report(t, "broken-cable", cable=i + 1)
+            self._stop(t, f"cable {i + 1} takes no load")

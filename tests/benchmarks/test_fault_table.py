@@ -1,6 +1,8 @@
 """The robustness table: what physics expects from the model's own figures, and runs that
 agree with it where it is clear."""
 
+import dataclasses
+
 import pytest
 
 from springworm_sim.benchmarks.faults import (
@@ -32,11 +34,15 @@ def test_the_claws_pull_under_a_fault_is_the_sum_of_its_magnets():
     [
         ("flat crawl", "paint:gap=0.0003", True),  # level: gravity holds it
         ("wall 0.5 kg", "none", True),
-        ("wall 0.5 kg", "paint:gap=0.0003", False),  # 25 N: 2.2 W, the climb falls at 5.1 W
-        ("wall 0.5 kg", "dead-magnet:claw=head,index=2", None),  # 4.5 W: near the bracket
+        ("wall 0.5 kg", "paint:gap=0.0003", False),  # 25 N against the 59 N that falls
+        ("wall 0.5 kg", "dead-magnet:claw=head,index=2", None),  # 51 N: near the bracket
         ("pipe", "dead-magnet:claw=head,index=2", True),  # the pipe's worm is lighter
         ("sphere 1 kg", "friction:scale=0.7", True),
-        ("wall 0.5 kg", "broken-cable:cable=2,at=5", True),  # the supervisor stops it
+        ("sphere 1 kg", "paint:gap=0.0003", False),  # the 1 kg payload's moment is larger
+        ("wall 0.5 kg", "push:force=2,at=8,direction=x", None),  # 2 N off the wall
+        ("flat crawl", "broken-cable:cable=2,at=5", True),  # level: gravity holds it
+        ("wall 0.5 kg", "broken-cable:cable=2,at=5", None),  # three cables until noticed
+        ("pipe", "stuck-relay:claw=tail,state=off,at=10", True),  # the supervisor holds it
     ],
 )
 def test_what_physics_expects(case, fault, survives):
@@ -45,7 +51,8 @@ def test_what_physics_expects(case, fault, survives):
 
 
 def test_the_wall_climb_on_paint_falls_as_expected():
-    row = run_row(FaultJob(CASE["wall 0.5 kg"], "paint:gap=0.0003", PARAMS))
+    case = dataclasses.replace(CASE["wall 0.5 kg"], duration=8.0)  # it falls in the first stride
+    row = run_row(FaultJob(case, "paint:gap=0.0003", PARAMS))
     assert row["expected_survived"] is False and row["survived"] is False
     assert row["agrees"] is True and row["faults_detected"] == []
 
