@@ -45,7 +45,7 @@ def cmd_soak(args: argparse.Namespace) -> None:
         args.runs, args.seed, args.duration, args.resets, workers, args.scheduler, not args.quiet
     )
     write_together([(path, lambda tmp: write_json(tmp, result))])
-    s = result["soak"]
+    s = result
     print(
         f"soak: {s['runs']} runs: {s['ok']} ok, {s['refused']} refused, {s['diverged']} diverged, "
         f"{s['crashes']} crashed; {s['reruns']} reruns "

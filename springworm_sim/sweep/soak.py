@@ -157,7 +157,7 @@ def soak(
         **reset_memory(resets, progress),
         "wall_s": round(time.perf_counter() - start, 1),
     }
-    return {"soak": summary, "rows": rows}
+    return {**summary, "rows": rows}
 
 
 def _same(a: dict[str, Any], b: dict[str, Any]) -> bool:

@@ -48,7 +48,7 @@ def test_soak_command_runs_without_a_crash_and_reruns_alike(tmp_path: Path) -> N
     argv = ["soak", "--runs", "10", "--resets", "20", "--duration", "0.2", "--workers", "2"]
     assert main([*argv, "--quiet", "--json", str(out)]) == 0
     result = json.loads(out.read_text())
-    soak = result["soak"]
+    soak = result
     assert soak["runs"] == 10 and soak["crashes"] == 0 and soak["reruns_identical"]
     assert soak["ok"] + soak["refused"] + soak["diverged"] == 10 and soak["ok"] >= 5
     assert {"diverged", "memory_growth_mb_per_1000", "resets"} <= set(soak)
