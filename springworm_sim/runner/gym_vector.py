@@ -17,6 +17,7 @@ starts of the last ``reset`` (drawn by the environment's generator; its seed in
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -24,7 +25,7 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from springworm_sim.params import Params
+from springworm_sim.params import ParamError, Params
 from springworm_sim.runner.env import REELS, check_episode
 from springworm_sim.runner.gym_env import TERMS, GymObservation, observation_space
 from springworm_sim.scenes import build_scene
@@ -62,8 +63,15 @@ class SpringWormVectorEnv(VectorEnv[GymObservation, np.ndarray, np.ndarray]):
         device: str | None = None,
         nconmax: int = NCONMAX,
         njmax: int = NJMAX,
+        faults: Sequence[str] = (),
+        randomize: bool | str = False,
     ) -> None:
         check_episode(direction, time_limit)
+        if faults or randomize:
+            raise ParamError(
+                "faults, randomize: not on the batched Warp worlds yet; SpringWormGymEnv "
+                "(gymnasium.make, or make_vec with vectorization_mode='sync') takes them"
+            )
         self.params = params or Params()
         self.scene = build_scene(scene, self.params, payload)
         self.worlds = Worlds(self.scene, num_envs, device=device, nconmax=nconmax, njmax=njmax)

@@ -17,7 +17,7 @@ pytest.importorskip("mujoco_warp")
 
 from springworm_sim.cli import main
 from springworm_sim.control.gaits import build_gait
-from springworm_sim.params import Params
+from springworm_sim.params import ParamError, Params
 from springworm_sim.runner.batched import OpenLoop, gait_commands, rollout_batch
 from springworm_sim.runner.env import SpringWormEnv
 from springworm_sim.runner.gym_env import GymGaitPolicy
@@ -174,6 +174,13 @@ def test_warp_reset_of_one_world_leaves_the_other(params: Params, worlds: Worlds
     fresh = Worlds(build_scene("flat", params), 1, [7], device="cpu")
     np.testing.assert_allclose(after[1], fresh.qpos()[0], atol=1e-6)
     assert worlds.observe().time.tolist() == [0.6, 0.5]
+
+
+def test_warp_vector_env_refuses_faults_in_one_line() -> None:
+    from springworm_sim.runner.gym_vector import SpringWormVectorEnv
+
+    with pytest.raises(ParamError, match="not on the batched Warp worlds yet"):
+        SpringWormVectorEnv(2, faults=["dead-magnet"])
 
 
 def test_warp_vector_env(params: Params) -> None:
