@@ -12,8 +12,10 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
+import numpy as np
+
 from springworm_sim import names
-from springworm_sim.params import Option, OptionValue, ParamError, parse_spec
+from springworm_sim.params import Option, OptionValue, ParamError, Params, parse_spec
 
 LATEST = 1e5  # s: the latest time a fault may be set to happen
 
@@ -134,6 +136,21 @@ class Fault:
         """The fault as ``KIND:key=value,...`` with every option, as the metrics name it."""
         shown = (f"{k}={v:.12g}" if isinstance(v, float) else f"{k}={v}" for k, v in self.values)
         return ":".join([self.kind, ",".join(shown)]) if self.values else self.kind
+
+
+def push_force(fault: Fault) -> np.ndarray:
+    """A ``push`` fault's force (N) along its world axis."""
+    axis = str(fault["direction"])
+    force = np.zeros(3)
+    force["xyz".index(axis[-1])] = (
+        -fault.number("force") if axis[0] == "-" else fault.number("force")
+    )
+    return force
+
+
+def pushed_body(params: Params) -> str:
+    """The body a ``push`` acts on: the spring's middle segment."""
+    return names.segment(max(1, params.backbone.segments // 2))
 
 
 def parse_fault(spec: str) -> Fault:

@@ -37,7 +37,7 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
-from springworm_sim.faults import Fault, parse_fault
+from springworm_sim.faults import Fault, parse_fault, push_force, pushed_body
 from springworm_sim.params import GRAVITY, Params
 from springworm_sim.runner.batch import RolloutJob, run_batch, run_job
 
@@ -141,7 +141,7 @@ def geometry(scene: str, payload: float, params: Params) -> Geometry:
     normal = data.xmat[tail].reshape(3, 3)[:, 1].copy()  # y0: the surface's normal
     magnets = [model.body(names.magnet(c, j)).id for c in ("tail",) for j in range(5)]
     claw = data.xpos[magnets].mean(axis=0)
-    middle = data.xpos[model.body(names.segment(max(1, params.backbone.segments // 2))).id]
+    middle = data.xpos[model.body(pushed_body(params)).id]
     push = middle - claw
     height = float(push @ normal)
     return Geometry(
@@ -155,13 +155,7 @@ def geometry(scene: str, payload: float, params: Params) -> Geometry:
 
 def _push(faults: Sequence[Fault], normal: np.ndarray) -> tuple[float, float]:
     """The pushes' force off the surface and along it (N)."""
-    force = np.zeros(3)
-    for f in faults:
-        if f.kind == "push":
-            axis = str(f["direction"])
-            force["xyz".index(axis[-1])] += (
-                -f.number("force") if axis[0] == "-" else f.number("force")
-            )
+    force = sum((push_force(f) for f in faults if f.kind == "push"), np.zeros(3))
     off = float(force @ normal)
     return off, float(np.linalg.norm(force - off * normal))
 

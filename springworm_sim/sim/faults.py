@@ -18,10 +18,8 @@ import mujoco
 import numpy as np
 
 from springworm_sim import names
-from springworm_sim.faults import Fault
+from springworm_sim.faults import Fault, push_force, pushed_body
 from springworm_sim.params import ParamError, Params
-
-AXES = {"x": 0, "y": 1, "z": 2}
 
 
 def faulted_model(model: mujoco.MjModel, faults: Sequence[Fault]) -> mujoco.MjModel:
@@ -76,8 +74,7 @@ class FaultRig:
         self.imu_sigma = 0.0  # rad
         self.paint = 0.0  # m of extra air gap on the steel
         self.rng = np.random.default_rng([seed, 7])  # the IMU's errors, by the run's seed
-        middle = names.segment(max(1, params.backbone.segments // 2))
-        self.push_body = model.body(middle).id
+        self.push_body = model.body(pushed_body(params)).id
         for fault in faults:
             self._add(fault, params)
         self.reel_out = np.zeros(names.N_CABLES)  # the reels' angles behind their play
@@ -107,13 +104,8 @@ class FaultRig:
                 )
             self.paint += fault.number("gap")
         elif kind == "push":
-            axis = str(fault["direction"])
-            force = np.zeros(3)
-            force[AXES[axis[-1]]] = (
-                -fault.number("force") if axis[0] == "-" else fault.number("force")
-            )
             start = fault.number("at")
-            self.pushes.append((start, start + fault.number("duration"), force))
+            self.pushes.append((start, start + fault.number("duration"), push_force(fault)))
 
     def relay(self, claw: str, t: float, command: bool) -> bool:
         """The claw's relay state under ``command`` (a stuck one keeps its state)."""
