@@ -26,7 +26,8 @@ class Observation:
     magnets_seated: dict[str, int] = field(default_factory=lambda: {"head": 5, "tail": 5})
     # What the drivers measure: each magnet's coil current as a fraction of its rated current
     # (head 0-4, then tail 0-4; 0 with the relay open), and each cable's tension (N, 1-4) as
-    # its reel motor's load tells it. None where not measured (a controller's unit tests).
+    # its reel motor's load tells it. None where not read: a run no supervisor watches
+    # (``Simulation(monitor=False)``), a controller's unit tests.
     coil_current: np.ndarray | None = None  # (10,)
     cable_tension: np.ndarray | None = None  # (4,)
 

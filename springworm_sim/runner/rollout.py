@@ -34,9 +34,11 @@ def rollout(
     ``faults`` are put into the physics (``sim.faults``); with ``supervise`` (by default, when
     there are faults) the controller runs under the fault supervisor, which reports what it
     notices in the trajectory's ``info["faults_detected"]`` and adapts."""
-    sim = Simulation(scene, seed, label=f"{scene.name} {controller.name}", faults=faults)
+    watch = bool(faults) if supervise is None else supervise
+    label = f"{scene.name} {controller.name}"
+    sim = Simulation(scene, seed, label=label, faults=faults, monitor=watch)
     supervisor = None
-    if supervise or (supervise is None and faults):
+    if watch:
         controller = supervisor = Supervisor(controller, scene.params)
     data, every = sim.data, sim.control_every
     period = every * sim.model.opt.timestep

@@ -115,10 +115,18 @@ class Plant:
     nested gap bands, ``robot.claws``) the plant only switches a claw's magnets on or off, as a
     relay does; with one band (the default) it sets each magnet's pull from its gap every
     control period, the law in Python. ``rig`` puts the run's faults into the commands and
-    readings (``sim.faults``)."""
+    readings (``sim.faults``). With ``monitor`` it also reads what the drivers measure, each
+    coil's current and each cable's tension, for a supervisor; without, those cost nothing."""
 
-    def __init__(self, model: mujoco.MjModel, params: Params, rig: FaultRig | None = None) -> None:
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        params: Params,
+        rig: FaultRig | None = None,
+        monitor: bool = False,
+    ) -> None:
         self.rig = rig
+        self.monitor = monitor
         self.reels = np.array(
             [model.actuator(names.reel(i)).id for i in range(1, names.N_CABLES + 1)]
         )
@@ -173,15 +181,20 @@ class Plant:
         m = names.MAGNETS_PER_CLAW
         head, tail = names.CLAWS
         axes = data.xmat[self.tail].reshape(3, 3).copy()
-        relays = np.repeat([float(self.closed[c]) for c in names.CLAWS], m)
         return Observation(
             axes if self.rig is None else self.rig.imu(axes),
             {head: sum(touching[:m]), tail: sum(touching[m:])},
             data.site_xpos[self.sites],  # a copy, as fancy indexing makes
             {head: sum(seated[:m]), tail: sum(seated[m:])},
-            relays * self.coil,
-            self.tensions(data),
+            *(self._drivers(data) if self.monitor else (None, None)),
         )
+
+    def _drivers(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """What the drivers measure: each coil's current (1 on, 0 with its relay or coil open)
+        and each cable's tension (N)."""
+        m = names.MAGNETS_PER_CLAW
+        relays = np.repeat([float(self.closed[c]) for c in names.CLAWS], m)
+        return relays * self.coil, self.tensions(data)
 
     def claw_positions(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
         """Each claw's position (world, m): the mean of its magnets, as the metrics take it."""
@@ -207,8 +220,9 @@ class Plant:
             self.closed = self.on
         data.ctrl[self.reels] = reel_angles
         for k, claw in enumerate(names.CLAWS):
-            # every band of every magnet of the claw, or each magnet at its pull (one band)
-            pull = 1.0 if self.claws is None else self.pull[k][self.magnet_of[claw]]
+            # every band of every magnet of the claw, or each magnet at its pull (one band:
+            # one actuator a magnet, in magnet order)
+            pull = 1.0 if self.claws is None else self.pull[k]
             data.ctrl[self.magnets[claw]] = float(self.closed[claw]) * pull * self.gain[claw]
 
 
@@ -237,6 +251,7 @@ class Simulation:
         model: mujoco.MjModel | None = None,
         label: str = "",
         faults: Sequence[Fault] = (),
+        monitor: bool = False,
     ) -> None:
         if seed < 0:
             raise ParamError(f"seed: must be an integer >= 0, got {seed}")
@@ -251,7 +266,7 @@ class Simulation:
         data.qpos[:] = start_qpos(self.model, seed)
         mujoco.mj_forward(self.model, data)
         self.qpos0 = data.qpos.copy()
-        self.plant = Plant(self.model, scene.params, rig)
+        self.plant = Plant(self.model, scene.params, rig, monitor)
         dt = self.model.opt.timestep
         self.record_every = max(1, round(RECORD_S / dt))
         self.control_every = max(1, round(CONTROL_S / dt))

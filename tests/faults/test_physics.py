@@ -27,7 +27,7 @@ def model(flat):
 
 
 def _settled(flat, model, *specs: str) -> Simulation:
-    sim = Simulation(flat, model=model, faults=parse_faults(specs))
+    sim = Simulation(flat, model=model, faults=parse_faults(specs), monitor=True)
     sim.settle()
     sim.sense()
     return sim
@@ -57,6 +57,14 @@ def test_a_dead_magnet_seats_but_pulls_nothing_and_draws_no_current(flat, model)
     current = sim.obs.coil_current
     assert current[2] == 0.0 and current.sum() == 9.0
     assert sim.obs.magnets_seated["head"] == 5  # its pad still sits on the steel
+
+
+def test_the_drivers_are_read_only_where_a_supervisor_watches(flat, model):
+    unwatched = Simulation(flat, model=model).obs
+    assert unwatched.coil_current is None and unwatched.cable_tension is None
+    watched = Simulation(flat, model=model, monitor=True).obs
+    np.testing.assert_array_equal(watched.coil_current, np.ones(10))
+    assert watched.cable_tension.shape == (4,)
 
 
 def test_a_weak_magnet_pulls_its_fraction(flat, model):
