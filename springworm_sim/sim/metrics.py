@@ -68,16 +68,18 @@ def fell(traj: Trajectory, surface: Surface) -> bool:
     return off or max(max_slip(traj, surface), settle_slip) > FALL_SLIP
 
 
-def _phase_spans(traj: Trajectory) -> list[tuple[str, int, str, np.ndarray]]:
-    """(gait, phase index, anchoring claw, recorded-sample mask) for each logged phase with at
-    least two samples, the last running to the end of the recording."""
+def _phase_spans(traj: Trajectory) -> list[tuple[str, int, str, slice]]:
+    """(gait, phase index, anchoring claw, recorded samples) for each logged phase with at
+    least two samples, the last running to the end of the recording. The samples are a slice
+    (the recording's clock only runs forward), not a mask: a whole inspection logs tens of
+    thousands of phases over millions of samples."""
     log = [*traj.phase_log, (traj.time[-1] + 1.0, -1, "", "")]
-    spans = []
-    for (t0, index, anchor, gait), (t1, *_) in itertools.pairwise(log):
-        mask = (traj.time >= t0) & (traj.time < t1)
-        if mask.sum() >= 2:
-            spans.append((gait, index, anchor, mask))
-    return spans
+    bounds = np.searchsorted(traj.time, [when for when, *_ in log])  # first sample at or after
+    return [
+        (gait, index, anchor, slice(int(k0), int(k1)))
+        for (_, index, anchor, gait), k0, k1 in zip(log[:-1], bounds[:-1], bounds[1:], strict=True)
+        if k1 - k0 >= 2
+    ]
 
 
 def both_off(surface: Surface, claws: Iterable[np.ndarray]) -> np.ndarray:
@@ -101,9 +103,9 @@ def drift_along(surface: Surface, start: np.ndarray, pos: np.ndarray) -> np.ndar
     return along
 
 
-def _slip(traj: Trajectory, surface: Surface, claw: str, mask: np.ndarray) -> float:
+def _slip(traj: Trajectory, surface: Surface, claw: str, span: slice) -> float:
     """Largest drift (m) of ``claw`` along the surface from where it was at the span's start."""
-    pos = traj.claws[claw][mask]
+    pos = traj.claws[claw][span]
     return float(np.max(drift_along(surface, pos[0], pos)))
 
 
@@ -111,8 +113,8 @@ def max_slip(traj: Trajectory, surface: Surface) -> float:
     """Largest drift (m) of a holding claw, along the surface, over one phase it held alone."""
     return max(
         (
-            _slip(traj, surface, claw, mask)
-            for _, _, anchor, mask in _phase_spans(traj)
+            _slip(traj, surface, claw, span)
+            for _, _, anchor, span in _phase_spans(traj)
             for claw in holding(anchor, traj.claws)
         ),
         default=0.0,
@@ -128,8 +130,8 @@ def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> li
     for a table a person reads."""
     head = heading(traj, surface)
     rows = []
-    for gait, index, anchor, mask in _phase_spans(traj):
-        k0, k1 = np.flatnonzero(mask)[[0, -1]]
+    for gait, index, anchor, span in _phase_spans(traj):
+        k0, k1 = span.start, span.stop - 1
         row = {
             "gait": gait,
             "phase": index,
@@ -140,7 +142,7 @@ def phases(traj: Trajectory, surface: Surface, direction: str = "forward") -> li
         for claw, pos in traj.claws.items():
             row[f"{claw}_advance_mm"] = round(surface.advance(pos[k0], pos[k1], direction) * 1e3, 2)
         slip = max(
-            (_slip(traj, surface, c, mask) for c in holding(anchor, traj.claws)), default=0.0
+            (_slip(traj, surface, c, span) for c in holding(anchor, traj.claws)), default=0.0
         )
         row["slip_mm"] = round(slip * 1e3, 2)
         row["heading_deg"] = round(float(np.degrees(head[k1] - head[_gait_start(traj)])), 2)

@@ -96,6 +96,24 @@ def test_phases_break_the_gait_down():
     assert all(tuple(r) == metrics.PHASE_COLUMNS for r in rows)
 
 
+def test_a_phase_is_every_sample_from_its_start_to_the_next_phases():
+    """Phases shorter than two samples are left out, as are samples before the first phase;
+    a whole inspection's tens of thousands of phases over millions of samples cost no
+    mask each (one would take tens of GB)."""
+    traj = scripted(seconds=10.0)
+    starts = [0.5, 1.0, 1.004, 1.013, 3.0, 3.0, 7.255, 9.995]
+    traj.phase_log = [(t, k, "head", "forward") for k, t in enumerate(starts)]
+    ends = [*starts[1:], traj.time[-1] + 1.0]
+    expected = []
+    for k, (t0, t1) in enumerate(zip(starts, ends, strict=True)):
+        inside = traj.time[(traj.time >= t0) & (traj.time < t1)]
+        if len(inside) >= 2:
+            expected.append((k, round(inside[0], 3), round(inside[-1] - inside[0], 3)))
+    rows = metrics.phases(traj, FLOOR)
+    assert [(r["phase"], r["start_s"], r["duration_s"]) for r in rows] == expected
+    assert [k for k, *_ in expected] == [0, 3, 5, 6]
+
+
 def test_a_phase_with_both_claws_off_has_no_holding_claw():
     """A command stream may switch both magnets off (anchor 'none'): nothing holds, so
     nothing slips, and the metrics are still computed."""
