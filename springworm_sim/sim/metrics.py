@@ -59,10 +59,10 @@ def fell(traj: Trajectory, surface: Surface) -> bool:
     sliding away (``FALL_SLIP``), as a worm with its magnets off does down a wall; in a gait
     phase, or in the settle before the gait, when both claws hold."""
     off = bool(np.any(both_off(surface, traj.claws.values())))
-    settle = traj.time < traj.start_time
+    settle = slice(0, int(np.searchsorted(traj.time, traj.start_time)))  # before the gait
     settle_slip = (
         max((_slip(traj, surface, c, settle) for c in traj.claws), default=0.0)
-        if settle.sum() >= 2
+        if settle.stop >= 2
         else 0.0
     )
     return off or max(max_slip(traj, surface), settle_slip) > FALL_SLIP
