@@ -19,6 +19,7 @@ BENCH_PANELS = (
     ("_mm", "distance (mm)"),
     ("_deg", "heading change (deg)"),
 )
+OTHERS = "other figures (each in its own unit)"
 
 
 def benchmark_figures(suite: SuiteResult, path: Path) -> None:
@@ -31,7 +32,11 @@ def benchmark_figures(suite: SuiteResult, path: Path) -> None:
         if isinstance(c.value, float) and not isinstance(c.value, bool)
     ]
     groups = [[row for row in rows if row[1].metric.endswith(suffix)] for suffix, _ in BENCH_PANELS]
-    panels = [(g, title) for g, (_, title) in zip(groups, BENCH_PANELS, strict=True) if g]
+    rest = [row for row in rows if not any(row in g for g in groups)]  # e.g. coverage fractions
+    titled = [*zip(groups, (title for _, title in BENCH_PANELS), strict=True), (rest, OTHERS)]
+    panels = [(g, title) for g, title in titled if g]
+    if not panels:  # no numeric check (the validation alone): say so rather than plot nothing
+        panels = [([], "no numeric checks to plot")]
     fig, axes = plt.subplots(
         1,
         len(panels),

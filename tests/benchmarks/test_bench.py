@@ -225,3 +225,20 @@ def test_perf_reports_every_figure_and_the_profile(params):
     assert "yardstick.humanoid_real_time_factor" in text
     assert "flat_forward.whole_process_real_time_factor" in text
     assert "flat_forward.real_time_factor" in text and "profile: constraint solve" in text
+
+
+@pytest.mark.parametrize(
+    ("metric", "value"), [("weld_coverage_min", 1.0), ("collisions", 0), ("fell", False)]
+)
+def test_the_figure_draws_a_suite_of_any_checks(tmp_path, metric, value):
+    """`bench --only rpv_full --report` ran an hour and then lost its results: its only float
+    check, a coverage fraction, fitted no unit panel and the figure had no columns. A figure
+    of the remaining checks, or of none, is drawn instead."""
+    from springworm_sim.benchmarks.figures import benchmark_figures
+    from springworm_sim.benchmarks.results import CheckResult, ScenarioResult, SuiteResult
+
+    check = CheckResult(metric, value, ">= 1.0", True, "issue 20")
+    scenario = ScenarioResult("rpv_full", True, 0, 4.6, 3753.0, metric, value, (check,), {})
+    suite = SuiteResult((scenario,), 3753.0, False, 1, Params())
+    benchmark_figures(suite, tmp_path / "bench.png")
+    assert (tmp_path / "bench.png").stat().st_size > 1000
