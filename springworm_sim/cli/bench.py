@@ -148,7 +148,8 @@ def _bench_warp(
 def _bench_suite(
     args: argparse.Namespace, params: Params, json_path: Path, report: Path | None
 ) -> None:
-    """Run the chosen scenarios; write the JSON (and the report), print the table and verdict."""
+    """Run the chosen scenarios; write the JSON, then the report (its Markdown and plot
+    together), print the table and verdict."""
     from springworm_sim import benchmarks
     from springworm_sim.outputs import write_json, write_together
 
@@ -167,10 +168,11 @@ def _bench_suite(
         seeds=args.seeds,
         scheduler=args.scheduler,
     )
-    outputs: list[tuple[Path, Writer]] = [(json_path, lambda tmp: write_json(tmp, suite.to_json()))]
+    # The results first, on their own: a report that fails to draw costs the report, not the
+    # hour a whole inspection took to fly.
+    write_together([(json_path, lambda tmp: write_json(tmp, suite.to_json()))])
     if report:
-        outputs += _report_writers(suite, report)
-    write_together(outputs)
+        write_together(_report_writers(suite, report))
     print(benchmarks.table(suite.scenarios))
     print(benchmarks.summary_line(suite))
     if suite.regressions:

@@ -200,7 +200,7 @@ def inspect_head(
     start = time.perf_counter()
     plans = list(plan_ports(spec, params))
     scene = plans[0].scene
-    flight = _Flight(scene, params, mission, seed, workers, progress)
+    flight = _Flight(spec, scene, params, mission, seed, workers, progress)
     flight.fly(plans)
     for round in range(1, revisits + 1):
         if flight.seen.all():
@@ -218,9 +218,11 @@ def inspect_head(
 
 @dataclass
 class _Flight:
-    """The sorties flown so far, on their ports' layouts, and the ring points (k, m) their
-    head camera imaged, with a progress bar of sorties, welds covered and simulated time."""
+    """The sorties flown so far (of the inspection ``spec``), on their ports' layouts, and the
+    ring points (k, m) their head camera imaged, with a progress bar of sorties, welds covered
+    and simulated time."""
 
+    spec: str
     scene: RpvScene
     params: Params
     mission: MissionParams | None
@@ -239,17 +241,25 @@ class _Flight:
         sorties = [(plan.spec, tour) for plan in plans for tour in plan.tours]
         layouts = [plan.scene.vessel for plan in plans for _ in plan.tours]
         self.bar.total += len(sorties)
-        self.bar.refresh()
+        self._news()
         flown = _flown(self.params, sorties, self.mission, self.seed, self.workers)
         for run, layout in zip(flown, layouts, strict=True):
             self.seen = self.seen | _rings(layout, run)
             self.runs.append(run)
             self.layouts.append(layout)
-            self.bar.set_postfix(
-                welds_covered=f"{int(self.seen.all(axis=1).sum())}/{len(self.seen)}",
-                sim_s=f"{sum(r.metrics['sim_time_s'] for r in self.runs):.0f}",
-            )
             self.bar.update(1)
+            self._news()
+
+    def _news(self) -> None:
+        """The sorties flown, the welds covered and the time simulated so far: on this bar, and
+        on the bar of whoever waits on this inspection in a worker (a benchmark's)."""
+        covered = f"{int(self.seen.all(axis=1).sum())}/{len(self.seen)}"
+        simulated = f"{sum(r.metrics['sim_time_s'] for r in self.runs):.0f}"
+        self.bar.set_postfix(welds_covered=covered, sim_s=simulated)
+        engine.tell(
+            f"{self.spec} seed {self.seed}: {len(self.runs)}/{self.bar.total} sorties, "
+            f"{covered} welds covered, {simulated} s simulated"
+        )
 
 
 def _flown_before(plans: Sequence[PortPlan], before: Sequence[PortPlan]) -> bool:

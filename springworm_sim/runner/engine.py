@@ -20,6 +20,9 @@ from typing import Any, TypeVar
 from distributed import Client, LocalCluster, as_completed, get_worker, worker_client
 from tqdm import tqdm
 
+PROGRESS = "springworm-progress"
+"""The Dask event topic a long job's news travels on, to the progress bar that waits on it."""
+
 Job = TypeVar("Job")
 Result = TypeVar("Result")
 
@@ -78,6 +81,13 @@ def dashboard(client: Client) -> str:
     return str(client.dashboard_link or "no dashboard")
 
 
+def tell(news: str) -> None:
+    """Show ``news`` on the progress bar of whoever waits on this task (a job that runs for an
+    hour, a whole inspection's sorties flown so far, say); nothing outside a worker."""
+    if _in_worker():
+        get_worker().log_event(PROGRESS, news)
+
+
 def as_done(
     jobs: Sequence[Job],
     fn: Callable[[Job], Result],
@@ -89,17 +99,26 @@ def as_done(
 ) -> Iterator[tuple[int, Result]]:
     """``fn`` on every job on the cluster, each ``(index, result)`` as it finishes, with a
     progress bar that names the dashboard; jobs start in the order given. An exception that
-    ``fn`` raises is raised here."""
+    ``fn`` raises is raised here. What a job ``tell``s shows on the bar, beside the dashboard."""
     if not jobs:
         return
     with cluster(workers, processes, scheduler) as client:
-        futures = {client.submit(fn, job, pure=False, priority=-i): i for i, job in enumerate(jobs)}
         bar = tqdm(total=len(jobs), unit=unit, disable=not progress, leave=False)
-        bar.set_postfix_str(f"dashboard {dashboard(client)}")
-        with bar:
-            for future in as_completed(futures, loop=client.loop):
-                bar.update()
-                yield futures[future], future.result()
+        where = f"dashboard {dashboard(client)}"
+        bar.set_postfix_str(where)
+        if progress:  # before the jobs, on the same stream: the scheduler hears it first
+            client.subscribe_topic(
+                PROGRESS, lambda event: bar.set_postfix_str(f"{event[1]}, {where}")
+            )
+        futures = {client.submit(fn, job, pure=False, priority=-i): i for i, job in enumerate(jobs)}
+        try:
+            with bar:
+                for future in as_completed(futures, loop=client.loop):
+                    bar.update()
+                    yield futures[future], future.result()
+        finally:
+            if progress:
+                client.unsubscribe_topic(PROGRESS)
 
 
 def in_order(

@@ -242,3 +242,31 @@ def test_the_figure_draws_a_suite_of_any_checks(tmp_path, metric, value):
     suite = SuiteResult((scenario,), 3753.0, False, 1, Params())
     benchmark_figures(suite, tmp_path / "bench.png")
     assert (tmp_path / "bench.png").stat().st_size > 1000
+
+
+def test_a_report_that_fails_to_draw_leaves_the_results(tmp_path, monkeypatch):
+    """The results are written before the report: a whole inspection's hour is not lost to a
+    figure that fails to draw."""
+    from springworm_sim.benchmarks import figures
+    from springworm_sim.cli import main
+
+    def broken(suite, path):
+        raise RuntimeError("the figure failed")
+
+    monkeypatch.setattr(figures, "benchmark_figures", broken)
+    out, report = tmp_path / "b.json", tmp_path / "r" / "b.md"
+    with pytest.raises(RuntimeError, match="the figure failed"):
+        main(
+            [
+                "bench",
+                "--only",
+                "validation",
+                "--quiet",
+                "--json",
+                str(out),
+                "--report",
+                str(report),
+            ]
+        )
+    assert json.loads(out.read_text())["scenarios"][0]["name"] == "validation"
+    assert not report.parent.exists()  # the report's plot and Markdown: neither, as one

@@ -1,5 +1,6 @@
 """The batch API: rollouts on every core give what each gives alone."""
 
+from springworm_sim.runner import engine
 from springworm_sim.runner.batch import RolloutJob, run_batch, run_job
 
 
@@ -29,3 +30,15 @@ def test_a_job_that_runs_jobs_runs_them_on_the_cluster_it_runs_on():
     # processes busy with the outer jobs, a pool started inside them could not run at all.
     outer = run_batch([2, 3], workers=2, processes=True, progress=False, fn=_sum_of_squares)
     assert outer == [1, 5]
+
+
+def _telling(x: int) -> int:
+    """A long job's news, as a whole inspection tells the sorties it has flown."""
+    engine.tell(f"job {x} half way")
+    return x
+
+
+def test_a_jobs_news_shows_on_the_bar_that_waits_on_it(capsys):
+    assert run_batch([7], workers=2, processes=True, fn=_telling) == [7]
+    assert "job 7 half way" in capsys.readouterr().err
+    engine.tell("outside a worker")  # tells no one, and does not fail
