@@ -213,6 +213,9 @@ def inspect_head(
     flight.bar.close()
     joined = join(scene, flight.runs, time.perf_counter() - start, flight.layouts)
     joined.metrics["revisit_sorties"] = sum(len(p.tours) for p in plans if p.round)
+    flown_by = [(p.port, p.round) for p in plans for _ in p.tours]
+    for row, (port, round) in zip(joined.metrics["sortie_table"], flown_by, strict=True):
+        row.update(port=port, round=round)
     return Inspection(tuple(plans), Campaign(tuple(flight.runs), joined))
 
 

@@ -54,6 +54,10 @@ HEADLINE = (
 
 
 WELD_COLUMNS = "| weld | seen (s) | closest (mm) | ring imaged | not imaged at (deg) | inspected |"
+SORTIE_COLUMNS = (
+    "| sortie | port | round | entered | exited | rim contacts | collisions | back within (mm) "
+    "| simulated (s) | path (m) |"
+)
 
 
 def report_files(report: Path) -> tuple[Path, Path]:
@@ -167,8 +171,9 @@ def _ring_cracks(ax: Any, scene: RpvScene, run: MissionRun, k: int, sample: int)
 
 
 def report_markdown(scene: RpvScene, run: MissionRun, report: Path) -> str:
-    """The report's text: the headline metrics, the map, the contact sheet, every weld, the
-    cracks and the phases."""
+    """The report's text: the headline metrics, the map, the contact sheet, every weld, every
+    sortie (of a whole inspection: its port, the round it flew in, 0 the plan's), the cracks
+    and the phases."""
     m = run.metrics
     head_map_file, sheet_file = report_files(report)
     lines = ["# The CRDM weld inspection", "", "| metric | value |", "|---|---|"]
@@ -181,6 +186,15 @@ def report_markdown(scene: RpvScene, run: MissionRun, report: Path) -> str:
         f"{100 * w['coverage']:.0f} % | {_angles(w['missed_deg'])} | {w['inspected']} |"
         for w in m["welds"]
     ]
+    if "sortie_table" in m:
+        lines += [
+            "",
+            "## Sorties",
+            "",
+            SORTIE_COLUMNS,
+            "|---" * (SORTIE_COLUMNS.count("|") - 1) + "|",
+        ]
+        lines += [_sortie(row) for row in m["sortie_table"]]
     lines += ["", "## Cracks", ""]
     if m["cracks"]:
         lines += ["| weld | angle (deg) | found |", "|---|---|---|"]
@@ -193,9 +207,29 @@ def report_markdown(scene: RpvScene, run: MissionRun, report: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _sortie(row: dict[str, Any]) -> str:
+    """One sortie of the whole inspection, as a row of the report's table."""
+    cells = (
+        row["sortie"],
+        row.get("port", "-"),
+        row.get("round", "-"),
+        row["entered"],
+        row["exited"],
+        row["rim_contacts"],
+        row["collisions"],
+        f"{row['return_error_mm']:.1f}",
+        f"{row['sim_time_s']:.0f}",
+        f"{row['path_length_mm'] / 1e3:.1f}",
+    )
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
 def _shown(value: object) -> str:
-    """A metric as the report's table shows it."""
-    return f"{value:.3g}" if isinstance(value, float) else str(value)
+    """A metric as the report's table shows it: three figures, or whole units from 1000 on
+    (a simulated time of hours, to the second)."""
+    if isinstance(value, float):
+        return f"{value:.0f}" if abs(value) >= 1000 else f"{value:.3g}"
+    return str(value)
 
 
 def _angles(degrees: list[float]) -> str:

@@ -1,5 +1,7 @@
 """The whole inspection's grade: sorties joined end to end and graded as one."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -38,13 +40,18 @@ def test_sorties_joined_are_graded_as_one_inspection(one_leg):
     assert joined.traj.info["sortie_starts"] == [0, len(run.traj.time)]  # the map's tracks
 
 
-def test_the_inspection_enters_by_port_2_first_when_the_scene_says_so():
+@pytest.fixture(scope="module")
+def by_port_2():
+    """The plan of the inspection that enters by port 2 first."""
+    from springworm_sim.mission.campaign import plan_ports
+
+    return plan_ports("rpv:entry=2", Params())
+
+
+def test_the_inspection_enters_by_port_2_first_when_the_scene_says_so(by_port_2):
     """``rpv:entry=2``: port 2's survey first, and port 1's of what port 2's fixture hides;
     the two together image every point of every ring."""
-    from springworm_sim.mission.campaign import plan_ports
-    from springworm_sim.params import Params
-
-    plans = plan_ports("rpv:entry=2", Params())
+    plans = by_port_2
     assert [p.port for p in plans] == [2, 1]
     assert (
         plans[0].spec == "rpv:entry=2"
@@ -52,3 +59,24 @@ def test_the_inspection_enters_by_port_2_first_when_the_scene_says_so():
     )
     assert np.any([p.survey.predicted for p in plans], axis=0).all()
     assert len(plans[0].tours) > len(plans[1].tours)
+
+
+def test_the_sortie_table_names_each_sorties_port_and_round_and_the_report_shows_it(
+    one_leg, by_port_2, monkeypatch, tmp_path
+):
+    """The whole inspection's bookkeeping, on the plan by port 2 first, each sortie flown as
+    the one leg (the flights themselves take an hour: ``springworm bench --only rpv_full``)."""
+    from springworm_sim.mission import campaign
+    from springworm_sim.mission.report import report_markdown
+
+    scene, run = one_leg
+    monkeypatch.setattr(campaign, "plan_ports", lambda *args: list(by_port_2))
+    monkeypatch.setattr(campaign, "_flown", lambda params, sorties, *rest: [run] * len(sorties))
+    done = campaign.inspect_head("rpv:entry=2", Params(), progress=False, revisits=0)
+    table = done.campaign.joined.metrics["sortie_table"]
+    assert [row["port"] for row in table] == [p.port for p in by_port_2 for _ in p.tours]
+    assert {row["round"] for row in table} == {0}
+    text = report_markdown(scene, done.campaign.joined, tmp_path / "r.md")
+    rows = [line for line in text.splitlines() if re.match(r"\| \d+ \| [12] \| 0 \| ", line)]
+    assert len(rows) == len(table) and "## Sorties" in text
+    assert f"| `sim_time_s` | {done.campaign.joined.metrics['sim_time_s']:.0f} |" in text
