@@ -33,12 +33,16 @@ def test_a_job_that_runs_jobs_runs_them_on_the_cluster_it_runs_on():
 
 
 def _telling(x: int) -> int:
-    """A long job's news, as a whole inspection tells the sorties it has flown."""
-    engine.tell(f"job {x} half way")
-    return x
+    """A long job's news after jobs of its own, as a whole inspection tells the sorties it
+    has flown (from its seceded worker thread)."""
+    squares = []
+    for y in engine.in_order([x], _square, workers=2, progress=False):
+        engine.tell(f"job {x} half way")
+        squares.append(y)
+    return squares[0]
 
 
 def test_a_jobs_news_shows_on_the_bar_that_waits_on_it(capsys):
-    assert run_batch([7], workers=2, processes=True, fn=_telling) == [7]
+    assert run_batch([7], workers=2, processes=True, fn=_telling) == [49]
     assert "job 7 half way" in capsys.readouterr().err
     engine.tell("outside a worker")  # tells no one, and does not fail
